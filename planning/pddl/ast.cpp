@@ -1,0 +1,53 @@
+#include "planning/pddl/ast.hpp"
+
+#include <algorithm>
+
+namespace plansim::pddl {
+namespace {
+
+template <class T>
+const T* find_named(const std::vector<T>& items, const Name& n) {
+    auto it = std::find_if(items.begin(), items.end(), [&](const T& x) { return x.name == n; });
+    return it == items.end() ? nullptr : &*it;
+}
+
+}  // namespace
+
+const TypeDecl* Domain::find_type(const Name& n) const { return find_named(types, n); }
+const PredicateDecl* Domain::find_predicate(const Name& n) const { return find_named(predicates, n); }
+const FunctionDecl* Domain::find_function(const Name& n) const { return find_named(functions, n); }
+const Action* Domain::find_action(const Name& n) const { return find_named(actions, n); }
+const DurativeAction* Domain::find_durative_action(const Name& n) const {
+    return find_named(durative_actions, n);
+}
+const TypedName* Domain::find_constant(const Name& n) const { return find_named(constants, n); }
+const TypedName* Problem::find_object(const Name& n) const { return find_named(objects, n); }
+
+bool Domain::has_requirement(const Name& r) const {
+    return std::find(requirements.begin(), requirements.end(), r) != requirements.end();
+}
+
+bool Domain::is_subtype(const Name& type, const Name& ancestor) const {
+    if (type == ancestor || ancestor == "object") return true;
+    // Walk up the hierarchy; the parser rejects cycles, and the visit bound
+    // keeps a hand-built model with one from looping.
+    std::vector<Name> frontier{type};
+    for (size_t steps = 0; !frontier.empty() && steps <= types.size() * types.size(); ++steps) {
+        const Name t = frontier.back();
+        frontier.pop_back();
+        if (t == ancestor) return true;
+        if (const TypeDecl* d = find_type(t))
+            for (const Name& s : d->supertypes) frontier.push_back(s);
+    }
+    return false;
+}
+
+bool Domain::fits(const std::vector<Name>& object_types, const std::vector<Name>& slot_types) const {
+    // An object of (either a b) may fill a slot only if each of its possible types does.
+    return std::all_of(object_types.begin(), object_types.end(), [&](const Name& ot) {
+        return std::any_of(slot_types.begin(), slot_types.end(),
+                           [&](const Name& st) { return is_subtype(ot, st); });
+    });
+}
+
+}  // namespace plansim::pddl

@@ -1,0 +1,246 @@
+// The typed PDDL 2.1 model: what the parser produces, the printer writes, and
+// the knowledge base, validator and planner read.
+//
+// Value types throughout (trees hold their children in std::vector), so a
+// model can be copied, compared with == (the round-trip tests rely on it) and
+// handed to another thread without sharing. All names are lower case: PDDL is
+// case-insensitive and the parser folds names once, here, so that nothing
+// downstream compares names case-blind.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace plansim::pddl {
+
+using Name = std::string;
+
+struct SourceLocation {
+    std::string file;
+    int line = 0;
+    int column = 0;
+    bool operator==(const SourceLocation&) const = default;
+};
+
+// A variable ("?x", stored with its '?') or an object/constant name.
+struct Term {
+    Name name;
+    bool is_variable() const { return !name.empty() && name.front() == '?'; }
+    bool operator==(const Term&) const = default;
+};
+
+// A name with its type; `types` has one entry, or several for (either a b).
+struct TypedName {
+    Name name;
+    std::vector<Name> types{"object"};
+    bool operator==(const TypedName&) const = default;
+};
+
+// (predicate t1 ... tn), or a fluent head (function t1 ... tn).
+struct Atom {
+    Name name;
+    std::vector<Term> args;
+    bool operator==(const Atom&) const = default;
+};
+
+struct NumericExpr {
+    enum class Kind {
+        Number,    // value
+        Fluent,    // head: a function applied to terms (total-time is one too)
+        Duration,  // ?duration
+        Add, Subtract, Multiply, Divide,  // children: two operands
+        Negate,    // children: one operand
+    };
+    Kind kind = Kind::Number;
+    double value = 0.0;
+    Atom head;
+    std::vector<NumericExpr> children;
+
+    static NumericExpr number(double v) { return {Kind::Number, v, {}, {}}; }
+    static NumericExpr fluent(Atom a) { return {Kind::Fluent, 0.0, std::move(a), {}}; }
+    bool operator==(const NumericExpr&) const = default;
+};
+
+enum class Comparison { Less, LessEqual, Equal, GreaterEqual, Greater };
+
+// When, within a durative action, a condition is checked or an effect happens.
+enum class TimeSpec { AtStart, OverAll, AtEnd };
+
+// A goal description. Durative actions put their conditions under Timed nodes;
+// everywhere else no Timed node appears.
+struct Condition {
+    enum class Kind {
+        And, Or, Not, Imply,  // children (Imply: antecedent, consequent)
+        Exists, Forall,       // variables, children: one body
+        Atom,                 // atom
+        Equality,             // atom.args: the two terms of (= t1 t2)
+        Compare,              // comparison over the two expressions
+        Timed,                // time, children: one body
+    };
+    Kind kind = Kind::And;  // an empty And is the trivially true condition
+    pddl::Atom atom;
+    Comparison comparison = Comparison::Equal;
+    std::vector<NumericExpr> operands;  // Compare: lhs, rhs
+    std::vector<TypedName> variables;
+    TimeSpec time = TimeSpec::AtStart;
+    std::vector<Condition> children;
+
+    bool is_true() const { return kind == Kind::And && children.empty(); }
+    bool operator==(const Condition&) const = default;
+};
+
+enum class AssignOp { Assign, Increase, Decrease, ScaleUp, ScaleDown };
+
+struct Effect {
+    enum class Kind {
+        And,     // children
+        Add,     // atom
+        Delete,  // atom
+        Forall,  // variables, children: one body
+        When,    // condition, children: one body
+        Numeric, // op applied to fluent `target` with `value`
+        Timed,   // time (AtStart or AtEnd), children: one body
+    };
+    Kind kind = Kind::And;  // an empty And is no effect
+    Atom atom;
+    std::vector<TypedName> variables;
+    std::vector<Condition> condition;  // When: exactly one
+    AssignOp op = AssignOp::Assign;
+    Atom target;
+    std::vector<NumericExpr> value;    // Numeric: exactly one
+    TimeSpec time = TimeSpec::AtStart;
+    std::vector<Effect> children;
+
+    bool operator==(const Effect&) const = default;
+};
+
+// One constraint on ?duration: (op ?duration value), optionally at start/at end.
+struct DurationConstraint {
+    Comparison comparison = Comparison::Equal;
+    NumericExpr value;
+    std::optional<TimeSpec> time;
+    bool operator==(const DurationConstraint&) const = default;
+};
+
+struct PredicateDecl {
+    Name name;
+    std::vector<TypedName> parameters;
+    bool operator==(const PredicateDecl&) const = default;
+};
+
+struct FunctionDecl {
+    Name name;
+    std::vector<TypedName> parameters;
+    Name type = "number";
+    bool operator==(const FunctionDecl&) const = default;
+};
+
+struct Action {
+    Name name;
+    std::vector<TypedName> parameters;
+    Condition precondition;
+    Effect effect;
+    SourceLocation location;
+    bool operator==(const Action& o) const {
+        return name == o.name && parameters == o.parameters &&
+               precondition == o.precondition && effect == o.effect;
+    }
+};
+
+struct DurativeAction {
+    Name name;
+    std::vector<TypedName> parameters;
+    std::vector<DurationConstraint> duration;  // all must hold
+    Condition condition;                       // Timed nodes under And/Forall
+    Effect effect;                             // Timed nodes under And/Forall/When
+    SourceLocation location;
+    bool operator==(const DurativeAction& o) const {
+        return name == o.name && parameters == o.parameters && duration == o.duration &&
+               condition == o.condition && effect == o.effect;
+    }
+};
+
+struct TypeDecl {
+    Name name;
+    std::vector<Name> supertypes{"object"};
+    bool operator==(const TypeDecl&) const = default;
+};
+
+struct Domain {
+    Name name;
+    std::vector<Name> requirements;  // without the leading ':'
+    std::vector<TypeDecl> types;     // in declaration order, "object" not listed
+    std::vector<TypedName> constants;
+    std::vector<PredicateDecl> predicates;
+    std::vector<FunctionDecl> functions;
+    std::vector<Action> actions;
+    std::vector<DurativeAction> durative_actions;
+    std::string file;
+
+    const TypeDecl* find_type(const Name& n) const;
+    const PredicateDecl* find_predicate(const Name& n) const;
+    const FunctionDecl* find_function(const Name& n) const;
+    const Action* find_action(const Name& n) const;
+    const DurativeAction* find_durative_action(const Name& n) const;
+    const TypedName* find_constant(const Name& n) const;
+    bool has_requirement(const Name& r) const;
+
+    // True when `type` is `ancestor` or one of its (transitive) subtypes.
+    bool is_subtype(const Name& type, const Name& ancestor) const;
+    // True when an object of types `object_types` may fill a slot of types `slot_types`
+    // (either-lists on both sides).
+    bool fits(const std::vector<Name>& object_types, const std::vector<Name>& slot_types) const;
+
+    bool operator==(const Domain& o) const {
+        return name == o.name && requirements == o.requirements && types == o.types &&
+               constants == o.constants && predicates == o.predicates &&
+               functions == o.functions && actions == o.actions &&
+               durative_actions == o.durative_actions;
+    }
+};
+
+// (= (f o1 o2) 3.5) in :init.
+struct FluentValue {
+    Atom head;
+    double value = 0.0;
+    bool operator==(const FluentValue&) const = default;
+};
+
+// (at 10.5 (p o)) or (at 10.5 (not (p o))) in :init.
+struct TimedLiteral {
+    double time = 0.0;
+    Atom atom;
+    bool positive = true;
+    bool operator==(const TimedLiteral&) const = default;
+};
+
+struct Metric {
+    bool minimize = true;
+    NumericExpr expression;
+    bool operator==(const Metric&) const = default;
+};
+
+struct Problem {
+    Name name;
+    Name domain_name;
+    std::vector<Name> requirements;
+    std::vector<TypedName> objects;
+    std::vector<Atom> init;  // ground facts true initially
+    std::vector<FluentValue> init_fluents;
+    std::vector<TimedLiteral> timed_literals;
+    Condition goal;
+    std::optional<Metric> metric;
+    std::string file;
+
+    const TypedName* find_object(const Name& n) const;
+
+    bool operator==(const Problem& o) const {
+        return name == o.name && domain_name == o.domain_name &&
+               requirements == o.requirements && objects == o.objects && init == o.init &&
+               init_fluents == o.init_fluents && timed_literals == o.timed_literals &&
+               goal == o.goal && metric == o.metric;
+    }
+};
+
+}  // namespace plansim::pddl

@@ -1,0 +1,20 @@
+# One GoogleTest executable per *_test.cpp; ctest sees every TEST as its own case.
+# Tests that read ../shared/benchmarks get its path through PLANSIM_SHARED_DIR
+# and skip when it is absent (a user's clone has no such folder).
+get_filename_component(PLANSIM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
+
+function(plansim_add_tests dir lib)
+  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  foreach(src ${tests})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE ${lib} GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE
+      PLANSIM_SHARED_DIR="${PLANSIM_SHARED_DIR}"
+      PLANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      PLANSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endforeach()
+endfunction()
+
+plansim_add_tests(planning plansim_planning)
