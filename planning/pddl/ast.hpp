@@ -27,7 +27,7 @@ struct SourceLocation {
 struct Term {
     Name name;
     bool is_variable() const { return !name.empty() && name.front() == '?'; }
-    bool operator==(const Term&) const = default;
+    auto operator<=>(const Term&) const = default;
 };
 
 // A name with its type; `types` has one entry, or several for (either a b).
@@ -41,7 +41,7 @@ struct TypedName {
 struct Atom {
     Name name;
     std::vector<Term> args;
-    bool operator==(const Atom&) const = default;
+    auto operator<=>(const Atom&) const = default;  // ordered: ground atoms key sets and maps
 };
 
 struct NumericExpr {
