@@ -35,6 +35,63 @@ find_package(CLI11 REQUIRED)
 
 add_subdirectory(planning)
 
+# The other modules' libraries. sim/, render/, server/ and web_api/ have no code
+# yet, but every package they will build with is looked up now, so a machine
+# that lacks one fails here, at configure time, and not in a later issue.
+# Each becomes a plansim::<name> target for those modules to link.
+if(NOT PLANSIM_PLANNING_ONLY)
+  find_package(PkgConfig REQUIRED)
+
+  # sim/: ODE (Debian's is double precision: never define dSINGLE), OMPL, assimp.
+  pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+  add_library(plansim::ode ALIAS PkgConfig::ODE)
+  # OMPL's pkg-config file adds -std=c++14 and a broken -L; its CMake file is
+  # right, and lists the Boost libraries it links with. Find those first so a
+  # missing libboost-*-dev is named as such.
+  find_package(Boost 1.74 REQUIRED COMPONENTS serialization filesystem system)
+  find_package(ompl REQUIRED)
+  add_library(plansim_ompl INTERFACE)
+  target_include_directories(plansim_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(plansim_ompl INTERFACE ${OMPL_LIBRARIES})
+  add_library(plansim::ompl ALIAS plansim_ompl)
+  find_package(assimp 5 REQUIRED CONFIG)
+  add_library(plansim::assimp ALIAS assimp::assimp)
+
+  # render/: OSMesa alone (never libGL beside it), OpenCV for images and video.
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  add_library(plansim::osmesa ALIAS PkgConfig::OSMESA)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+  add_library(plansim_opencv INTERFACE)
+  target_link_libraries(plansim_opencv INTERFACE ${OpenCV_LIBS})
+  add_library(plansim::opencv ALIAS plansim_opencv)
+
+  # server/ and web_api/: Debian's cpp-httplib is a compiled library built with
+  # OpenSSL, zlib and brotli support; its pkg-config -D flags must reach every
+  # file that includes httplib.h (without them a program links, then crashes).
+  # The imported target carries them as compile options.
+  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  add_library(plansim::httplib ALIAS PkgConfig::HTTPLIB)
+  find_package(SQLite3 REQUIRED)
+  add_library(plansim::sqlite3 ALIAS SQLite::SQLite3)
+  pkg_check_modules(ESPEAK REQUIRED IMPORTED_TARGET espeak-ng)
+  add_library(plansim::espeak ALIAS PkgConfig::ESPEAK)
+  # pocketsphinx.pc names /usr/include/sphinxbase, which Debian does not ship;
+  # an imported target would refuse the missing directory, so keep those that exist.
+  pkg_check_modules(SPHINX REQUIRED pocketsphinx sphinxbase)
+  set(sphinx_includes "")
+  foreach(dir ${SPHINX_INCLUDE_DIRS})
+    if(EXISTS "${dir}")
+      list(APPEND sphinx_includes "${dir}")
+    endif()
+  endforeach()
+  add_library(plansim_sphinx INTERFACE)
+  target_include_directories(plansim_sphinx SYSTEM INTERFACE ${sphinx_includes})
+  target_link_directories(plansim_sphinx INTERFACE ${SPHINX_LIBRARY_DIRS})
+  target_link_libraries(plansim_sphinx INTERFACE ${SPHINX_LIBRARIES})
+  target_compile_options(plansim_sphinx INTERFACE ${SPHINX_CFLAGS_OTHER})
+  add_library(plansim::sphinx ALIAS plansim_sphinx)
+endif()
+
 if(PLANSIM_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
