@@ -43,8 +43,9 @@ bool Domain::is_subtype(const Name& type, const Name& ancestor) const {
 }
 
 bool Domain::fits(const std::vector<Name>& object_types, const std::vector<Name>& slot_types) const {
-    // An object of (either a b) may fill a slot only if each of its possible types does.
-    return std::all_of(object_types.begin(), object_types.end(), [&](const Name& ot) {
+    // An object declared with several types belongs to each (see TypedName), so
+    // one fitting type is enough.
+    return std::any_of(object_types.begin(), object_types.end(), [&](const Name& ot) {
         return std::any_of(slot_types.begin(), slot_types.end(),
                            [&](const Name& st) { return is_subtype(ot, st); });
     });

@@ -31,6 +31,10 @@ struct Term {
 };
 
 // A name with its type; `types` has one entry, or several for (either a b).
+// For an object or constant, several entries mean it belongs to each of them:
+// IPC problems declare one object twice ("kiln0 - kiln8 kiln0 - kiln20", tms)
+// and the reference tools let it fill slots of either type; the parser merges
+// such declarations into one TypedName.
 struct TypedName {
     Name name;
     std::vector<Name> types{"object"};
@@ -189,7 +193,8 @@ struct Domain {
     // True when `type` is `ancestor` or one of its (transitive) subtypes.
     bool is_subtype(const Name& type, const Name& ancestor) const;
     // True when an object of types `object_types` may fill a slot of types `slot_types`
-    // (either-lists on both sides).
+    // (either-lists on both sides): when one of the object's types is a subtype of
+    // one of the slot's.
     bool fits(const std::vector<Name>& object_types, const std::vector<Name>& slot_types) const;
 
     bool operator==(const Domain& o) const {
