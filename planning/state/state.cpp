@@ -44,8 +44,9 @@ void apply(const Changes& changes, State& state) {
     }
 }
 
-Evaluator::Evaluator(const pddl::Domain& domain, const std::vector<pddl::TypedName>& objects)
-    : domain_(domain), objects_(objects) {}
+Evaluator::Evaluator(const pddl::Domain& domain, const std::vector<pddl::TypedName>& objects,
+                     double comparison_tolerance)
+    : domain_(domain), objects_(objects), comparison_tolerance_(comparison_tolerance) {}
 
 pddl::Name Evaluator::resolve(const pddl::Term& t, const Bindings& b) const {
     if (!t.is_variable()) return t.name;
@@ -91,7 +92,18 @@ bool Evaluator::for_each_binding(const std::vector<pddl::TypedName>& vars, const
 
 namespace {
 
-bool compare(pddl::Comparison op, double l, double r) {
+bool compare(pddl::Comparison op, double l, double r, double tolerance) {
+    if (tolerance > 0.0) {
+        const double d = l - r;
+        switch (op) {
+            case pddl::Comparison::Less: return d < tolerance;
+            case pddl::Comparison::LessEqual: return d <= tolerance;
+            case pddl::Comparison::Equal: return d < tolerance && d > -tolerance;
+            case pddl::Comparison::GreaterEqual: return d >= -tolerance;
+            case pddl::Comparison::Greater: return d > -tolerance;
+        }
+        return false;
+    }
     switch (op) {
         case pddl::Comparison::Less: return l < r;
         case pddl::Comparison::LessEqual: return l <= r;
@@ -161,7 +173,7 @@ bool Evaluator::holds(const Condition& c, const State& s, const Bindings& b, con
             // it simply does not hold in this state.
             try {
                 return compare(c.comparison, value(c.operands.at(0), s, b, phase),
-                               value(c.operands.at(1), s, b, phase));
+                               value(c.operands.at(1), s, b, phase), comparison_tolerance_);
             } catch (const EvalError&) {
                 return false;
             }
@@ -245,42 +257,55 @@ std::string Evaluator::first_failure(const Condition& c, const State& s, const B
 }
 
 Changes Evaluator::effects(const Effect& e, const State& pre, const Bindings& b,
-                           const Phase& phase) const {
+                           const Phase& phase, EffectReads* reads) const {
     Changes out;
-    collect_effects(e, pre, b, phase, out);
+    collect_effects(e, pre, b, phase, out, reads);
     return out;
 }
 
 void Evaluator::collect_effects(const Effect& e, const State& pre, const Bindings& b,
-                                const Phase& phase, Changes& out) const {
+                                const Phase& phase, Changes& out, EffectReads* reads) const {
     using K = Effect::Kind;
     switch (e.kind) {
         case K::And:
-            for (const auto& x : e.children) collect_effects(x, pre, b, phase, out);
+            for (const auto& x : e.children) collect_effects(x, pre, b, phase, out, reads);
             return;
         case K::Add: out.adds.push_back(ground(e.atom, b)); return;
         case K::Delete: out.deletes.push_back(ground(e.atom, b)); return;
         case K::Numeric:
             out.numeric.push_back({ground(e.target, b), e.op, value(e.value.at(0), pre, b, phase)});
+            if (reads) reads->expressions.emplace_back(&e.value.at(0), b);
             return;
         case K::Forall:
             for_each_binding(e.variables, b, [&](const Bindings& inner) {
-                collect_effects(e.children.at(0), pre, inner, phase, out);
+                collect_effects(e.children.at(0), pre, inner, phase, out, reads);
                 return true;
             });
             return;
         case K::When:
             if (holds(e.condition.at(0), pre, b, phase, Mode::EachAtItsTime))
-                collect_effects(e.children.at(0), pre, b, phase, out);
+                collect_when(e, pre, b, phase, out, reads);
             return;
         case K::Timed:
             if (!phase.time || e.time == *phase.time) {
                 Phase inner = phase;
                 inner.time.reset();
-                collect_effects(e.children.at(0), pre, b, inner, out);
+                collect_effects(e.children.at(0), pre, b, inner, out, reads);
             }
             return;
     }
+}
+
+void Evaluator::collect_when(const Effect& e, const State& pre, const Bindings& b,
+                             const Phase& phase, Changes& out, EffectReads* reads) const {
+    // The condition counts as read only when its body changes something in
+    // this phase: (when (at start c) (at end e)) reads nothing at the start.
+    const size_t before = out.adds.size() + out.deletes.size() + out.numeric.size();
+    const size_t at = reads ? reads->conditions.size() : 0;
+    if (reads) reads->conditions.emplace_back(&e.condition.at(0), b);
+    collect_effects(e.children.at(0), pre, b, phase, out, reads);
+    const size_t after = out.adds.size() + out.deletes.size() + out.numeric.size();
+    if (reads && after == before) reads->conditions.erase(reads->conditions.begin() + at);
 }
 
 std::vector<pddl::TypedName> universe(const pddl::Domain& domain, const pddl::Problem& problem) {

@@ -10,6 +10,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "planning/pddl/ast.hpp"
@@ -66,11 +67,27 @@ struct Phase {
     const State* start_state = nullptr;    // for (when (at start c) (at end e)) at the end
 };
 
+// What computing an effect read, for a caller that must know (the validator's
+// mutual-exclusion check): the conditions of the conditional effects that
+// contributed changes, and the right-hand side of each numeric update, each
+// with the bindings it was read under. expressions[i] belongs to numeric[i] of
+// the Changes computed with it.
+struct EffectReads {
+    std::vector<std::pair<const pddl::Condition*, Bindings>> conditions;
+    std::vector<std::pair<const pddl::NumericExpr*, Bindings>> expressions;
+};
+
 class Evaluator {
 public:
     // `objects` is the universe for quantifiers: the problem's objects and the
     // domain's constants. Both must outlive the evaluator.
-    Evaluator(const pddl::Domain& domain, const std::vector<pddl::TypedName>& objects);
+    //
+    // `comparison_tolerance` > 0 judges numeric comparisons as VAL does, so
+    // that rounding in fluent arithmetic does not flip them: with d = lhs - rhs
+    // and t the tolerance, (> d -t), (>= d -t), (< d t), (<= d t), (= |d| t).
+    // VAL uses 0.0001. The default, 0, compares exactly.
+    Evaluator(const pddl::Domain& domain, const std::vector<pddl::TypedName>& objects,
+              double comparison_tolerance = 0.0);
 
     bool holds(const pddl::Condition& c, const State& s, const Bindings& b,
                const Phase& phase = {}) const;
@@ -83,8 +100,9 @@ public:
     double value(const pddl::NumericExpr& e, const State& s, const Bindings& b,
                  const Phase& phase = {}) const;
 
+    // `reads`, when given, receives what the effect read (see EffectReads).
     Changes effects(const pddl::Effect& e, const State& pre, const Bindings& b,
-                    const Phase& phase = {}) const;
+                    const Phase& phase = {}, EffectReads* reads = nullptr) const;
 
     pddl::Atom ground(const pddl::Atom& a, const Bindings& b) const;
     std::vector<pddl::Name> objects_of_type(const std::vector<pddl::Name>& types) const;
@@ -96,7 +114,9 @@ private:
     bool holds_quantified(const pddl::Condition& c, const State& s, const Bindings& b,
                           const Phase& phase, Mode mode) const;
     void collect_effects(const pddl::Effect& e, const State& pre, const Bindings& b,
-                         const Phase& phase, Changes& out) const;
+                         const Phase& phase, Changes& out, EffectReads* reads) const;
+    void collect_when(const pddl::Effect& e, const State& pre, const Bindings& b,
+                      const Phase& phase, Changes& out, EffectReads* reads) const;
     template <class Visit>
     bool for_each_binding(const std::vector<pddl::TypedName>& vars, const Bindings& b,
                           Visit&& visit) const;
@@ -104,6 +124,7 @@ private:
 
     const pddl::Domain& domain_;
     const std::vector<pddl::TypedName>& objects_;
+    double comparison_tolerance_ = 0.0;
 };
 
 // The universe of a problem: its objects followed by the domain's constants.
