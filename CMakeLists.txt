@@ -18,6 +18,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 add_compile_options(-Wall -Wextra)
+# GCC 12's -Wrestrict fires inside libstdc++ on plain std::string concatenation
+# ("\n" + std::string(n, ' ')) at -O2 and above: a false positive (GCC bug
+# 105329, fixed in 13) that -Werror would turn into a broken build.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(PLANSIM_WERROR)
   add_compile_options(-Werror)
 endif()
