@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -35,9 +36,12 @@ struct Invalid {
     std::string condition;
 };
 
+// Times and durations as plans print them ("6.001"), unless that would hide a
+// difference that matters here ("5.00005").
 std::string number(double v) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.3f", v);
+    if (std::fabs(std::atof(buf) - v) > 1e-9) return pddl::format_number(v);
     return buf;
 }
 
@@ -458,7 +462,7 @@ public:
     // Runs every happening; returns the state at the end of the plan's own
     // happenings (for the metric), before any later timed literal.
     State run(const std::vector<Happening>& hs) {
-        std::size_t last = 0;
+        std::optional<std::size_t> last;
         for (std::size_t i = 0; i < hs.size(); ++i)
             if (hs[i].of_plan) last = i;
         State at_plan_end = state_;
@@ -470,11 +474,13 @@ public:
         return at_plan_end;
     }
 
-    void check_goal() const {
+    // As VAL, in the state after every happening, timed literals after the
+    // plan's end included.
+    void check_goal(double end) const {
         if (ev_.holds(problem_.goal, state_, {})) return;
         const std::string goal = ev_.first_failure(problem_.goal, state_, {});
-        throw Invalid{"goal not satisfied at the end of the plan: " + goal, std::nullopt,
-                      std::nullopt, {}, goal};
+        throw Invalid{"goal not satisfied at the end of the plan: " + goal, std::nullopt, end, {},
+                      goal};
     }
 
     std::optional<double> metric(State at_end, double makespan) const {
@@ -531,8 +537,8 @@ private:
             if (duration_fits(dc.comparison, g.duration, bound, options_.tolerance)) continue;
             const std::string what = pddl::to_pddl(dc);
             fail(s, time,
-                 "duration " + number(g.duration) + " violates " + what + ", which requires " +
-                     comparison_text(dc.comparison) + " " + number(bound),
+                 "duration " + number(g.duration) + " violates " + what + ": ?duration " +
+                     comparison_text(dc.comparison) + " " + number(bound) + " here",
                  what);
         }
     }
@@ -634,8 +640,9 @@ private:
         std::string why = "mutex violation: it " + c.use + " " + c.what;
         why += c.other ? ", which " + describe(*find(h, *c.other)) + " also uses"
                        : ", which another action of the same happening also uses";
-        fail(s, h.time, why + " (happenings closer than " + number(options_.tolerance / 10) +
-                            " are simultaneous)",
+        fail(s, h.time,
+             why + " (snap actions less than " + pddl::format_number(options_.tolerance / 10) +
+                 " apart happen together)",
              c.what);
     }
 
@@ -715,7 +722,7 @@ void run(const pddl::Domain& domain, const pddl::Problem& problem, const plan::P
     Execution exec(domain, problem, options, objects);
     try {
         const State at_end = exec.run(hs);
-        exec.check_goal();
+        exec.check_goal(result.makespan);
         result.metric = exec.metric(at_end, result.makespan);
     } catch (...) {
         result.final_state = exec.state();

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -50,7 +51,7 @@ const char* kDomain = R"(
                (visited ?l - location) (light) (photo) (door-open) (done ?r - robot)
                (busy ?r - robot) (marked ?l - location))
   (:functions (distance ?a ?b - location) (speed ?r - robot) (battery ?r - robot)
-              (moves) (fuel-used))
+              (moves) (fuel-used) (score))
   (:durative-action move
     :parameters (?r - robot ?from ?to - location)
     :duration (= ?duration (/ (distance ?from ?to) (speed ?r)))
@@ -93,6 +94,10 @@ const char* kDomain = R"(
     :effect (and (at start (busy ?r))
                  (at end (not (busy ?r)))
                  (when (at start (at ?r ?l)) (at end (marked ?l)))))
+  (:durative-action score-point
+    :parameters ()
+    :duration (= ?duration 1)
+    :effect (at end (increase (score) 1)))
   (:action beep :parameters (?r - robot ?l - location) :precondition (at ?r ?l)
     :effect (done ?r)))
 )";
@@ -204,6 +209,18 @@ TEST(Validator, MutexAtTheSameTimeRejectedAndAMillisecondApartAccepted) {
     EXPECT_FALSE(check(rules(), "0: (move r1 a b) [5]\n5.00005: (move r1 b a) [5]").valid);
 }
 
+TEST(Validator, MutexWhenOneDeletesWhatTheOtherRequires) {
+    // Both conditions hold before the happening, but the move deletes the
+    // (at r1 a) that beep requires.
+    const auto r = check(rules("(done r1)"), "0: (beep r1 a)\n0: (move r1 a b) [5]");
+    EXPECT_FALSE(r.valid);
+    EXPECT_NE(r.reason.find("mutex"), std::string::npos) << r.reason;
+    EXPECT_NE(r.reason.find("(at r1 a)"), std::string::npos) << r.reason;
+    EXPECT_TRUE(check(rules("(done r1)"), "0: (beep r1 a)\n0.001: (move r1 a b) [5]").valid);
+    // The same durative action twice at once.
+    EXPECT_FALSE(check(rules(), "0: (move r1 a b) [5]\n0: (move r1 a b) [5]").valid);
+}
+
 TEST(Validator, NumericWriteWriteConflicts) {
     // Two increases commute; an assignment and an increase do not.
     EXPECT_TRUE(check(rules(), "0: (count-move r1) [1]\n0: (count-move r2) [1]").valid);
@@ -269,6 +286,25 @@ TEST(Validator, UnusablePlanContentIsInvalidAndNamesTheStep) {
     }
 }
 
+TEST(Validator, UpdatingAnUndefinedFluentStartsItAtZero) {
+    // As VAL: (score) has no initial value; increasing it makes it 1.
+    const auto r = check(rules("(>= (score) 1)"), "0: (score-point) [1]");
+    EXPECT_TRUE(r.valid) << r.reason;
+    EXPECT_DOUBLE_EQ(*r.final_state.value({"score", {}}), 1.0);
+}
+
+TEST(Validator, NoMetricWithoutOne) {
+    const Task t = task(kDomain, [] {
+        std::string p = kProblem;
+        p.erase(p.find("(:metric"), std::string("(:metric minimize (+ (total-time) (fuel-used)))").size());
+        return p;
+    }());
+    const auto r = check(t, "0: (move r1 a b) [5]");
+    EXPECT_TRUE(r.valid) << r.reason;
+    EXPECT_FALSE(r.metric);
+    EXPECT_DOUBLE_EQ(r.makespan, 5.0);
+}
+
 TEST(Validator, EmptyPlan) {
     EXPECT_TRUE(check(rules(), "").valid);
     EXPECT_FALSE(check(rules("(visited a)"), "").valid);
@@ -315,6 +351,9 @@ std::string compare_with_val(const fs::path& benchmarks, const Row& row) {
         (benchmarks / row.domain / (row.problem + ".pddl")).string(), d);
     const auto plan = plansim::plan::read_plan_file((benchmarks / "plans" / row.plan).string());
     const ValidationResult r = validate(d, p, plan);
+    if (std::getenv("PLANSIM_VALIDATOR_VERBOSE"))  // to study the verdicts while iterating
+        std::cout << row.plan << "\t" << row.mutation << "\t" << row.verdict << "\t"
+                  << (r.valid ? "valid" : r.reason) << "\n";
     const bool val_valid = row.verdict == "valid";
     if (r.valid != val_valid)
         return std::string("VAL says ") + row.verdict + ", we say " +
