@@ -715,7 +715,8 @@ void run(const pddl::Domain& domain, const pddl::Problem& problem, const plan::P
          ValidationResult& result) {
     StepReader reader(domain, objects);
     std::vector<GroundStep> steps;
-    for (std::size_t i = 0; i < plan.steps.size(); ++i) steps.push_back(reader.read(plan.steps[i], i));
+    for (std::size_t i = 0; i < plan.steps.size(); ++i)
+        steps.push_back(reader.read(plan.steps[i], i));
     const std::vector<SnapAction> snaps = snap_actions(steps, problem);
     const std::vector<Happening> hs = happenings(snaps, options.tolerance);
     result.makespan = plan_end(hs);

@@ -294,11 +294,10 @@ TEST(Validator, UpdatingAnUndefinedFluentStartsItAtZero) {
 }
 
 TEST(Validator, NoMetricWithoutOne) {
-    const Task t = task(kDomain, [] {
-        std::string p = kProblem;
-        p.erase(p.find("(:metric"), std::string("(:metric minimize (+ (total-time) (fuel-used)))").size());
-        return p;
-    }());
+    const std::string metric = "(:metric minimize (+ (total-time) (fuel-used)))";
+    std::string problem = kProblem;
+    problem.erase(problem.find(metric), metric.size());
+    const Task t = task(kDomain, problem);
     const auto r = check(t, "0: (move r1 a b) [5]");
     EXPECT_TRUE(r.valid) << r.reason;
     EXPECT_FALSE(r.metric);
