@@ -630,6 +630,17 @@ NumericExpr BodyReader::numeric_symbol(const SExpr& e) {
     fail(e, "expected a number or a numeric expression such as (f ?x) but found " + in_quotes(s));
 }
 
+// Children moved in, not copied: a braced list would copy the whole subtree,
+// which makes folding a long sum quadratic.
+NumericExpr operation(NumericExpr::Kind kind, NumericExpr first, std::optional<NumericExpr> second) {
+    NumericExpr e;
+    e.kind = kind;
+    e.children.reserve(second ? 2 : 1);
+    e.children.push_back(std::move(first));
+    if (second) e.children.push_back(std::move(*second));
+    return e;
+}
+
 NumericExpr BodyReader::arithmetic(const SExpr& e, int& depth) {
     const std::string& op = e.items[0].atom;
     const size_t operands = e.items.size() - 1;
@@ -641,7 +652,7 @@ NumericExpr BodyReader::arithmetic(const SExpr& e, int& depth) {
     if (operands == 1) {
         if (op != "-") fail(e.end, "expected a second operand of " + in_quotes(op) + " but found ')'");
         ++depth;
-        return NumericExpr{NumericExpr::Kind::Negate, 0.0, {}, {std::move(first)}};
+        return operation(NumericExpr::Kind::Negate, std::move(first), std::nullopt);
     }
     const NumericExpr::Kind kind = op == "+"   ? NumericExpr::Kind::Add
                                    : op == "-" ? NumericExpr::Kind::Subtract
@@ -655,7 +666,7 @@ NumericExpr BodyReader::arithmetic(const SExpr& e, int& depth) {
         if (depth > kMaxExpressionDepth)
             fail(e.items[i], "numeric expression nested deeper than " +
                                  std::to_string(kMaxExpressionDepth) + " operations");
-        first = NumericExpr{kind, 0.0, {}, {std::move(first), std::move(rhs)}};
+        first = operation(kind, std::move(first), std::move(rhs));
     }
     return first;
 }
@@ -1181,8 +1192,9 @@ const SExpr& single_expression(const std::vector<SExpr>& top, const std::string&
 
 bool parse_number(std::string_view text, double& value) {
     std::string_view s = text;
-    if (!s.empty() && s[0] == '+') s.remove_prefix(1);
-    if (s.empty() || !(std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '-' || s[0] == '.'))
+    const bool plus = !s.empty() && s[0] == '+';  // from_chars takes no '+'
+    if (plus) s.remove_prefix(1);
+    if (s.empty() || !(std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '.' || (s[0] == '-' && !plus)))
         return false;
     double v = 0.0;
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);

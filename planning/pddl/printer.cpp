@@ -86,6 +86,21 @@ std::vector<std::string> object_lines(const std::vector<TypedName>& objects) {
     return lines;
 }
 
+// (+ (+ (+ a b) c) d) prints as (+ a b c d): the parser folds n-ary sums and
+// products to the left, so this reads back as the same tree, and a long sum
+// does not come out nested deeper than any reader takes.
+std::string flat_operation(const NumericExpr& e) {
+    std::vector<const NumericExpr*> rights;
+    const NumericExpr* left = &e;
+    while (left->kind == e.kind && left->children.size() == 2) {
+        rights.push_back(&left->children[1]);
+        left = &left->children[0];
+    }
+    std::string out = std::string("(") + operator_text(e.kind) + " " + to_pddl(*left);
+    for (auto it = rights.rbegin(); it != rights.rend(); ++it) out += " " + to_pddl(**it);
+    return out + ")";
+}
+
 std::string join(const std::vector<std::string>& parts, const std::string& sep) {
     std::string out;
     for (const std::string& p : parts) out += (out.empty() ? "" : sep) + p;
@@ -240,6 +255,8 @@ std::string to_pddl(const NumericExpr& e) {
         case NumericExpr::Kind::Fluent: return to_pddl(e.head);
         case NumericExpr::Kind::Duration: return "?duration";
         case NumericExpr::Kind::Negate: return "(- " + to_pddl(e.children.at(0)) + ")";
+        case NumericExpr::Kind::Add:
+        case NumericExpr::Kind::Multiply: return flat_operation(e);
         default:
             return std::string("(") + operator_text(e.kind) + " " + to_pddl(e.children.at(0)) + " " +
                    to_pddl(e.children.at(1)) + ")";
