@@ -16,7 +16,7 @@ using Code = KnowledgeError::Code;
 
 std::string_view code_name(Code code) {
     switch (code) {
-        case Code::Syntax: return "syntax";
+        case Code::Pddl: return "pddl_error";
         case Code::UnknownType: return "unknown_type";
         case Code::UnknownPredicate: return "unknown_predicate";
         case Code::UnknownFunction: return "unknown_function";
@@ -464,7 +464,7 @@ auto parse_against(const pddl::Domain& domain, std::vector<pddl::TypedName> obje
     try {
         return parse(scope);
     } catch (const pddl::PddlError& e) {
-        throw KnowledgeError(Code::Syntax, e.what());
+        throw KnowledgeError(Code::Pddl, e.what());
     }
 }
 

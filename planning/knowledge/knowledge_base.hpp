@@ -36,7 +36,9 @@ using pddl::Name;
 class KnowledgeError : public std::runtime_error {
 public:
     enum class Code {
-        Syntax,             // PDDL text that does not parse (message has line:column)
+        // PDDL text the parser rejected, for any reason (syntax, an unknown
+        // name, a wrong type...); the message is the parser's, "item:LINE:COL: ...".
+        Pddl,
         UnknownType,
         UnknownPredicate,
         UnknownFunction,

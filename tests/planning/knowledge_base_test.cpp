@@ -190,7 +190,7 @@ TEST_F(KnowledgeBaseTest, QueryStateRejectsItemsThatDoNotFitTheDomain) {
         kb.query_state(std::vector<std::string>{"(robot_at kenny wp9)"});
         FAIL();
     } catch (const KnowledgeError& e) {
-        EXPECT_EQ(e.code(), Code::Syntax);
+        EXPECT_EQ(e.code(), Code::Pddl);
         EXPECT_NE(std::string(e.what()).find("wp9"), std::string::npos) << e.what();
     }
     try {
@@ -302,8 +302,8 @@ TEST_F(KnowledgeBaseTest, EveryRejectedUpdateLeavesTheKnowledgeBaseUnchanged) {
         {"scale down by zero", Code::Invalid, [](auto& k) {
              k.update(Update::set_fluent(atom("battery", {"kenny"}), 0, pddl::AssignOp::ScaleDown)); }},
         {"goal with unknown object", Code::UnknownObject, [](auto& k) { k.add_goal(fact_condition(atom("visited", {"wp9"}))); }},
-        {"goal from bad text", Code::Syntax, [](auto& k) { k.add_goal("(visited wp9)"); }},
-        {"fact from bad text", Code::Syntax, [](auto& k) { k.add_fact("(visited ?p)"); }},
+        {"goal from bad text", Code::Pddl, [](auto& k) { k.add_goal("(visited wp9)"); }},
+        {"fact from bad text", Code::Pddl, [](auto& k) { k.add_fact("(visited ?p)"); }},
         {"timed goal", Code::Invalid, [](auto& k) {
              Condition t;
              t.kind = Condition::Kind::Timed;
