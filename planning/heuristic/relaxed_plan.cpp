@@ -1,0 +1,322 @@
+#include "planning/heuristic/relaxed_plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace plansim::heuristic {
+
+using grounding::Expr;
+using grounding::NumericCondition;
+using search::Snap;
+using search::SnapKind;
+
+namespace {
+
+constexpr int kUnreached = std::numeric_limits<int>::max();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A fact a pending timed literal will add is reached for free; its achiever is
+// recorded as -(2 + literal index).
+int til_achiever(int til) { return -2 - til; }
+int til_of(int achiever) { return -2 - achiever; }
+
+double product(double a, double b) { return (a == 0.0 || b == 0.0) ? 0.0 : a * b; }
+
+}  // namespace
+
+RelaxedPlanHeuristic::RelaxedPlanHeuristic(const grounding::Task& task)
+    : task_(task),
+      facts_(static_cast<int>(task.facts.size())),
+      actions_(static_cast<int>(task.actions.size())) {
+    build();
+}
+
+void RelaxedPlanHeuristic::build() {
+    auto add_effects = [](const grounding::EffectSet& e, RelaxedAction& r) {
+        r.adds.insert(r.adds.end(), e.adds.begin(), e.adds.end());
+        for (const auto& n : e.numeric) r.numeric_effects.push_back(&n);
+        // Conditional effects count as unconditional: an optimistic relaxation.
+        for (const auto& c : e.conditional) {
+            r.adds.insert(r.adds.end(), c.adds.begin(), c.adds.end());
+            for (const auto& n : c.numeric) r.numeric_effects.push_back(&n);
+        }
+    };
+    for (int i = 0; i < actions_; ++i) {
+        const auto& a = task_.actions[i];
+        RelaxedAction start;
+        start.snap = {a.durative ? SnapKind::Start : SnapKind::Instant, i};
+        start.preconditions = a.at_start.positive;
+        start.numeric_a = &a.at_start.numeric;
+        if (a.durative) {
+            start.preconditions.insert(start.preconditions.end(), a.over_all.positive.begin(),
+                                       a.over_all.positive.end());
+            start.numeric_b = &a.over_all.numeric;
+            start.adds.push_back(started(i));
+        }
+        add_effects(a.start_effects, start);
+        relaxed_.push_back(std::move(start));
+        if (!a.durative) continue;
+        RelaxedAction end;
+        end.snap = {SnapKind::End, i};
+        end.preconditions = a.at_end.positive;
+        end.preconditions.insert(end.preconditions.end(), a.over_all.positive.begin(),
+                                 a.over_all.positive.end());
+        end.preconditions.push_back(started(i));
+        end.numeric_a = &a.at_end.numeric;
+        end.numeric_b = &a.over_all.numeric;
+        end.adds.push_back(ended(i));
+        add_effects(a.end_effects, end);
+        relaxed_.push_back(std::move(end));
+    }
+    std::vector<std::vector<int>> consumer_lists(facts_ + 2 * actions_);
+    for (size_t r = 0; r < relaxed_.size(); ++r) {
+        auto& pre = relaxed_[r].preconditions;
+        std::sort(pre.begin(), pre.end());
+        pre.erase(std::unique(pre.begin(), pre.end()), pre.end());
+        for (int f : pre) consumer_lists[f].push_back(static_cast<int>(r));
+        initial_unmet_.push_back(static_cast<int>(pre.size()));
+        if (pre.empty()) unconditional_.push_back(static_cast<int>(r));
+        relaxed_[r].has_numeric = (relaxed_[r].numeric_a && !relaxed_[r].numeric_a->empty()) ||
+                                  (relaxed_[r].numeric_b && !relaxed_[r].numeric_b->empty());
+    }
+    consumers_ = FlatLists(consumer_lists);
+    std::vector<std::vector<int>> add_lists;
+    for (const auto& r : relaxed_) add_lists.push_back(r.adds);
+    adds_ = FlatLists(add_lists);
+}
+
+RelaxedPlanHeuristic::Interval RelaxedPlanHeuristic::range(const Expr& e) const {
+    switch (e.kind) {
+        case Expr::Kind::Number: return {e.value, e.value};
+        case Expr::Kind::Var: return values_[e.var];
+        case Expr::Kind::Duration: return {0.0, kInf};
+        case Expr::Kind::Negate: {
+            Interval x = range(e.children[0]);
+            return {-x.hi, -x.lo};
+        }
+        default: break;
+    }
+    const Interval a = range(e.children[0]);
+    const Interval b = range(e.children[1]);
+    switch (e.kind) {
+        case Expr::Kind::Add: return {a.lo + b.lo, a.hi + b.hi};
+        case Expr::Kind::Subtract: return {a.lo - b.hi, a.hi - b.lo};
+        case Expr::Kind::Multiply: {
+            const double p[] = {product(a.lo, b.lo), product(a.lo, b.hi), product(a.hi, b.lo),
+                                product(a.hi, b.hi)};
+            return {*std::min_element(p, p + 4), *std::max_element(p, p + 4)};
+        }
+        case Expr::Kind::Divide: {
+            if (b.lo <= 0.0 && b.hi >= 0.0) return {-kInf, kInf};
+            const double p[] = {a.lo / b.lo, a.lo / b.hi, a.hi / b.lo, a.hi / b.hi};
+            return {*std::min_element(p, p + 4), *std::max_element(p, p + 4)};
+        }
+        default: return {-kInf, kInf};
+    }
+}
+
+bool RelaxedPlanHeuristic::numeric_ok(const NumericCondition& c) const {
+    const Interval l = range(c.lhs), r = range(c.rhs);
+    if (std::isnan(l.lo) || std::isnan(l.hi) || std::isnan(r.lo) || std::isnan(r.hi)) return false;
+    switch (c.comparison) {
+        case pddl::Comparison::Less: return l.lo < r.hi;
+        case pddl::Comparison::LessEqual: return l.lo <= r.hi;
+        case pddl::Comparison::Equal: return l.lo <= r.hi && r.lo <= l.hi;
+        case pddl::Comparison::GreaterEqual: return l.hi >= r.lo;
+        case pddl::Comparison::Greater: return l.hi > r.lo;
+    }
+    return false;
+}
+
+bool RelaxedPlanHeuristic::numeric_ok(const RelaxedAction& a) const {
+    for (const auto* list : {a.numeric_a, a.numeric_b})
+        if (list)
+            for (const auto& c : *list)
+                if (!numeric_ok(c)) return false;
+    return true;
+}
+
+void RelaxedPlanHeuristic::reset(const search::TemporalState& s) {
+    const size_t n = consumers_.lists();
+    fact_layer_.assign(n, kUnreached);
+    fact_achiever_.assign(n, -1);
+    action_layer_.assign(relaxed_.size(), kUnreached);
+    unmet_ = initial_unmet_;
+    values_.resize(s.values.size());
+    for (size_t v = 0; v < s.values.size(); ++v) values_[v] = {s.values[v], s.values[v]};
+    raise_achiever_.assign(s.values.size(), -1);
+    lower_achiever_.assign(s.values.size(), -1);
+    frontier_.clear();
+    next_frontier_.clear();
+    waiting_.clear();
+    layer_ = 0;
+
+    goal_facts_ = task_.goal.positive;
+    for (const auto& r : s.running) goal_facts_.push_back(ended(r.action));
+    std::sort(goal_facts_.begin(), goal_facts_.end());
+    goal_facts_.erase(std::unique(goal_facts_.begin(), goal_facts_.end()), goal_facts_.end());
+    is_goal_.assign(n, 0);
+    for (int g : goal_facts_) is_goal_[g] = 1;
+    goals_unreached_ = static_cast<int>(goal_facts_.size());
+
+    for (int f = 0; f < facts_; ++f)
+        if (s.facts.test(f)) reach_fact(f, 0, -1);
+    for (const auto& r : s.running) reach_fact(started(r.action), 0, -1);
+    std::swap(frontier_, next_frontier_);
+    for (int t = s.next_timed_literal; t < static_cast<int>(task_.timed_literals.size()); ++t) {
+        const auto& til = task_.timed_literals[t];
+        if (til.positive && fact_layer_[til.fact] == kUnreached) reach_fact(til.fact, 1, til_achiever(t));
+    }
+}
+
+void RelaxedPlanHeuristic::reach_fact(int fact, int layer, int achiever) {
+    if (fact_layer_[fact] != kUnreached) return;
+    fact_layer_[fact] = layer;
+    fact_achiever_[fact] = achiever;
+    next_frontier_.push_back(fact);
+    if (is_goal_[fact]) --goals_unreached_;
+}
+
+bool RelaxedPlanHeuristic::apply_numeric(const RelaxedAction& a, int action) {
+    bool widened = false;
+    for (const auto* e : a.numeric_effects) {
+        Interval& x = values_[e->var];
+        const Interval v = range(e->value);
+        const Interval before = x;
+        switch (e->op) {
+            case pddl::AssignOp::Assign: x = {std::min(x.lo, v.lo), std::max(x.hi, v.hi)}; break;
+            case pddl::AssignOp::Increase:
+                if (v.hi > 0) x.hi = kInf;
+                if (v.lo < 0) x.lo = -kInf;
+                break;
+            case pddl::AssignOp::Decrease:
+                if (v.hi > 0) x.lo = -kInf;
+                if (v.lo < 0) x.hi = kInf;
+                break;
+            case pddl::AssignOp::ScaleUp:
+            case pddl::AssignOp::ScaleDown: x = {-kInf, kInf}; break;
+        }
+        if (x.hi > before.hi && raise_achiever_[e->var] < 0) raise_achiever_[e->var] = action;
+        if (x.lo < before.lo && lower_achiever_[e->var] < 0) lower_achiever_[e->var] = action;
+        widened |= x.hi > before.hi || x.lo < before.lo;
+    }
+    return widened;
+}
+
+bool RelaxedPlanHeuristic::goal_reached() const {
+    if (goals_unreached_ > 0) return false;
+    return std::all_of(task_.goal.numeric.begin(), task_.goal.numeric.end(),
+                       [&](const NumericCondition& c) { return numeric_ok(c); });
+}
+
+// Builds the relaxed planning graph layer by layer until the goal is reached
+// (true) or nothing new can be reached (false).
+bool RelaxedPlanHeuristic::expand() {
+    std::vector<int>& ready = ready_;
+    ready.clear();
+    for (int r : unconditional_)
+        (numeric_ok(relaxed_[r]) ? ready : waiting_).push_back(r);
+    while (true) {
+        for (int f : frontier_)
+            for (int r : consumers_.of(f))
+                if (--unmet_[r] == 0)
+                    (!relaxed_[r].has_numeric || numeric_ok(relaxed_[r]) ? ready : waiting_).push_back(r);
+        if (goal_reached()) return true;
+        frontier_.clear();
+        bool widened = false;
+        for (int r : ready) {
+            action_layer_[r] = layer_;
+            const RelaxedAction& a = relaxed_[r];
+            for (int f : adds_.of(r)) reach_fact(f, layer_ + 1, r);
+            if (!a.numeric_effects.empty()) widened |= apply_numeric(a, r);
+        }
+        ready.clear();
+        if (widened)
+            std::erase_if(waiting_, [&](int r) {
+                if (!numeric_ok(relaxed_[r])) return false;
+                ready.push_back(r);
+                return true;
+            });
+        std::swap(frontier_, next_frontier_);
+        next_frontier_.clear();
+        ++layer_;
+        if (frontier_.empty() && ready.empty()) return goal_reached();
+    }
+}
+
+Evaluation RelaxedPlanHeuristic::evaluate(const search::TemporalState& s) {
+    reset(s);
+    if (!expand()) return {};
+    return extract(s);
+}
+
+// FF's backward extraction: each open goal, latest layer first, is achieved
+// by the action that first reached it; that action's conditions become goals.
+Evaluation RelaxedPlanHeuristic::extract(const search::TemporalState& s) {
+    goals_.assign(layer_ + 2, {});
+    in_plan_.assign(relaxed_.size(), 0);
+    achieved_at_.assign(consumers_.lists(), kUnreached);
+    plan_.clear();
+    for (int g : goal_facts_) need_fact(g, layer_ + 1);
+    for (const auto& c : task_.goal.numeric) support_numeric(c, s, layer_ + 1);
+    Evaluation out;
+    for (int layer = layer_ + 1; layer > 0; --layer)
+        for (size_t i = 0; i < goals_[layer].size(); ++i) {  // grows while we walk it
+            const int g = goals_[layer][i];
+            if (achieved_at_[g] <= layer) continue;
+            const int a = fact_achiever_[g];
+            if (a <= -2) {
+                out.helpful.push_back({SnapKind::TimedLiteral, til_of(a)});
+                achieved_at_[g] = 1;
+                continue;
+            }
+            include(a, layer - 1, s);
+        }
+    out.value = static_cast<int>(plan_.size());
+    for (int r : plan_)
+        if (action_layer_[r] == 0) out.helpful.push_back(relaxed_[r].snap);
+    return out;
+}
+
+void RelaxedPlanHeuristic::need_fact(int fact, int at_most) {
+    if (fact_layer_[fact] > 0) goals_[std::max(1, std::min(fact_layer_[fact], at_most))].push_back(fact);
+}
+
+void RelaxedPlanHeuristic::include(int r, int at_most, const search::TemporalState& s) {
+    if (in_plan_[r]) return;
+    in_plan_[r] = 1;
+    plan_.push_back(r);
+    const int layer = std::min(action_layer_[r], at_most);
+    // Its adds serve goals at later layers only, as in FF: a goal needed
+    // before this action happens must be achieved by another.
+    for (int f : relaxed_[r].adds) achieved_at_[f] = std::min(achieved_at_[f], layer + 1);
+    for (int f : relaxed_[r].preconditions) need_fact(f, layer);
+    for (const auto* list : {relaxed_[r].numeric_a, relaxed_[r].numeric_b})
+        if (list)
+            for (const auto& c : *list) support_numeric(c, s, layer);
+}
+
+// A numeric condition that fails now is supported by the first action that
+// moved each of its variables in the direction the comparison needs.
+void RelaxedPlanHeuristic::support_numeric(const NumericCondition& c, const search::TemporalState& s,
+                                           int at_most) {
+    if (c.holds(s.values)) return;
+    using pddl::Comparison;
+    const bool raise_lhs = c.comparison != Comparison::Less && c.comparison != Comparison::LessEqual;
+    const bool lower_lhs = c.comparison != Comparison::Greater && c.comparison != Comparison::GreaterEqual;
+    std::vector<grounding::VarId> up, down;
+    if (raise_lhs) {
+        c.lhs.collect_vars(up);
+        c.rhs.collect_vars(down);
+    }
+    if (lower_lhs) {
+        c.lhs.collect_vars(down);
+        c.rhs.collect_vars(up);
+    }
+    for (auto v : up)
+        if (raise_achiever_[v] >= 0) include(raise_achiever_[v], at_most, s);
+    for (auto v : down)
+        if (lower_achiever_[v] >= 0) include(lower_achiever_[v], at_most, s);
+}
+
+}  // namespace plansim::heuristic

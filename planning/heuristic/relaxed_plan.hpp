@@ -1,0 +1,109 @@
+// The FF heuristic over snap actions: a relaxed planning graph in which the
+// start and the end of each durative action are separate actions (an end
+// needs its start), delete effects are ignored and numeric variables grow to
+// intervals (Metric-FF's relaxation, coarsened). Its value is the number of
+// snap actions in a relaxed plan; its helpful actions are the snaps of that
+// plan that can be applied now. Actions still running must end in the
+// relaxed plan too, so a state with work in flight is not mistaken for a goal.
+#pragma once
+
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "planning/grounding/task.hpp"
+#include "planning/search/temporal_state.hpp"
+
+namespace plansim::heuristic {
+
+inline constexpr int kDeadEnd = std::numeric_limits<int>::max();
+
+struct Evaluation {
+    int value = kDeadEnd;
+    std::vector<search::Snap> helpful;
+};
+
+class RelaxedPlanHeuristic {
+public:
+    explicit RelaxedPlanHeuristic(const grounding::Task& task);
+    Evaluation evaluate(const search::TemporalState& s);
+
+private:
+    struct RelaxedAction {
+        search::Snap snap;
+        std::vector<int> preconditions;  // relaxed fact ids
+        std::vector<int> adds;
+        const std::vector<grounding::NumericCondition>* numeric_a = nullptr;
+        const std::vector<grounding::NumericCondition>* numeric_b = nullptr;
+        std::vector<const grounding::NumericEffect*> numeric_effects;
+        bool has_numeric = false;  // any numeric condition
+    };
+    struct Interval {
+        double lo = 0.0, hi = 0.0;
+    };
+
+    void build();
+    void reset(const search::TemporalState& s);
+    bool numeric_ok(const RelaxedAction& a) const;
+    bool numeric_ok(const grounding::NumericCondition& c) const;
+    Interval range(const grounding::Expr& e) const;
+    void reach_fact(int fact, int layer, int achiever);
+    bool apply_numeric(const RelaxedAction& a, int action);
+    bool expand();
+    bool goal_reached() const;
+    Evaluation extract(const search::TemporalState& s);
+    void need_fact(int fact, int at_most);
+    void include(int relaxed_action, int at_most, const search::TemporalState& s);
+    void support_numeric(const grounding::NumericCondition& c, const search::TemporalState& s,
+                         int at_most);
+
+    int started(int action) const { return facts_ + action; }
+    int ended(int action) const { return facts_ + actions_ + action; }
+
+    const grounding::Task& task_;
+    int facts_ = 0, actions_ = 0;
+    std::vector<RelaxedAction> relaxed_;
+    // Lists of ints stored back to back: the graph is walked thousands of
+    // times per second, and one allocation per list scattered it in memory.
+    class FlatLists {
+    public:
+        FlatLists() = default;
+        explicit FlatLists(const std::vector<std::vector<int>>& lists) {
+            start_.push_back(0);
+            for (const auto& l : lists) {
+                data_.insert(data_.end(), l.begin(), l.end());
+                start_.push_back(static_cast<int>(data_.size()));
+            }
+        }
+        std::span<const int> of(int i) const {
+            return {data_.data() + start_[i], static_cast<size_t>(start_[i + 1] - start_[i])};
+        }
+        size_t lists() const { return start_.empty() ? 0 : start_.size() - 1; }
+
+    private:
+        std::vector<int> data_, start_;
+    };
+    FlatLists consumers_;  // relaxed fact -> actions needing it
+    FlatLists adds_;       // relaxed action -> facts it adds
+    std::vector<int> initial_unmet_;           // relaxed action -> number of preconditions
+    std::vector<int> unconditional_;           // relaxed actions without preconditions
+
+    // Per evaluation.
+    std::vector<int> fact_layer_, fact_achiever_, unmet_, action_layer_;
+    std::vector<Interval> values_;
+    std::vector<int> raise_achiever_, lower_achiever_;  // var -> action that widened it
+    std::vector<int> frontier_, next_frontier_, waiting_;
+    std::vector<int> goal_facts_;
+    std::vector<char> is_goal_;
+    int goals_unreached_ = 0;
+    std::vector<int> ready_;
+    int layer_ = 0;
+
+    // Per extraction.
+    std::vector<std::vector<int>> goals_;  // layer -> facts to achieve there
+    std::vector<char> in_plan_;
+    std::vector<int> achieved_at_;  // fact -> earliest layer a chosen action adds it
+    std::vector<int> plan_;
+};
+
+}  // namespace plansim::heuristic

@@ -1,0 +1,244 @@
+#include "planning/search/search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <random>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "planning/heuristic/relaxed_plan.hpp"
+
+namespace plansim::search {
+namespace {
+
+using heuristic::Evaluation;
+using heuristic::kDeadEnd;
+using Clock = std::chrono::steady_clock;
+
+struct Node {
+    TemporalState state;
+    int h = 0;
+};
+
+// Why a search stopped before it finished, if it did.
+enum class Stop { None, Timeout, Memory, Cancel };
+
+class Search {
+public:
+    Search(const grounding::Task& task, const SearchLimits& limits,
+           const std::function<bool(const FoundPlan&)>& accept)
+        : task_(task), limits_(limits), accept_(accept), applier_(task), heuristic_(task),
+          random_(limits.seed), started_(Clock::now()) {}
+
+    SearchResult run() {
+        const TemporalState init = applier_.initial_state();
+        const Evaluation e = evaluate(init);
+        if (e.value == kDeadEnd) return finish(SearchOutcome::ProvenUnsolvable);
+        if (!hill_climb(init, e) && stop_ == Stop::None) {
+            result_.stats.used_best_first = true;
+            best_first(init, e);
+        }
+        if (!result_.plans.empty() && limits_.improve && stop_ == Stop::None) improve(init, e);
+        if (!result_.plans.empty()) return finish(SearchOutcome::Solved);
+        switch (stop_) {
+            case Stop::Timeout: return finish(SearchOutcome::Timeout);
+            case Stop::Memory: return finish(SearchOutcome::OutOfMemory);
+            case Stop::Cancel: return finish(SearchOutcome::Cancelled);
+            case Stop::None: break;
+        }
+        return finish(SearchOutcome::Exhausted);
+    }
+
+private:
+    SearchResult finish(SearchOutcome outcome) {
+        result_.outcome = outcome;
+        return std::move(result_);
+    }
+
+    bool out_of_budget() {
+        if (stop_ != Stop::None) return true;
+        if ((++checks_ & 63) != 0) return false;
+        if (limits_.cancel && limits_.cancel->load(std::memory_order_relaxed)) stop_ = Stop::Cancel;
+        else if (Clock::now() >= limits_.deadline) stop_ = Stop::Timeout;
+        else if (stored_bytes_ > limits_.memory_limit_bytes) stop_ = Stop::Memory;
+        return stop_ != Stop::None;
+    }
+
+    Evaluation evaluate(const TemporalState& s) {
+        ++result_.stats.evaluated;
+        Evaluation e = heuristic_.evaluate(s);
+        if (e.value == kDeadEnd) ++result_.stats.dead_ends;
+        return e;
+    }
+
+    size_t state_bytes(const TemporalState& s) const {
+        // Facts, values, running actions, and the happening this state added.
+        return sizeof(Node) + s.facts.words().size() * 8 + s.values.size() * 8 +
+               s.running.size() * sizeof(RunningAction) + 256;
+    }
+
+    double quality(const TemporalState& s) const {
+        if (!task_.has_metric) return s.makespan;
+        std::vector<double> values = s.values;
+        if (task_.total_time_var >= 0) values[task_.total_time_var] = s.makespan;
+        const double m = task_.metric.expression.eval(values);
+        return task_.metric.minimize ? m : -m;
+    }
+
+    // Records the plan of goal state `s` if it beats the best so far.
+    bool record(const TemporalState& s) {
+        const double q = quality(s);
+        if (!result_.plans.empty() && q >= best_quality_ - 1e-9) return false;
+        FoundPlan plan;
+        plan.actions = applier_.schedule(s);
+        plan.makespan = s.makespan;
+        plan.metric = task_.metric.minimize || !task_.has_metric ? q : -q;
+        plan.seconds = std::chrono::duration<double>(Clock::now() - started_).count();
+        if (!accept_(plan)) return false;
+        best_quality_ = q;
+        best_makespan_ = s.makespan;
+        result_.plans.push_back(std::move(plan));
+        return true;
+    }
+
+    // Helpful snaps first (in a seeded order), ends of running actions always.
+    std::vector<Snap> preferred(const TemporalState& s, const Evaluation& e) {
+        std::vector<Snap> out = e.helpful;
+        for (const auto& r : s.running) out.push_back({SnapKind::End, r.action});
+        std::sort(out.begin(), out.end(), [](const Snap& a, const Snap& b) {
+            return std::pair(static_cast<int>(a.kind), a.index) < std::pair(static_cast<int>(b.kind), b.index);
+        });
+        out.erase(std::unique(out.begin(), out.end()), out.end());
+        std::shuffle(out.begin(), out.end(), random_);
+        return out;
+    }
+
+    // Enforced hill-climbing: breadth-first over helpful successors until a
+    // state with a better heuristic value turns up; commit to it and repeat.
+    bool hill_climb(const TemporalState& init, const Evaluation& init_eval) {
+        TemporalState current = init;
+        Evaluation current_eval = init_eval;
+        while (!applier_.is_goal(current)) {
+            auto next = improve_from(current, current_eval);
+            if (!next) return false;
+            current = std::move(next->first);
+            current_eval = std::move(next->second);
+        }
+        return record(current);
+    }
+
+    std::optional<std::pair<TemporalState, Evaluation>> improve_from(const TemporalState& from,
+                                                                     const Evaluation& from_eval) {
+        const int h = from_eval.value;
+        std::deque<std::pair<TemporalState, std::vector<Snap>>> queue;
+        std::unordered_set<size_t> seen{from.situation_hash()};
+        queue.emplace_back(from, preferred(from, from_eval));
+        while (!queue.empty()) {
+            auto [state, snaps] = std::move(queue.front());
+            queue.pop_front();
+            ++result_.stats.expanded;
+            for (const Snap& snap : snaps) {
+                if (out_of_budget()) return std::nullopt;
+                auto next = applier_.apply(state, snap);
+                if (!next || !seen.insert(next->situation_hash()).second) continue;
+                ++result_.stats.generated;
+                Evaluation e = evaluate(*next);
+                if (e.value == kDeadEnd) continue;
+                if (e.value < h || applier_.is_goal(*next)) return std::pair(std::move(*next), std::move(e));
+                auto more = preferred(*next, e);
+                queue.emplace_back(std::move(*next), std::move(more));
+            }
+        }
+        return std::nullopt;
+    }
+
+    // Greedy best-first search with two open lists (all successors, and those
+    // reached by helpful snaps), taken in turn as in Fast Downward's lazy
+    // search; duplicates are detected on the situation, keeping the one with
+    // the earlier makespan. With `bound`, states that cannot beat it are cut.
+    void best_first(const TemporalState& init, const Evaluation& init_eval, double bound = grounding::kInfinity) {
+        using Entry = std::tuple<int, double, size_t>;  // h, makespan, node
+        std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_all, open_helpful;
+        std::vector<Node> nodes;
+        std::unordered_map<size_t, std::vector<size_t>> by_situation;
+        nodes.push_back({init, init_eval.value});
+        open_all.emplace(init_eval.value, 0.0, 0);
+        by_situation[init.situation_hash()].push_back(0);
+        stored_bytes_ = state_bytes(init);
+        for (size_t turn = 0; !open_all.empty() || !open_helpful.empty(); ++turn) {
+            if (out_of_budget()) return;
+            auto& open = (turn % 2 && !open_helpful.empty()) || open_all.empty() ? open_helpful : open_all;
+            const size_t id = std::get<2>(open.top());
+            open.pop();
+            const TemporalState state = nodes[id].state;
+            if (state.makespan >= bound) continue;
+            ++result_.stats.expanded;
+            const Evaluation e = heuristic_.evaluate(state);
+            std::vector<Snap> helpful = preferred(state, e);
+            for (const Snap& snap : applier_.applicable(state)) {
+                if (out_of_budget()) return;
+                auto next = applier_.apply(state, snap);
+                if (!next || next->makespan >= bound) continue;
+                ++result_.stats.generated;
+                if (applier_.is_goal(*next)) {
+                    if (record(*next) && bound == grounding::kInfinity) return;
+                    if (!result_.plans.empty()) bound = std::min(bound, best_makespan_bound());
+                    continue;
+                }
+                if (is_duplicate(*next, nodes, by_situation)) continue;
+                const Evaluation ne = evaluate(*next);
+                if (ne.value == kDeadEnd) continue;
+                const size_t nid = nodes.size();
+                stored_bytes_ += state_bytes(*next);
+                by_situation[next->situation_hash()].push_back(nid);
+                const bool is_helpful = std::find(helpful.begin(), helpful.end(), snap) != helpful.end();
+                open_all.emplace(ne.value, next->makespan, nid);
+                if (is_helpful) open_helpful.emplace(ne.value, next->makespan, nid);
+                nodes.push_back({std::move(*next), ne.value});
+            }
+        }
+    }
+
+    bool is_duplicate(const TemporalState& s, const std::vector<Node>& nodes,
+                      const std::unordered_map<size_t, std::vector<size_t>>& by_situation) const {
+        auto it = by_situation.find(s.situation_hash());
+        if (it == by_situation.end()) return false;
+        return std::any_of(it->second.begin(), it->second.end(), [&](size_t id) {
+            return nodes[id].state.same_situation(s) && nodes[id].state.makespan <= s.makespan + 1e-9;
+        });
+    }
+
+    // Plans must end earlier than the best so far, unless the metric is not
+    // about time, in which case makespan cannot be used to cut.
+    double best_makespan_bound() const {
+        const bool time_metric = !task_.has_metric || task_.metric.uses_total_time;
+        return time_metric ? best_makespan_ - 1e-6 : grounding::kInfinity;
+    }
+
+    void improve(const TemporalState& init, const Evaluation& init_eval) {
+        best_first(init, init_eval, best_makespan_bound());
+    }
+
+    const grounding::Task& task_;
+    const SearchLimits& limits_;
+    const std::function<bool(const FoundPlan&)>& accept_;
+    SnapApplier applier_;
+    heuristic::RelaxedPlanHeuristic heuristic_;
+    std::mt19937_64 random_;
+    Clock::time_point started_;
+    SearchResult result_;
+    Stop stop_ = Stop::None;
+    uint64_t checks_ = 0;
+    size_t stored_bytes_ = 0;
+    double best_quality_ = 0.0, best_makespan_ = 0.0;
+};
+
+}  // namespace
+
+SearchResult find_plan(const grounding::Task& task, const SearchLimits& limits,
+                       const std::function<bool(const FoundPlan&)>& accept) {
+    return Search(task, limits, accept).run();
+}
+
+}  // namespace plansim::search
