@@ -32,7 +32,13 @@ constexpr int kMaxExpressionDepth = 4096;
 }
 [[noreturn]] void fail(const SExpr& at, const std::string& message) { throw PddlError(at.where, message); }
 
-std::string in_quotes(std::string_view s) { return "'" + std::string(s) + "'"; }
+// A name as a message shows it; one from hostile input may be megabytes long.
+std::string shortened(std::string_view s) {
+    constexpr size_t kShown = 60;
+    return s.size() > kShown ? std::string(s.substr(0, kShown)) + "..." : std::string(s);
+}
+
+std::string in_quotes(std::string_view s) { return "'" + shortened(s) + "'"; }
 
 std::string at_line(const SExpr& e) {
     return "line " + std::to_string(e.where.line) + ", column " + std::to_string(e.where.column);
@@ -209,7 +215,7 @@ std::vector<TypedName> read_variables(const Domain& domain, const SExpr& list, s
         check_declared_types(domain, d);
         auto [it, fresh] = seen.emplace(d.typed.name, d.name);
         if (!fresh)
-            fail(*d.name, "variable " + d.typed.name + " declared twice in this list (first at " +
+            fail(*d.name, "variable " + shortened(d.typed.name) + " declared twice in this list (first at " +
                               at_line(*it->second) + ")");
         vars.push_back(d.typed);
     }
@@ -619,7 +625,7 @@ NumericExpr BodyReader::numeric_symbol(const SExpr& e) {
     }
     if (s == "#t") fail(e, "continuous effects (#t) are not supported");
     if (s[0] == '?')
-        fail(e, "expected a number or a numeric expression but found the variable " + s +
+        fail(e, "expected a number or a numeric expression but found the variable " + shortened(s) +
                     " (variables stand for objects, not numbers)");
     double value = 0.0;
     if (parse_number(s, value)) return NumericExpr::number(value);
@@ -729,10 +735,10 @@ bool compatible(const Domain& d, const std::vector<Name>& a, const std::vector<N
 // differ on stricter rules, and real domains pass supertype variables to
 // subtype slots.
 Term BodyReader::variable_term(const SExpr& e, const Slot* slot) {
-    if (ground_only_) fail(e, "expected an object but found the variable " + e.atom);
+    if (ground_only_) fail(e, "expected an object but found the variable " + shortened(e.atom));
     auto it = std::find_if(scope_.rbegin(), scope_.rend(),
                            [&](const TypedName& v) { return v.name == e.atom; });
-    if (it == scope_.rend()) fail(e, "undeclared variable " + e.atom);
+    if (it == scope_.rend()) fail(e, "undeclared variable " + shortened(e.atom));
     if (slot && !compatible(vocab_.domain, it->types, slot->parameter.types))
         fail(e, "variable " + e.atom + " - " + type_text(it->types) + " cannot fill " +
                     slot_text(*slot));
@@ -1142,6 +1148,8 @@ void ProblemParser::read_timed_literal(const SExpr& e, BodyReader& body) {
     }
     if (literal->items.empty() || !literal->items[0].is_symbol())
         fail(*literal, "expected a fact such as (at r1 a) but found " + describe(*literal));
+    if (literal->items[0].is_symbol("="))
+        fail(*literal, "timed fluent values such as (at 10 (= (f) 1)) are not supported");
     t.atom = body.predicate_atom(*literal);
     problem_.timed_literals.push_back(std::move(t));
 }

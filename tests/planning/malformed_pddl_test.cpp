@@ -119,6 +119,30 @@ TEST(Malformed, DeepNestingIsRefusedNotRecursed) {
     EXPECT_EQ(parse_domain(to_pddl(d), "again"), d);
 }
 
+TEST(Malformed, NestingJustBelowTheLimitParsesAndPrints) {
+    // 505 levels of conditions and of arithmetic inside define and action: under 512.
+    std::string and_chain, sum;
+    for (int i = 0; i < 505; ++i) and_chain += "(and ";
+    and_chain += "(p)" + std::string(505, ')');
+    for (int i = 0; i < 500; ++i) sum += "(+ 1 ";
+    sum += "(f)" + std::string(500, ')');
+    const Domain d = parse_domain("(define (domain d) (:predicates (p)) (:functions (f)) (:action a :precondition " +
+                                      and_chain + " :effect (increase (f) " + sum + ")))",
+                                  "deep.pddl");
+    EXPECT_EQ(parse_domain(to_pddl(d), "again"), d);
+}
+
+TEST(Malformed, MessagesShowHugeNamesShortened) {
+    const std::string name(1 << 20, 'q');
+    try {
+        parse_domain("(define (domain d) (:predicates (p)) (:action a :effect (" + name + ")))", "bad.pddl");
+        FAIL() << "no error";
+    } catch (const PddlError& e) {
+        EXPECT_LT(e.message().size(), 200u);
+        EXPECT_NE(e.message().find("undeclared predicate 'qqqq"), std::string::npos);
+    }
+}
+
 TEST(Malformed, HugeSumsAreBounded) {
     const auto domain_with_sum = [](int terms) {
         std::string sum = "(+";
@@ -237,6 +261,15 @@ TEST(Malformed, BadNumbers) {
     expect_problem_error(problem_with_init("(at -1 (visited wp0))"), {3, 14, "a time >= 0"});
     expect_domain_error("(define (domain d) (:functions (f))\n  (:action a :effect (increase (f) 2..5)))",
                         {2, 36, "malformed number '2..5'"});
+}
+
+TEST(Malformed, UnsupportedDeclarations) {
+    expect_domain_error("(define (domain d)\n  (:functions (f) - int))",
+                        {2, 21, "expected 'number' as the type of a function but found 'int'"});
+    expect_domain_error("(define (domain d)\n  (:types a object - a))",
+                        {2, 13, "type 'object' is the root of the hierarchy"});
+    expect_problem_error(problem_with_init("(at 10 (= (speed kenny) 1))"),
+                         {3, 17, "timed fluent values such as (at 10 (= (f) 1)) are not supported"});
 }
 
 TEST(Malformed, ProblemNamesAnotherDomain) {
