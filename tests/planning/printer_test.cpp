@@ -136,6 +136,9 @@ struct CorpusCase {
     std::string problem;  // path, or "" for a domain no problem uses
 };
 
+// What gtest shows for a case: its files, not its bytes.
+void PrintTo(const CorpusCase& c, std::ostream* os) { *os << c.domain << " " << c.problem; }
+
 std::string test_name(const std::string& s) {
     std::string out;
     for (char c : s) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
