@@ -30,6 +30,10 @@ endif()
 if(PLANSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # The sanitizers' instrumentation makes GCC's -Wmaybe-uninitialized see
+  # uninitialised reads inside libstdc++ (std::regex, std::function) that the
+  # normal build does not; keep it a warning there.
+  add_compile_options(-Wno-error=maybe-uninitialized)
 endif()
 
 # Every module includes by path from the repository root: "planning/pddl/ast.hpp".

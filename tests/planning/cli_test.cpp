@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -89,10 +88,17 @@ protected:
 
 // One "FILE:LINE:COL: message" line, for `file`.
 ::testing::AssertionResult located(const std::string& err, const std::string& file) {
-    const std::regex re("^" + std::regex_replace(file, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
-                        R"(:[0-9]+:[0-9]+: .+\n$)");
-    if (std::regex_match(err, re)) return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "stderr is not '" << file << ":LINE:COL: message': " << err;
+    auto digits = [&](std::size_t& at) {
+        const std::size_t from = at;
+        while (at < err.size() && err[at] >= '0' && err[at] <= '9') ++at;
+        return at > from;
+    };
+    std::size_t at = file.size();
+    const bool ok = err.rfind(file + ":", 0) == 0 && (++at, digits(at)) && at < err.size() && err[at++] == ':' &&
+                    digits(at) && err.compare(at, 2, ": ") == 0 && err.size() > at + 3 &&
+                    err.find('\n') == err.size() - 1;
+    if (ok) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "stderr is not one line '" << file << ":LINE:COL: message': " << err;
 }
 
 const std::string kPaperDomain = kScenario + "domain.pddl";
