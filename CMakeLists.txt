@@ -108,3 +108,8 @@ if(PLANSIM_TESTS)
   include(GoogleTest)
   add_subdirectory(tests)
 endif()
+
+# The planner bench needs planning/ alone; tests/bench/CMakeLists.txt says how to run it.
+if(PLANSIM_BENCH)
+  add_subdirectory(tests/bench)
+endif()

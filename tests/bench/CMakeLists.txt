@@ -1,0 +1,25 @@
+# The planner bench (issue 3, items 8 and 9): `cmake --build BUILD --target bench`
+# builds plansim-bench-planner and runs it with its defaults (60 s per problem,
+# the first 5 problems of each domain of ../shared/benchmarks, the scaled exam
+# reminder), writing docs/benchmarks.md. PLANSIM_BENCH_ARGS adds arguments,
+# e.g. -DPLANSIM_BENCH_ARGS="--time-limit;5;--first;2".
+get_filename_component(PLANSIM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
+set(PLANSIM_BENCH_ARGS "" CACHE STRING "Arguments for plansim-bench-planner when the bench target runs it")
+
+add_executable(plansim-bench-planner planner_bench.cpp child_run.cpp)
+target_link_libraries(plansim-bench-planner PRIVATE plansim_planning CLI11::CLI11)
+target_compile_definitions(plansim-bench-planner PRIVATE
+  PLANSIM_SHARED_DIR="${PLANSIM_SHARED_DIR}"
+  PLANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_custom_target(bench
+  COMMAND plansim-bench-planner ${PLANSIM_BENCH_ARGS}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  USES_TERMINAL
+  COMMENT "Running the planner bench (writes docs/benchmarks.md)")
+
+if(PLANSIM_TESTS)
+  add_executable(child_run_test child_run_test.cpp child_run.cpp)
+  target_link_libraries(child_run_test PRIVATE GTest::gtest_main)
+  gtest_discover_tests(child_run_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+endif()
