@@ -12,7 +12,8 @@
 // A command line that does not parse exits 2 with the reason and a pointer to --help.
 //
 // Each subcommand is a struct with `add` (declare it and its options) and
-// `run` (do it, return the exit code); main() dispatches to the one given.
+// `run` (do it, return the exit code); main() lists them in `commands` and
+// runs the one given. A new subcommand (the planner's `plan`) joins the same way.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>

@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "planning/pddl/error.hpp"
+#include "planning/pddl/parser.hpp"
 
 namespace plansim::plan {
 namespace {
@@ -135,11 +134,7 @@ private:
         std::size_t end = pos_;
         while (end < text_.size() && is_number_char(text_[end])) ++end;
         double value = 0.0;
-        const char* first = text_.data() + pos_;
-        const char* last = text_.data() + end;
-        auto [ptr, ec] = std::from_chars(first, last, value);
-        if (end == pos_ || ec != std::errc() || ptr != last || !std::isfinite(value))
-            fail(what + " (a number)");
+        if (!pddl::parse_number(text_.substr(pos_, end - pos_), value)) fail(what + " (a number)");
         pos_ = end;
         return value;
     }
