@@ -1,6 +1,7 @@
 #include "planning/search/search.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <queue>
 #include <random>
@@ -19,6 +20,7 @@ using Clock = std::chrono::steady_clock;
 struct Node {
     TemporalState state;
     int h = 0;
+    std::vector<Snap> helpful;  // from its evaluation, for its expansion
 };
 
 // Why a search stopped before it finished, if it did.
@@ -36,7 +38,7 @@ public:
         const Evaluation e = evaluate(init);
         if (e.value == kDeadEnd) return finish(SearchOutcome::ProvenUnsolvable);
         if (!hill_climb(init, e) && stop_ == Stop::None) {
-            result_.stats.used_best_first = true;
+            result_.stats.used_best_first = true; std::fprintf(stderr, "EHC failed after %zu evals\n", result_.stats.evaluated);
             best_first(init, e);
         }
         if (!result_.plans.empty() && limits_.improve && stop_ == Stop::None) improve(init, e);
@@ -162,20 +164,20 @@ private:
         std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_all, open_helpful;
         std::vector<Node> nodes;
         std::unordered_map<size_t, std::vector<size_t>> by_situation;
-        nodes.push_back({init, init_eval.value});
+        nodes.push_back({init, init_eval.value, init_eval.helpful});
         open_all.emplace(init_eval.value, 0.0, 0);
         by_situation[init.situation_hash()].push_back(0);
         stored_bytes_ = state_bytes(init);
         for (size_t turn = 0; !open_all.empty() || !open_helpful.empty(); ++turn) {
-            if (out_of_budget()) return;
+            if (out_of_budget() || result_.stats.evaluated >= evaluation_cap_) return;
             auto& open = (turn % 2 && !open_helpful.empty()) || open_all.empty() ? open_helpful : open_all;
             const size_t id = std::get<2>(open.top());
             open.pop();
             const TemporalState state = nodes[id].state;
             if (state.makespan >= bound) continue;
             ++result_.stats.expanded;
-            const Evaluation e = heuristic_.evaluate(state);
-            std::vector<Snap> helpful = preferred(state, e);
+            std::vector<Snap> helpful = std::move(nodes[id].helpful);
+            for (const auto& r : state.running) helpful.push_back({SnapKind::End, r.action});
             for (const Snap& snap : applier_.applicable(state)) {
                 if (out_of_budget()) return;
                 auto next = applier_.apply(state, snap);
@@ -187,7 +189,7 @@ private:
                     continue;
                 }
                 if (is_duplicate(*next, nodes, by_situation)) continue;
-                const Evaluation ne = evaluate(*next);
+                Evaluation ne = evaluate(*next);
                 if (ne.value == kDeadEnd) continue;
                 const size_t nid = nodes.size();
                 stored_bytes_ += state_bytes(*next);
@@ -195,7 +197,7 @@ private:
                 const bool is_helpful = std::find(helpful.begin(), helpful.end(), snap) != helpful.end();
                 open_all.emplace(ne.value, next->makespan, nid);
                 if (is_helpful) open_helpful.emplace(ne.value, next->makespan, nid);
-                nodes.push_back({std::move(*next), ne.value});
+                nodes.push_back({std::move(*next), ne.value, std::move(ne.helpful)});
             }
         }
     }
@@ -217,6 +219,8 @@ private:
     }
 
     void improve(const TemporalState& init, const Evaluation& init_eval) {
+        const auto spent = static_cast<double>(result_.stats.evaluated);
+        evaluation_cap_ = result_.stats.evaluated + static_cast<size_t>(limits_.improvement_effort * spent) + 1000;
         best_first(init, init_eval, best_makespan_bound());
     }
 
@@ -231,6 +235,7 @@ private:
     Stop stop_ = Stop::None;
     uint64_t checks_ = 0;
     size_t stored_bytes_ = 0;
+    size_t evaluation_cap_ = SIZE_MAX;  // set for the improvement phase
     double best_quality_ = 0.0, best_makespan_ = 0.0;
 };
 

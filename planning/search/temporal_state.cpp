@@ -11,23 +11,7 @@ using grounding::EffectSet;
 using grounding::GroundAction;
 using grounding::VarId;
 
-// What a happening read and wrote, kept with it so that later happenings can
-// be ordered after exactly those they interact with.
-struct SnapApplier::Touch {
-    std::vector<FactId> read_true, read_false, added, deleted;
-    std::vector<VarId> read_vars, written_vars;
-    std::vector<bool> added_changed, deleted_changed;  // false: it already held / did not hold
-};
-
 namespace {
-
-// A happening with its reads and writes. The public Happening carries the
-// constraints; this carries the interaction record.
-struct RecordedHappening : Happening {
-    std::vector<FactId> read_true, read_false, added, deleted;
-    std::vector<VarId> read_vars, written_vars;
-    std::vector<bool> added_changed, deleted_changed;
-};
 
 size_t mix(size_t h, size_t v) { return (h ^ v) * 1099511628211ull; }
 
@@ -57,6 +41,8 @@ void collect_vars(const ConditionSet& c, std::vector<VarId>& out) {
 
 }  // namespace
 
+// Ordering bookkeeping, dense by fact and variable id; only the entries a
+// state's happenings touched are in use, and only those are reset.
 struct SnapApplier::History {
     struct FactLog {
         int last_add = -1, last_delete = -1;
@@ -66,10 +52,46 @@ struct SnapApplier::History {
         int last_write = -1;
         std::vector<int> readers;  // since the last write
     };
-    std::unordered_map<FactId, FactLog> facts;
-    std::unordered_map<VarId, VarLog> vars;
-    std::vector<double> times;  // earliest times of the state's steps
+    std::vector<FactLog> facts;
+    std::vector<VarLog> vars;
+    std::vector<FactId> touched_facts;
+    std::vector<VarId> touched_vars;
+
+    FactLog& fact(FactId f) {
+        if (facts[f].last_add < 0 && facts[f].last_delete < 0 && facts[f].readers_true.empty() &&
+            facts[f].readers_false.empty())
+            touched_facts.push_back(f);
+        return facts[f];
+    }
+    VarLog& var(VarId v) {
+        if (vars[v].last_write < 0 && vars[v].readers.empty()) touched_vars.push_back(v);
+        return vars[v];
+    }
+    void clear() {
+        for (FactId f : touched_facts) facts[f] = {};
+        for (VarId v : touched_vars) vars[v] = {};
+        touched_facts.clear();
+        touched_vars.clear();
+    }
 };
+
+struct HistoryCheckpoint {
+    std::vector<std::pair<FactId, SnapApplier::History::FactLog>> facts;
+    std::vector<std::pair<VarId, SnapApplier::History::VarLog>> vars;
+};
+
+StepTimes::StepTimes(const std::vector<double>& all) {
+    for (double t : all) push_back(t);
+}
+
+void StepTimes::push_back(double t) {
+    const size_t at = size_ % kBlock;
+    auto block = at == 0 ? std::make_shared<Block>() : std::make_shared<Block>(*blocks_.back());
+    (*block)[at] = t;
+    if (at == 0) blocks_.push_back(std::move(block));
+    else blocks_.back() = std::move(block);
+    ++size_;
+}
 
 size_t TemporalState::situation_hash() const {
     size_t h = 1469598103934665603ull;
@@ -84,7 +106,53 @@ bool TemporalState::is_running(int action) const {
                        [&](const RunningAction& r) { return r.action == action; });
 }
 
-SnapApplier::SnapApplier(const grounding::Task& task) : task_(task) {}
+namespace {
+
+void sort_unique(std::vector<int>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+bool meets(const std::vector<int>& small, const std::vector<int>& sorted) {
+    return std::any_of(small.begin(), small.end(),
+                       [&](int x) { return std::binary_search(sorted.begin(), sorted.end(), x); });
+}
+
+}  // namespace
+
+SnapApplier::SnapApplier(const grounding::Task& task) : task_(task), history_(std::make_unique<History>()) {
+    history_->facts.resize(task.facts.size());
+    history_->vars.resize(task.variables.size());
+    for (const auto& a : task.actions) {
+        EndProfile p;
+        auto add_reads = [&](const ConditionSet& c) {
+            p.reads.insert(p.reads.end(), c.positive.begin(), c.positive.end());
+            p.reads.insert(p.reads.end(), c.negative.begin(), c.negative.end());
+            collect_vars(c, p.read_vars);
+        };
+        add_reads(a.at_end);
+        add_reads(a.over_all);
+        p.reads.insert(p.reads.end(), a.end_reads.begin(), a.end_reads.end());
+        p.adds = a.end_effects.adds;
+        p.deletes = a.end_effects.deletes;
+        for (const auto& n : a.end_effects.numeric) {
+            p.written_vars.push_back(n.var);
+            n.value.collect_vars(p.read_vars);
+        }
+        for (const auto& c : a.end_effects.conditional) {
+            add_reads(c.condition);
+            p.adds.insert(p.adds.end(), c.adds.begin(), c.adds.end());
+            p.deletes.insert(p.deletes.end(), c.deletes.begin(), c.deletes.end());
+            for (const auto& n : c.numeric) p.written_vars.push_back(n.var);
+        }
+        p.invariants = a.over_all.positive;
+        for (auto* v : {&p.reads, &p.adds, &p.deletes, &p.invariants, &p.read_vars, &p.written_vars})
+            sort_unique(*v);
+        end_profiles_.push_back(std::move(p));
+    }
+}
+
+SnapApplier::~SnapApplier() = default;
 
 TemporalState SnapApplier::initial_state() const {
     TemporalState s;
@@ -121,7 +189,7 @@ bool SnapApplier::invariants_hold(const TemporalState& s) const {
 }
 
 void SnapApplier::apply_effects(const EffectSet& e, const TemporalState& pre, double duration,
-                                TemporalState& post, Touch& touch) const {
+                                TemporalState& post, Interactions& touch) const {
     std::vector<FactId> adds = e.adds, deletes = e.deletes;
     std::vector<const grounding::NumericEffect*> numeric;
     for (const auto& n : e.numeric) numeric.push_back(&n);
@@ -196,74 +264,208 @@ std::optional<std::vector<double>> SnapApplier::times(const TemporalState& s) co
 }
 
 const SnapApplier::History& SnapApplier::history_of(const TemporalState& s) {
-    if (cached_valid_ && cached_for_ == s.last) return *cached_;
-    auto h = std::make_shared<History>();
-    for (const Happening* base : chain(s)) {
-        const auto* e = static_cast<const RecordedHappening*>(base);
-        for (FactId f : e->read_true) h->facts[f].readers_true.push_back(e->step);
-        for (FactId f : e->read_false) h->facts[f].readers_false.push_back(e->step);
-        for (size_t i = 0; i < e->deleted.size(); ++i) {
-            auto& log = h->facts[e->deleted[i]];
-            log.last_delete = e->step;
-            if (e->deleted_changed[i]) log.readers_true.clear();
-        }
-        for (size_t i = 0; i < e->added.size(); ++i) {
-            auto& log = h->facts[e->added[i]];
-            log.last_add = e->step;
-            if (e->added_changed[i]) log.readers_false.clear();
-        }
-        for (VarId v : e->read_vars) h->vars[v].readers.push_back(e->step);
-        for (VarId v : e->written_vars) {
-            auto& log = h->vars[v];
-            log.last_write = e->step;
-            log.readers.clear();
-        }
+    if (history_valid_ && history_for_ == s.last) return *history_;
+    History& h = *history_;
+    // Best-first search mostly expands a child of the state it expanded
+    // before: then one happening brings the bookkeeping up to date, instead
+    // of a walk over the whole plan.
+    const bool child_of_cached = history_valid_ && s.last && s.last->previous == history_for_;
+    if (child_of_cached) {
+        record(h, *s.last);
+    } else {
+        rebuild(h, s);
     }
-    h->times = times(s).value_or(std::vector<double>(s.steps + 1, 0.0));
-    cached_ = std::move(h);
-    cached_for_ = s.last;
-    cached_valid_ = true;
-    return *cached_;
+    if (s.last && s.steps % kCheckpointEvery == 0 && !s.last->checkpoint) s.last->checkpoint = checkpoint_of(h);
+    history_for_ = s.last;
+    history_valid_ = true;
+    return h;
 }
 
-std::vector<TemporalConstraint> SnapApplier::ordering(const History& h, const Touch& touch,
+void SnapApplier::rebuild(History& h, const TemporalState& s) const {
+    h.clear();
+    std::vector<const Happening*> replay;
+    const Happening* e = s.last.get();
+    for (; e && !e->checkpoint; e = e->previous.get()) replay.push_back(e);
+    if (e) {
+        for (const auto& [f, log] : e->checkpoint->facts) h.fact(f) = log;
+        for (const auto& [v, log] : e->checkpoint->vars) h.var(v) = log;
+    }
+    for (auto it = replay.rbegin(); it != replay.rend(); ++it) record(h, **it);
+}
+
+std::shared_ptr<const HistoryCheckpoint> SnapApplier::checkpoint_of(History& h) {
+    auto c = std::make_shared<HistoryCheckpoint>();
+    std::sort(h.touched_facts.begin(), h.touched_facts.end());
+    h.touched_facts.erase(std::unique(h.touched_facts.begin(), h.touched_facts.end()), h.touched_facts.end());
+    std::sort(h.touched_vars.begin(), h.touched_vars.end());
+    h.touched_vars.erase(std::unique(h.touched_vars.begin(), h.touched_vars.end()), h.touched_vars.end());
+    for (FactId f : h.touched_facts) c->facts.emplace_back(f, h.facts[f]);
+    for (VarId v : h.touched_vars) c->vars.emplace_back(v, h.vars[v]);
+    return c;
+}
+
+void SnapApplier::record(History& h, const Happening& e) {
+    const Interactions& x = e.interactions;
+    for (FactId f : x.read_true) h.fact(f).readers_true.push_back(e.step);
+    for (FactId f : x.read_false) h.fact(f).readers_false.push_back(e.step);
+    for (size_t i = 0; i < x.deleted.size(); ++i) {
+        auto& log = h.fact(x.deleted[i]);
+        log.last_delete = e.step;
+        if (x.deleted_changed[i]) log.readers_true.clear();
+    }
+    for (size_t i = 0; i < x.added.size(); ++i) {
+        auto& log = h.fact(x.added[i]);
+        log.last_add = e.step;
+        if (x.added_changed[i]) log.readers_false.clear();
+    }
+    for (VarId v : x.read_vars) h.var(v).readers.push_back(e.step);
+    for (VarId v : x.written_vars) {
+        auto& log = h.var(v);
+        log.last_write = e.step;
+        log.readers.clear();
+    }
+}
+
+std::vector<TemporalConstraint> SnapApplier::ordering(const History& h, const Interactions& touch,
                                                       int step) const {
     std::vector<TemporalConstraint> out{{0, step, 0.0}};
     auto after = [&](int earlier) {
         if (earlier > 0) out.push_back({earlier, step, kEpsilon});
     };
-    auto fact = [&](FactId f) -> const History::FactLog* {
-        auto it = h.facts.find(f);
-        return it == h.facts.end() ? nullptr : &it->second;
-    };
-    for (FactId f : touch.read_true)
-        if (auto* log = fact(f)) after(log->last_add);
-    for (FactId f : touch.read_false)
-        if (auto* log = fact(f)) after(log->last_delete);
-    for (FactId f : touch.added)
-        if (auto* log = fact(f)) {
-            after(log->last_delete);
-            for (int r : log->readers_false) after(r);
-        }
-    for (FactId f : touch.deleted)
-        if (auto* log = fact(f)) {
-            after(log->last_add);
-            for (int r : log->readers_true) after(r);
-        }
-    for (VarId v : touch.read_vars)
-        if (auto it = h.vars.find(v); it != h.vars.end()) after(it->second.last_write);
-    for (VarId v : touch.written_vars)
-        if (auto it = h.vars.find(v); it != h.vars.end()) {
-            after(it->second.last_write);
-            for (int r : it->second.readers) after(r);
-        }
+    for (FactId f : touch.read_true) after(h.facts[f].last_add);
+    for (FactId f : touch.read_false) after(h.facts[f].last_delete);
+    for (FactId f : touch.added) {
+        after(h.facts[f].last_delete);
+        for (int r : h.facts[f].readers_false) after(r);
+    }
+    for (FactId f : touch.deleted) {
+        after(h.facts[f].last_add);
+        for (int r : h.facts[f].readers_true) after(r);
+    }
+    for (VarId v : touch.read_vars) after(h.vars[v].last_write);
+    for (VarId v : touch.written_vars) {
+        after(h.vars[v].last_write);
+        for (int r : h.vars[v].readers) after(r);
+    }
     return out;
+}
+
+// Gives the new step its earliest time. A step constrained only from below
+// lands at the latest of its bounds and moves nothing else; one that bounds
+// an earlier step from above (an action's end, a timed literal) may push
+// earlier steps, so the whole network is solved again only when it does.
+bool SnapApplier::schedule_step(TemporalState& next, const Happening& h) const {
+    StepTimes& t = next.times;
+    double at = 0.0;
+    for (const auto& c : h.constraints)
+        if (c.to == h.step) at = std::max(at, t[c.from] + c.weight);
+    constexpr double kSlack = 1e-9;
+    const bool violated = std::any_of(h.constraints.begin(), h.constraints.end(), [&](const TemporalConstraint& c) {
+        return c.from == h.step && (c.to == h.step ? at : t[c.to]) + kSlack < at + c.weight;
+    });
+    if (!violated) {
+        t.push_back(at);
+        next.makespan = std::max(next.makespan, at);
+        note_pending_ends(next, h);
+        return pending_ends_fit(next) || solve_with_pending_ends(next);
+    }
+    note_pending_ends(next, h);
+    return solve_with_pending_ends(next);
+}
+
+// Records which running actions' ends the new step must precede.
+void SnapApplier::note_pending_ends(TemporalState& next, const Happening& h) const {
+    const Interactions& x = h.interactions;
+    const bool started = h.snap.kind == SnapKind::Start;
+    for (auto& r : next.running) {
+        if (started && r.action == h.snap.index) continue;
+        const EndProfile& end = end_profiles_[r.action];
+        const bool interacts = meets(x.added, end.reads) || meets(x.added, end.deletes) ||
+                               meets(x.deleted, end.reads) || meets(x.deleted, end.adds) ||
+                               meets(x.read_true, end.deletes) || meets(x.read_false, end.adds) ||
+                               meets(x.written_vars, end.read_vars) ||
+                               meets(x.written_vars, end.written_vars) || meets(x.read_vars, end.written_vars);
+        if (interacts) r.steps_before_end.push_back(h.step);
+    }
+    if (!started) return;
+    // The new action must end before any running action whose end deletes
+    // one of its invariants, and the other way round.
+    const int a = h.snap.index;
+    auto self = std::find_if(next.running.begin(), next.running.end(),
+                             [&](const RunningAction& r) { return r.action == a; });
+    for (auto& r : next.running) {
+        if (r.action == a) continue;
+        if (meets(end_profiles_[r.action].deletes, end_profiles_[a].invariants))
+            r.ends_before_end.push_back(a);
+        if (meets(end_profiles_[a].deletes, end_profiles_[r.action].invariants))
+            self->ends_before_end.push_back(r.action);
+    }
+}
+
+// The quick test: with the steps' times as they are, can every pending end
+// still meet its deadline?
+bool SnapApplier::pending_ends_fit(const TemporalState& next) const {
+    const auto& running = next.running;
+    std::vector<double> end(running.size());
+    for (size_t i = 0; i < running.size(); ++i) {
+        const auto& r = running[i];
+        end[i] = next.times[r.start_step] + r.min_duration;
+        for (int s : r.steps_before_end) end[i] = std::max(end[i], next.times[s] + kEpsilon);
+    }
+    // Ends ordered among themselves: relax until stable (few actions run at once).
+    for (size_t pass = 0; pass <= running.size(); ++pass) {
+        bool changed = false;
+        for (size_t i = 0; i < running.size(); ++i)
+            for (int other : running[i].ends_before_end) {
+                auto j = std::find_if(running.begin(), running.end(),
+                                      [&](const RunningAction& r) { return r.action == other; });
+                if (j == running.end()) continue;
+                const double need = end[j - running.begin()] + kEpsilon;
+                if (need > end[i] + 1e-9) {
+                    end[i] = need;
+                    changed = true;
+                }
+            }
+        if (!changed) break;
+    }
+    for (size_t i = 0; i < running.size(); ++i)
+        if (end[i] > next.times[running[i].start_step] + running[i].max_duration + 1e-9) return false;
+    return true;
+}
+
+// The full test: the network of all steps plus one time point per pending
+// end; starts may move later to let the ends fit.
+bool SnapApplier::solve_with_pending_ends(TemporalState& next) const {
+    std::vector<TemporalConstraint> all;
+    for (const Happening* h : chain(next)) all.insert(all.end(), h->constraints.begin(), h->constraints.end());
+    const int steps = next.steps + 1;
+    const auto& running = next.running;
+    auto end_node = [&](int action) {
+        for (size_t i = 0; i < running.size(); ++i)
+            if (running[i].action == action) return steps + static_cast<int>(i);
+        return -1;
+    };
+    for (size_t i = 0; i < running.size(); ++i) {
+        const auto& r = running[i];
+        const int e = steps + static_cast<int>(i);
+        all.push_back({r.start_step, e, r.min_duration});
+        if (std::isfinite(r.max_duration)) all.push_back({e, r.start_step, -r.max_duration});
+        for (int s : r.steps_before_end) all.push_back({s, e, kEpsilon});
+        for (int other : r.ends_before_end)
+            if (int o = end_node(other); o >= 0) all.push_back({o, e, kEpsilon});
+    }
+    auto solved = earliest_times(steps + static_cast<int>(running.size()), all);
+    if (!solved) return false;
+    solved->resize(steps);
+    next.makespan = *std::max_element(solved->begin(), solved->end());
+    next.times = StepTimes(*solved);
+    return true;
 }
 
 std::optional<TemporalState> SnapApplier::apply(const TemporalState& s, const Snap& snap) {
     TemporalState next = s;
-    Touch touch;
-    auto happening = std::make_shared<RecordedHappening>();
+    auto happening = std::make_shared<Happening>();
+    Interactions& touch = happening->interactions;
     happening->snap = snap;
     happening->step = s.steps + 1;
     std::vector<TemporalConstraint> timing;
@@ -336,41 +538,17 @@ std::optional<TemporalState> SnapApplier::apply(const TemporalState& s, const Sn
         if (std::isinf(v)) return std::nullopt;
     if (!invariants_hold(next)) return std::nullopt;
 
-    const History& h = history_of(s);
-    happening->constraints = ordering(h, touch, step);
+    happening->constraints = ordering(history_of(s), touch, step);
     happening->constraints.insert(happening->constraints.end(), timing.begin(), timing.end());
-    happening->read_true = std::move(touch.read_true);
-    happening->read_false = std::move(touch.read_false);
-    happening->added = std::move(touch.added);
-    happening->deleted = std::move(touch.deleted);
-    happening->read_vars = std::move(touch.read_vars);
-    happening->written_vars = std::move(touch.written_vars);
-    happening->added_changed = std::move(touch.added_changed);
-    happening->deleted_changed = std::move(touch.deleted_changed);
     happening->previous = s.last;
-
     next.last = happening;
     next.steps = step;
-    // Only constraints that bound a time from above can move earlier steps or
-    // make the network inconsistent; otherwise the new step's time is the
-    // latest of its lower bounds.
-    const bool bounds_from_above = std::any_of(
-        happening->constraints.begin(), happening->constraints.end(),
-        [&](const TemporalConstraint& c) { return c.from == step; });
-    if (bounds_from_above) {
-        auto all = times(next);
-        if (!all) return std::nullopt;
-        next.makespan = *std::max_element(all->begin(), all->end());
-        return next;
-    }
-    double t = 0.0;
-    for (const auto& c : happening->constraints) t = std::max(t, h.times[c.from] + c.weight);
-    next.makespan = std::max(s.makespan, t);
+    if (!schedule_step(next, *happening)) return std::nullopt;
     return next;
 }
 
 std::vector<ScheduledAction> SnapApplier::schedule(const TemporalState& s) const {
-    const std::vector<double> t = times(s).value_or(std::vector<double>(s.steps + 1, 0.0));
+    const StepTimes& t = s.times;
     std::vector<ScheduledAction> out;
     std::unordered_map<int, size_t> open;  // action -> index in out
     for (const Happening* h : chain(s)) {

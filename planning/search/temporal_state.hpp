@@ -8,6 +8,7 @@
 // out naturally.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -31,20 +32,43 @@ struct Snap {
     bool operator==(const Snap&) const = default;
 };
 
+// What a happening read and wrote: later happenings are ordered after
+// exactly the earlier ones they interact with.
+struct Interactions {
+    std::vector<FactId> read_true, read_false, added, deleted;
+    std::vector<bool> added_changed, deleted_changed;  // false: it already held / did not hold
+    std::vector<grounding::VarId> read_vars, written_vars;
+};
+
 // One happening of a partial plan; happenings form a chain back to the first,
 // shared between search states.
 struct Happening {
     Snap snap;
     int step = 0;  // its time point in the network (1, 2, ...; 0 is the origin)
     std::vector<TemporalConstraint> constraints;  // those added with this happening
+    Interactions interactions;
     std::shared_ptr<const Happening> previous;
+    // Every kCheckpointEvery steps, the ordering bookkeeping of the plan up to
+    // here, made when first needed: rebuilding it then replays at most that
+    // many happenings instead of the whole plan.
+    mutable std::shared_ptr<const struct HistoryCheckpoint> checkpoint;
 };
+
+inline constexpr int kCheckpointEvery = 32;
 
 struct RunningAction {
     int action = 0;
     int start_step = 0;
     double min_duration = 0.0, max_duration = 0.0;
-    bool operator==(const RunningAction&) const = default;
+    // What is already known to come before this action's end, which is not a
+    // step yet: steps that interact with it, and running actions whose
+    // invariants its end would destroy. Checked against the end's deadline
+    // (start + max duration) at every step, as POPF does, so that a plan
+    // that could never end the action is cut at once, not when it tries.
+    std::vector<int> steps_before_end;
+    std::vector<int> ends_before_end;  // actions
+    // Situations compare the world and which actions run, not their history.
+    bool operator==(const RunningAction& o) const { return action == o.action; }
 };
 
 class FactSet {
@@ -61,6 +85,25 @@ private:
     std::vector<uint64_t> words_;
 };
 
+// The earliest time of every step of a partial plan (index 0: the origin).
+// Successor states share all but the last block, so extending a plan of
+// thousands of steps copies a few dozen numbers, not thousands.
+class StepTimes {
+public:
+    static constexpr size_t kBlock = 64;
+    using Block = std::array<double, kBlock>;
+
+    StepTimes() { push_back(0.0); }
+    explicit StepTimes(const std::vector<double>& all);
+    double operator[](size_t i) const { return (*blocks_[i / kBlock])[i % kBlock]; }
+    size_t size() const { return size_; }
+    void push_back(double t);
+
+private:
+    std::vector<std::shared_ptr<const Block>> blocks_;
+    size_t size_ = 0;
+};
+
 struct TemporalState {
     FactSet facts;
     std::vector<double> values;
@@ -69,6 +112,7 @@ struct TemporalState {
     std::shared_ptr<const Happening> last;  // null: nothing happened yet
     int steps = 0;
     double makespan = 0.0;
+    StepTimes times;
 
     // What duplicate detection compares: the world and what is still running.
     bool same_situation(const TemporalState& o) const {
@@ -91,6 +135,7 @@ struct ScheduledAction {
 class SnapApplier {
 public:
     explicit SnapApplier(const grounding::Task& task);
+    ~SnapApplier();
 
     TemporalState initial_state() const;
     bool is_goal(const TemporalState& s) const;
@@ -105,14 +150,29 @@ public:
     std::vector<ScheduledAction> schedule(const TemporalState& s) const;
 
 private:
-    struct Touch;       // what a snap reads and writes
+public:
     struct History;     // per-fact and per-variable ordering bookkeeping of a state
+
+private:
     bool conditions_hold(const TemporalState& s, const Snap& snap, double duration) const;
     bool invariants_hold(const TemporalState& s) const;
     void apply_effects(const grounding::EffectSet& e, const TemporalState& pre, double duration,
-                       TemporalState& post, Touch& touch) const;
+                       TemporalState& post, Interactions& touch) const;
     const History& history_of(const TemporalState& s);
-    std::vector<TemporalConstraint> ordering(const History& h, const Touch& touch, int step) const;
+    static void record(History& h, const Happening& e);
+    void rebuild(History& h, const TemporalState& s) const;
+    static std::shared_ptr<const HistoryCheckpoint> checkpoint_of(History& h);
+    std::vector<TemporalConstraint> ordering(const History& h, const Interactions& touch, int step) const;
+    bool schedule_step(TemporalState& next, const Happening& h) const;
+    void note_pending_ends(TemporalState& next, const Happening& h) const;
+    bool pending_ends_fit(const TemporalState& next) const;
+    bool solve_with_pending_ends(TemporalState& next) const;
+    // What an action's end will read and write, for ordering it while pending.
+    struct EndProfile {
+        std::vector<FactId> reads, adds, deletes, invariants;
+        std::vector<grounding::VarId> read_vars, written_vars;
+    };
+    std::vector<EndProfile> end_profiles_;
     std::vector<const Happening*> chain(const TemporalState& s) const;
     std::optional<std::vector<double>> times(const TemporalState& s) const;
     bool start_duration(const TemporalState& s, int action, RunningAction& r, double& fixed) const;
@@ -120,9 +180,9 @@ private:
     const grounding::Task& task_;
     // The bookkeeping of the state expanded last: all its successors need it.
     // Holding the happening keeps its address from being reused by another.
-    std::shared_ptr<History> cached_;
-    std::shared_ptr<const Happening> cached_for_;
-    bool cached_valid_ = false;
+    std::unique_ptr<History> history_;
+    std::shared_ptr<const Happening> history_for_;
+    bool history_valid_ = false;
 };
 
 }  // namespace plansim::search
