@@ -20,7 +20,8 @@ cmake --build "$build" -j"$(nproc)"
 plansim="$build/planning/plansim"
 domain=pddl/exam_reminder/domain.pddl
 problem=pddl/exam_reminder/problem.pddl
-if "$plansim" plan --help >/dev/null 2>&1; then
+help="$("$plansim" --help)"
+if grep -qE '^  plan( |$)' <<<"$help"; then
   exec "$plansim" plan "$domain" "$problem"
 fi
 echo "== plansim check $domain $problem"

@@ -584,6 +584,15 @@ int main(int argc, char** argv) {
         {generate.add(app), [&] { return generate.run(); }},
     };
 
+    // CLI11 would answer "plansim nosuch --help" with the main help and exit 0;
+    // a script probing for a subcommand must learn that it does not exist.
+    if (argc > 1 && argv[1][0] != '-') {
+        const auto known = app.get_subcommands([&](CLI::App* sub) { return sub->get_name() == argv[1]; });
+        if (known.empty()) {
+            std::cerr << "plansim: no subcommand '" << argv[1] << "'\nRun with --help for more information.\n";
+            return 2;
+        }
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {  // --help

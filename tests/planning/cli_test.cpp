@@ -412,7 +412,7 @@ TEST_F(Cli, HelpForEverySubcommand) {
 
 TEST_F(Cli, UsageErrorsExitTwo) {
     for (const auto& args : std::vector<std::vector<std::string>>{
-             {}, {"frobnicate"}, {"check"}, {"print"}, {"validate", kPaperDomain, kPaperProblem},
+             {}, {"frobnicate"}, {"frobnicate", "--help"}, {"check"}, {"print"}, {"validate", kPaperDomain, kPaperProblem},
              {"generate", kPaperDomain}, {"check", "--no-such-flag", kPaperDomain},
              {"validate", "--tolerance", "-1", kPaperDomain, kPaperProblem, kScenario + "problem.plan"}}) {
         const Result r = run(args);
