@@ -14,7 +14,9 @@ cd "$(dirname "$0")/.."
 build="${PLANSIM_BUILD_DIR:-build}"
 
 scripts/install-deps.sh
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "$@"
+# Warnings never stop a user's build (scripts/test.sh and CI make them errors,
+# in their own build folder).
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPLANSIM_WERROR=OFF "$@"
 cmake --build "$build" -j"$(nproc)"
 
 plansim="$build/planning/plansim"

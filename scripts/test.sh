@@ -3,11 +3,11 @@
 # with warnings as errors, build, and run the whole test suite through ctest.
 # Fails when any step or any test fails.
 #
-#   PLANSIM_BUILD_DIR  build folder (default: build)
+#   PLANSIM_BUILD_DIR  build folder (default: build-test; run.sh builds in build)
 #   extra arguments    go to cmake, e.g. -DPLANSIM_SANITIZE=ON or -DPLANSIM_PLANNING_ONLY=ON
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build="${PLANSIM_BUILD_DIR:-build}"
+build="${PLANSIM_BUILD_DIR:-build-test}"
 jobs="$(nproc)"
 
 scripts/install-deps.sh
