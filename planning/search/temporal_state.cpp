@@ -162,8 +162,26 @@ TemporalState SnapApplier::initial_state() const {
     return s;
 }
 
+// The validator judges the goal after every timed literal, those due after
+// the plan's last happening included. One due before then (or with it) falls
+// inside the plan, where the search must place it among the happenings it
+// interacts with, so the state is no goal yet.
 bool SnapApplier::is_goal(const TemporalState& s) const {
-    return s.running.empty() && holds(task_.goal, s.facts, s.values, 0.0);
+    if (!s.running.empty()) return false;
+    const auto& tils = task_.timed_literals;
+    if (s.next_timed_literal >= static_cast<int>(tils.size()))
+        return holds(task_.goal, s.facts, s.values, 0.0);
+    FactSet after = s.facts;
+    for (size_t i = s.next_timed_literal; i < tils.size();) {
+        if (tils[i].time <= s.makespan + kEpsilon / 2) return false;
+        // One time's literals are one happening: deletes, then adds.
+        size_t j = i;
+        for (; j < tils.size() && tils[j].time == tils[i].time; ++j)
+            if (!tils[j].positive) after.reset(tils[j].fact);
+        for (; i < j; ++i)
+            if (tils[i].positive) after.set(tils[i].fact);
+    }
+    return holds(task_.goal, after, s.values, 0.0);
 }
 
 std::vector<Snap> SnapApplier::applicable(const TemporalState& s) {
@@ -329,17 +347,24 @@ void SnapApplier::record(History& h, const Happening& e) {
 std::vector<TemporalConstraint> SnapApplier::ordering(const History& h, const Interactions& touch,
                                                       int step) const {
     std::vector<TemporalConstraint> out{{0, step, 0.0}};
-    auto after = [&](int earlier) {
-        if (earlier > 0) out.push_back({earlier, step, kEpsilon});
+    auto after = [&](int earlier, double gap = kEpsilon) {
+        if (earlier > 0) out.push_back({earlier, step, gap});
     };
     for (FactId f : touch.read_true) after(h.facts[f].last_add);
     for (FactId f : touch.read_false) after(h.facts[f].last_delete);
+    // Readers are forgotten when a happening changes the fact, since that
+    // happening follows them. A later one that writes the same value changes
+    // nothing and so is not ordered after them directly: it must follow the
+    // one that did (in the same happening at the earliest, which VAL allows
+    // for two adds or two deletes), or it could fall before those readers.
     for (FactId f : touch.added) {
         after(h.facts[f].last_delete);
+        after(h.facts[f].last_add, 0.0);
         for (int r : h.facts[f].readers_false) after(r);
     }
     for (FactId f : touch.deleted) {
         after(h.facts[f].last_add);
+        after(h.facts[f].last_delete, 0.0);
         for (int r : h.facts[f].readers_true) after(r);
     }
     for (VarId v : touch.read_vars) after(h.vars[v].last_write);
