@@ -281,33 +281,77 @@ private:
                                                : static_true_.count(t) != 0;
     }
 
+    // The order to bind a schema's parameters in: greedily the one that
+    // completes the most pruning atoms, so that static conditions such as
+    // (move-dir ?from ?to ?dir) cut the enumeration as early as possible.
+    std::vector<size_t> binding_order(const Schema& s, const std::vector<PruneAtom>& prune) {
+        const size_t n = s.parameters->size();
+        std::vector<size_t> order;
+        std::vector<bool> chosen(n, false);
+        auto completes = [&](size_t candidate) {
+            int count = 0;
+            for (const auto& p : prune) {
+                bool mentions = false, complete = true;
+                for (int q : p.slot_param) {
+                    if (q < 0) continue;
+                    mentions |= static_cast<size_t>(q) == candidate;
+                    complete &= chosen[q] || static_cast<size_t>(q) == candidate;
+                }
+                count += mentions && complete;
+            }
+            return count;
+        };
+        while (order.size() < n) {
+            size_t best = n;
+            int best_score = -1;
+            size_t best_size = 0;
+            for (size_t q = 0; q < n; ++q) {
+                if (chosen[q]) continue;
+                const int score = completes(q);
+                const size_t size = objects_of((*s.parameters)[q].types).size();
+                if (score > best_score || (score == best_score && size < best_size)) {
+                    best = q;
+                    best_score = score;
+                    best_size = size;
+                }
+            }
+            chosen[best] = true;
+            order.push_back(best);
+        }
+        return order;
+    }
+
     // Calls `visit` for every binding whose pruning atoms are all possible.
     void enumerate(const Schema& s, const std::vector<PruneAtom>& prune,
                    const std::function<void(const std::vector<int>&)>& visit) {
         const size_t n = s.parameters->size();
+        const std::vector<size_t> order = binding_order(s, prune);
+        std::vector<size_t> position(n);
+        for (size_t i = 0; i < n; ++i) position[order[i]] = i;
+        // Each atom is checked at the position where its last parameter is bound.
+        std::vector<std::vector<const PruneAtom*>> checks(n);
+        for (const auto& p : prune) {
+            if (p.ready_depth < 0) continue;
+            size_t at = 0;
+            for (int q : p.slot_param)
+                if (q >= 0) at = std::max(at, position[q]);
+            checks[at].push_back(&p);
+        }
         std::vector<const std::vector<int>*> candidates;
-        for (const auto& p : *s.parameters) candidates.push_back(&objects_of(p.types));
+        for (size_t i = 0; i < n; ++i) candidates.push_back(&objects_of((*s.parameters)[order[i]].types));
         std::vector<int> binding(n, -1);
         std::function<void(size_t)> extend = [&](size_t depth) {
             if (depth == n) return visit(binding);
             for (int o : *candidates[depth]) {
-                binding[depth] = o;
-                bool ok = true;
-                for (const auto& p : prune)
-                    if (p.ready_depth == static_cast<int>(depth) && !atom_possible(p, binding)) {
-                        ok = false;
-                        break;
-                    }
+                binding[order[depth]] = o;
+                const bool ok = std::all_of(checks[depth].begin(), checks[depth].end(),
+                                            [&](const PruneAtom* p) { return atom_possible(*p, binding); });
                 if (ok) extend(depth + 1);
             }
         };
         // Atoms over constants only are checked once, up front.
         for (const auto& p : prune)
             if (p.ready_depth < 0 && !atom_possible(p, binding)) return;
-        if (n == 0) {
-            visit(binding);
-            return;
-        }
         extend(0);
     }
 

@@ -1,7 +1,6 @@
 #include "planning/search/search.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
 #include <queue>
 #include <random>
@@ -16,6 +15,9 @@ namespace {
 using heuristic::Evaluation;
 using heuristic::kDeadEnd;
 using Clock = std::chrono::steady_clock;
+
+// Evaluations one hill-climbing step may spend looking for a better state.
+constexpr size_t kPlateauLimit = 50000;
 
 struct Node {
     TemporalState state;
@@ -38,7 +40,7 @@ public:
         const Evaluation e = evaluate(init);
         if (e.value == kDeadEnd) return finish(SearchOutcome::ProvenUnsolvable);
         if (!hill_climb(init, e) && stop_ == Stop::None) {
-            result_.stats.used_best_first = true; std::fprintf(stderr, "EHC failed after %zu evals\n", result_.stats.evaluated);
+            result_.stats.used_best_first = true;
             best_first(init, e);
         }
         if (!result_.plans.empty() && limits_.improve && stop_ == Stop::None) improve(init, e);
@@ -136,7 +138,9 @@ private:
         std::deque<std::pair<TemporalState, std::vector<Snap>>> queue;
         std::unordered_set<size_t> seen{from.situation_hash()};
         queue.emplace_back(from, preferred(from, from_eval));
-        while (!queue.empty()) {
+        // A plateau this wide is better left to best-first search.
+        const size_t give_up = result_.stats.evaluated + kPlateauLimit;
+        while (!queue.empty() && result_.stats.evaluated < give_up) {
             auto [state, snaps] = std::move(queue.front());
             queue.pop_front();
             ++result_.stats.expanded;
@@ -188,7 +192,7 @@ private:
                     if (!result_.plans.empty()) bound = std::min(bound, best_makespan_bound());
                     continue;
                 }
-                if (is_duplicate(*next, nodes, by_situation)) continue;
+                if (is_duplicate(*next, nodes, by_situation, bound < grounding::kInfinity)) continue;
                 Evaluation ne = evaluate(*next);
                 if (ne.value == kDeadEnd) continue;
                 const size_t nid = nodes.size();
@@ -202,12 +206,16 @@ private:
         }
     }
 
+    // A state seen before is searched again only when improving plans and
+    // when it is reached earlier than before.
     bool is_duplicate(const TemporalState& s, const std::vector<Node>& nodes,
-                      const std::unordered_map<size_t, std::vector<size_t>>& by_situation) const {
+                      const std::unordered_map<size_t, std::vector<size_t>>& by_situation,
+                      bool improving) const {
         auto it = by_situation.find(s.situation_hash());
         if (it == by_situation.end()) return false;
         return std::any_of(it->second.begin(), it->second.end(), [&](size_t id) {
-            return nodes[id].state.same_situation(s) && nodes[id].state.makespan <= s.makespan + 1e-9;
+            return nodes[id].state.same_situation(s) &&
+                   (!improving || nodes[id].state.makespan <= s.makespan + 1e-9);
         });
     }
 
