@@ -45,6 +45,7 @@ void RelaxedPlanHeuristic::build() {
         const auto& a = task_.actions[i];
         RelaxedAction start;
         start.snap = {a.durative ? SnapKind::Start : SnapKind::Instant, i};
+        start.deletes = &a.start_effects.deletes;
         start.preconditions = a.at_start.positive;
         start.numeric_a = &a.at_start.numeric;
         if (a.durative) {
@@ -58,6 +59,7 @@ void RelaxedPlanHeuristic::build() {
         if (!a.durative) continue;
         RelaxedAction end;
         end.snap = {SnapKind::End, i};
+        end.deletes = &a.end_effects.deletes;
         end.preconditions = a.at_end.positive;
         end.preconditions.insert(end.preconditions.end(), a.over_all.positive.begin(),
                                  a.over_all.positive.end());
@@ -273,9 +275,26 @@ Evaluation RelaxedPlanHeuristic::extract(const search::TemporalState& s) {
             include(a, layer - 1, s);
         }
     out.value = static_cast<int>(plan_.size());
-    for (int r : plan_)
-        if (action_layer_[r] == 0) out.helpful.push_back(relaxed_[r].snap);
+    out.conflicts.assign(out.helpful.size(), 0);
+    rank_helpful(out);
     return out;
+}
+
+void RelaxedPlanHeuristic::rank_helpful(Evaluation& out) {
+    needed_by_.assign(consumers_.lists(), 0);
+    for (int r : plan_)
+        for (int f : relaxed_[r].preconditions) ++needed_by_[f];
+    for (int r : plan_) {
+        if (action_layer_[r] != 0) continue;
+        const RelaxedAction& a = relaxed_[r];
+        int conflicts = 0;
+        for (int f : *a.deletes) {
+            const bool own = std::binary_search(a.preconditions.begin(), a.preconditions.end(), f);
+            conflicts += needed_by_[f] - (own ? 1 : 0) > 0;
+        }
+        out.helpful.push_back(a.snap);
+        out.conflicts.push_back(conflicts);
+    }
 }
 
 void RelaxedPlanHeuristic::need_fact(int fact, int at_most) {

@@ -21,6 +21,10 @@ inline constexpr int kDeadEnd = std::numeric_limits<int>::max();
 struct Evaluation {
     int value = kDeadEnd;
     std::vector<search::Snap> helpful;
+    // Per helpful snap: how many facts it deletes that other actions of the
+    // relaxed plan still need. Trying the least destructive first finds the
+    // improving successor sooner.
+    std::vector<int> conflicts;
 };
 
 class RelaxedPlanHeuristic {
@@ -36,6 +40,7 @@ private:
         const std::vector<grounding::NumericCondition>* numeric_a = nullptr;
         const std::vector<grounding::NumericCondition>* numeric_b = nullptr;
         std::vector<const grounding::NumericEffect*> numeric_effects;
+        const std::vector<grounding::FactId>* deletes = nullptr;
         bool has_numeric = false;  // any numeric condition
     };
     struct Interval {
@@ -53,6 +58,7 @@ private:
     bool goal_reached() const;
     Evaluation extract(const search::TemporalState& s);
     void need_fact(int fact, int at_most);
+    void rank_helpful(Evaluation& out);
     void include(int relaxed_action, int at_most, const search::TemporalState& s);
     void support_numeric(const grounding::NumericCondition& c, const search::TemporalState& s,
                          int at_most);
@@ -102,6 +108,7 @@ private:
     // Per extraction.
     std::vector<std::vector<int>> goals_;  // layer -> facts to achieve there
     std::vector<char> in_plan_;
+    std::vector<int> needed_by_;  // fact -> relaxed-plan actions that need it
     std::vector<int> achieved_at_;  // fact -> earliest layer a chosen action adds it
     std::vector<int> plan_;
 };

@@ -107,14 +107,33 @@ private:
     }
 
     // Helpful snaps first (in a seeded order), ends of running actions always.
+    // Helpful snaps and the ends of running actions: the least destructive
+    // first, and among those, starts before ends (what starts while others
+    // run makes a shorter plan); a seeded order among equals.
     std::vector<Snap> preferred(const TemporalState& s, const Evaluation& e) {
-        std::vector<Snap> out = e.helpful;
-        for (const auto& r : s.running) out.push_back({SnapKind::End, r.action});
-        std::sort(out.begin(), out.end(), [](const Snap& a, const Snap& b) {
-            return std::pair(static_cast<int>(a.kind), a.index) < std::pair(static_cast<int>(b.kind), b.index);
+        std::vector<std::pair<int, Snap>> ranked;
+        auto rank = [&](int conflicts, const Snap& x) {
+            const int ending = x.kind == SnapKind::End;
+            return eager_starts_ ? 2 * ending + (conflicts > 0) : 2 * conflicts + ending;
+        };
+        for (size_t i = 0; i < e.helpful.size(); ++i)
+            ranked.emplace_back(rank(e.conflicts[i], e.helpful[i]), e.helpful[i]);
+        for (const auto& r : s.running) {
+            const Snap end{SnapKind::End, r.action};
+            ranked.emplace_back(rank(0, end), end);
+        }
+        auto key = [](const Snap& x) { return std::pair(static_cast<int>(x.kind), x.index); };
+        std::sort(ranked.begin(), ranked.end(), [&](const auto& a, const auto& b) {
+            return std::pair(key(a.second), a.first) < std::pair(key(b.second), b.first);
         });
-        out.erase(std::unique(out.begin(), out.end()), out.end());
-        std::shuffle(out.begin(), out.end(), random_);
+        ranked.erase(std::unique(ranked.begin(), ranked.end(),
+                                 [](const auto& a, const auto& b) { return a.second == b.second; }),
+                     ranked.end());
+        std::shuffle(ranked.begin(), ranked.end(), random_);
+        std::stable_sort(ranked.begin(), ranked.end(),
+                         [](const auto& a, const auto& b) { return a.first < b.first; });
+        std::vector<Snap> out;
+        for (const auto& [rank, snap] : ranked) out.push_back(snap);
         return out;
     }
 
@@ -139,7 +158,7 @@ private:
         std::unordered_set<size_t> seen{from.situation_hash()};
         queue.emplace_back(from, preferred(from, from_eval));
         // A plateau this wide is better left to best-first search.
-        const size_t give_up = result_.stats.evaluated + kPlateauLimit;
+        const size_t give_up = std::min(result_.stats.evaluated + kPlateauLimit, evaluation_cap_);
         while (!queue.empty() && result_.stats.evaluated < give_up) {
             auto [state, snaps] = std::move(queue.front());
             queue.pop_front();
@@ -226,10 +245,16 @@ private:
         return time_metric ? best_makespan_ - 1e-6 : grounding::kInfinity;
     }
 
+    // First a second hill-climb that starts whatever helps before ending
+    // anything, which packs actions side by side; then best-first search
+    // below the best makespan so far.
     void improve(const TemporalState& init, const Evaluation& init_eval) {
         const auto spent = static_cast<double>(result_.stats.evaluated);
         evaluation_cap_ = result_.stats.evaluated + static_cast<size_t>(limits_.improvement_effort * spent) + 1000;
-        best_first(init, init_eval, best_makespan_bound());
+        eager_starts_ = true;
+        hill_climb(init, init_eval);
+        eager_starts_ = false;
+        if (stop_ == Stop::None) best_first(init, init_eval, best_makespan_bound());
     }
 
     const grounding::Task& task_;
@@ -244,6 +269,7 @@ private:
     uint64_t checks_ = 0;
     size_t stored_bytes_ = 0;
     size_t evaluation_cap_ = SIZE_MAX;  // set for the improvement phase
+    bool eager_starts_ = false;         // rank helpful starts before ends, ignoring conflicts
     double best_quality_ = 0.0, best_makespan_ = 0.0;
 };
 
