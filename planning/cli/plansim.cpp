@@ -8,12 +8,15 @@
 //                                           0 valid, 1 invalid, 2 unusable input
 //   plansim generate DOMAIN PROBLEM UPDATE...  the problem after the knowledge-base updates;
 //                                           0 done, 1 an update rejected, 2 unusable domain or problem
+//   plansim plan DOMAIN PROBLEM [--time-limit S] [--seed N]
+//                                           the plan in IPC/POPF text, statistics as ';' lines;
+//                                           0 solved, 1 unsolvable, 3 time-out, 2 unusable input
 //
 // A command line that does not parse exits 2 with the reason and a pointer to --help.
 //
 // Each subcommand is a struct with `add` (declare it and its options) and
 // `run` (do it, return the exit code); main() lists them in `commands` and
-// runs the one given. A new subcommand (the planner's `plan`) joins the same way.
+// runs the one given.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -35,6 +38,7 @@
 #include "planning/pddl/printer.hpp"
 #include "planning/pddl/sexpr.hpp"
 #include "planning/plan/plan.hpp"
+#include "planning/planner/planner.hpp"
 #include "planning/validation/validator.hpp"
 
 namespace fs = std::filesystem;
@@ -566,10 +570,59 @@ struct Generate {
     }
 };
 
+// --- plan ----------------------------------------------------------------------
+
+struct Plan {
+    std::string domain, problem;
+    planner::PlannerOptions options;
+    bool first_only = false;
+
+    CLI::App* add(CLI::App& app) {
+        auto* cmd = app.add_subcommand("plan", "Find a temporal plan with the built-in planner (every plan is validated)");
+        cmd->add_option("DOMAIN", domain, "The domain file")->required();
+        cmd->add_option("PROBLEM", problem, "The problem file")->required();
+        cmd->add_option("--time-limit", options.time_limit_s, "Wall-clock seconds for grounding and search")
+            ->capture_default_str()
+            ->check(CLI::PositiveNumber);
+        cmd->add_option("--seed", options.seed, "Seed of the search's tie-breaking: same seed, same plan")
+            ->capture_default_str();
+        cmd->add_option("--memory-limit", options.memory_limit_mb, "Megabytes the search may keep")->capture_default_str();
+        cmd->add_flag("--first", first_only, "Stop at the first plan instead of looking for a shorter one");
+        cmd->footer("The plan on stdout as POPF prints it ('0.000: (action args)  [duration]'), statistics as ';' "
+                    "lines before it.\nExit 0 solved, 1 proven or found unsolvable, 3 time-out (or memory "
+                    "limit), 2 unusable input (also a PDDL feature the planner does not support).");
+        return cmd;
+    }
+
+    int run() {
+        std::optional<pddl::Domain> d;
+        std::optional<pddl::Problem> p;
+        if (!reported(domain, [&] { d = pddl::read_domain_file(domain); }) ||
+            !reported(problem, [&] { p = pddl::read_problem_file(problem, *d); }))
+            return 2;
+        options.anytime = !first_only;
+        const planner::PlanResult r = planner::solve(*d, *p, options);
+        std::cout << planner::format_result(r);
+        switch (r.status) {
+            case planner::PlanStatus::SolvedSatisficing:
+            case planner::PlanStatus::SolvedOptimally: return 0;
+            case planner::PlanStatus::UnsolvableProven:
+            case planner::PlanStatus::UnsolvableIncompletely: return 1;
+            case planner::PlanStatus::UnsupportedProblem:  // unusable to this planner
+                std::cerr << "plansim: " << r.message << "\n";
+                return 2;
+            case planner::PlanStatus::InternalError:
+                std::cerr << "plansim: " << r.message << "\n";
+                return 3;
+            default: return 3;  // time-out, memory limit, cancelled
+        }
+    }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"plansim: read, write, check and validate PDDL 2.1 temporal domains, problems and plans"};
+    CLI::App app{"plansim: plan, read, write, check and validate PDDL 2.1 temporal domains, problems and plans"};
     app.require_subcommand(1);
     app.footer("Run 'plansim SUBCOMMAND --help' for a subcommand's arguments.");
 
@@ -577,7 +630,9 @@ int main(int argc, char** argv) {
     Print print;
     Validate validate;
     Generate generate;
+    Plan plan;
     const std::vector<std::pair<CLI::App*, std::function<int()>>> commands{
+        {plan.add(app), [&] { return plan.run(); }},
         {check.add(app), [&] { return check.run(); }},
         {print.add(app), [&] { return print.run(); }},
         {validate.add(app), [&] { return validate.run(); }},

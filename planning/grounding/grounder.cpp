@@ -672,10 +672,9 @@ private:
         base.start_effects = std::move(effects.start);
         base.end_effects = std::move(effects.end);
         base.effects_use_duration = uses_duration(base.start_effects) || uses_duration(base.end_effects);
-        for (const auto& [time, fact] : mentioned_) {
-            if (time != kEnd) base.start_reads.push_back(fact);
-            if (time == kEnd || time == kOverAll) base.end_reads.push_back(fact);
-        }
+        for (const auto& [time, fact] : mentioned_)
+            (time == kOverAll ? base.invariant_reads : time == kEnd ? base.end_reads : base.start_reads)
+                .push_back(fact);
         for (const auto& clause : condition) {
             GroundAction a = base;
             for (const auto& l : clause) add_literal(slot(a, l.time), l);

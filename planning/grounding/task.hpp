@@ -82,12 +82,12 @@ struct GroundAction {
     // True when an effect reads ?duration: the duration is then fixed when the
     // action starts rather than left to the scheduler.
     bool effects_use_duration = false;
-    // Every fact the PDDL condition mentions, at the start (at start and over
-    // all) and at the end (at end and over all), also where grounding decided
-    // the literal away (an implication whose antecedent is statically false).
-    // The reference validator counts all of them as read when it judges
-    // whether two happenings interfere, so the scheduler must as well.
-    std::vector<FactId> start_reads, end_reads;
+    // Every fact the PDDL condition mentions at start, over all and at end,
+    // also where grounding decided the literal away (an implication whose
+    // antecedent is statically false). The reference validator counts all of
+    // them as read when it judges whether two happenings interfere, so the
+    // scheduler must as well.
+    std::vector<FactId> start_reads, invariant_reads, end_reads;
     // Compiled in by the grounder (a disjunctive goal's achiever); never printed in a plan.
     bool internal = false;
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <queue>
 #include <random>
+#include <thread>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -23,6 +24,11 @@ struct Node {
     TemporalState state;
     int h = 0;
     std::vector<Snap> helpful;  // from its evaluation, for its expansion
+};
+
+struct SearchSpace {
+    std::vector<Node> nodes;
+    std::unordered_map<size_t, std::vector<size_t>> by_situation;  // situation hash -> nodes
 };
 
 // Why a search stopped before it finished, if it did.
@@ -185,8 +191,19 @@ private:
     void best_first(const TemporalState& init, const Evaluation& init_eval, double bound = grounding::kInfinity) {
         using Entry = std::tuple<int, double, size_t>;  // h, makespan, node
         std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_all, open_helpful;
-        std::vector<Node> nodes;
-        std::unordered_map<size_t, std::vector<size_t>> by_situation;
+        SearchSpace space;
+        auto& nodes = space.nodes;
+        auto& by_situation = space.by_situation;
+        // Freeing millions of states takes seconds: when the search was
+        // stopped, that is left to another thread, so a cancel returns at once.
+        struct Release {
+            SearchSpace& space;
+            const Stop& stop;
+            ~Release() {
+                if (stop == Stop::None || space.nodes.size() < 10000) return;
+                std::thread([doomed = std::make_unique<SearchSpace>(std::move(space))] {}).detach();
+            }
+        } release{space, stop_};
         nodes.push_back({init, init_eval.value, init_eval.helpful});
         open_all.emplace(init_eval.value, 0.0, 0);
         by_situation[init.situation_hash()].push_back(0);

@@ -32,6 +32,13 @@ void record_reads(const std::vector<FactId>& facts, const FactSet& now, std::vec
     for (FactId f : facts) (now.test(f) ? read_true : read_false).push_back(f);
 }
 
+// An action's over-all facts, as held at its start or its end.
+void hold_invariants(const GroundAction& a, const FactSet& now, Interactions& touch) {
+    touch.invariant_true.insert(touch.invariant_true.end(), a.over_all.positive.begin(), a.over_all.positive.end());
+    touch.invariant_false.insert(touch.invariant_false.end(), a.over_all.negative.begin(), a.over_all.negative.end());
+    record_reads(a.invariant_reads, now, touch.invariant_true, touch.invariant_false);
+}
+
 void collect_vars(const ConditionSet& c, std::vector<VarId>& out) {
     for (const auto& n : c.numeric) {
         n.lhs.collect_vars(out);
@@ -47,6 +54,7 @@ struct SnapApplier::History {
     struct FactLog {
         int last_add = -1, last_delete = -1;
         std::vector<int> readers_true, readers_false;  // since the fact last changed
+        std::vector<int> holders_true, holders_false;  // invariant readers, likewise
     };
     struct VarLog {
         int last_write = -1;
@@ -58,8 +66,9 @@ struct SnapApplier::History {
     std::vector<VarId> touched_vars;
 
     FactLog& fact(FactId f) {
-        if (facts[f].last_add < 0 && facts[f].last_delete < 0 && facts[f].readers_true.empty() &&
-            facts[f].readers_false.empty())
+        const FactLog& l = facts[f];
+        if (l.last_add < 0 && l.last_delete < 0 && l.readers_true.empty() && l.readers_false.empty() &&
+            l.holders_true.empty() && l.holders_false.empty())
             touched_facts.push_back(f);
         return facts[f];
     }
@@ -133,6 +142,7 @@ SnapApplier::SnapApplier(const grounding::Task& task) : task_(task), history_(st
         add_reads(a.at_end);
         add_reads(a.over_all);
         p.reads.insert(p.reads.end(), a.end_reads.begin(), a.end_reads.end());
+        p.reads.insert(p.reads.end(), a.invariant_reads.begin(), a.invariant_reads.end());
         p.adds = a.end_effects.adds;
         p.deletes = a.end_effects.deletes;
         for (const auto& n : a.end_effects.numeric) {
@@ -326,15 +336,23 @@ void SnapApplier::record(History& h, const Happening& e) {
     const Interactions& x = e.interactions;
     for (FactId f : x.read_true) h.fact(f).readers_true.push_back(e.step);
     for (FactId f : x.read_false) h.fact(f).readers_false.push_back(e.step);
+    for (FactId f : x.invariant_true) h.fact(f).holders_true.push_back(e.step);
+    for (FactId f : x.invariant_false) h.fact(f).holders_false.push_back(e.step);
     for (size_t i = 0; i < x.deleted.size(); ++i) {
         auto& log = h.fact(x.deleted[i]);
         log.last_delete = e.step;
-        if (x.deleted_changed[i]) log.readers_true.clear();
+        if (x.deleted_changed[i]) {
+            log.readers_true.clear();
+            log.holders_true.clear();
+        }
     }
     for (size_t i = 0; i < x.added.size(); ++i) {
         auto& log = h.fact(x.added[i]);
         log.last_add = e.step;
-        if (x.added_changed[i]) log.readers_false.clear();
+        if (x.added_changed[i]) {
+            log.readers_false.clear();
+            log.holders_false.clear();
+        }
     }
     for (VarId v : x.read_vars) h.var(v).readers.push_back(e.step);
     for (VarId v : x.written_vars) {
@@ -352,6 +370,8 @@ std::vector<TemporalConstraint> SnapApplier::ordering(const History& h, const In
     };
     for (FactId f : touch.read_true) after(h.facts[f].last_add);
     for (FactId f : touch.read_false) after(h.facts[f].last_delete);
+    for (FactId f : touch.invariant_true) after(h.facts[f].last_add, 0.0);
+    for (FactId f : touch.invariant_false) after(h.facts[f].last_delete, 0.0);
     // Readers are forgotten when a happening changes the fact, since that
     // happening follows them. A later one that writes the same value changes
     // nothing and so is not ordered after them directly: it must follow the
@@ -361,11 +381,13 @@ std::vector<TemporalConstraint> SnapApplier::ordering(const History& h, const In
         after(h.facts[f].last_delete);
         after(h.facts[f].last_add, 0.0);
         for (int r : h.facts[f].readers_false) after(r);
+        for (int r : h.facts[f].holders_false) after(r, 0.0);
     }
     for (FactId f : touch.deleted) {
         after(h.facts[f].last_add);
         after(h.facts[f].last_delete, 0.0);
         for (int r : h.facts[f].readers_true) after(r);
+        for (int r : h.facts[f].holders_true) after(r, 0.0);
     }
     for (VarId v : touch.read_vars) after(h.vars[v].last_write);
     for (VarId v : touch.written_vars) {
@@ -408,6 +430,7 @@ void SnapApplier::note_pending_ends(TemporalState& next, const Happening& h) con
         const bool interacts = meets(x.added, end.reads) || meets(x.added, end.deletes) ||
                                meets(x.deleted, end.reads) || meets(x.deleted, end.adds) ||
                                meets(x.read_true, end.deletes) || meets(x.read_false, end.adds) ||
+                               meets(x.invariant_true, end.deletes) || meets(x.invariant_false, end.adds) ||
                                meets(x.written_vars, end.read_vars) ||
                                meets(x.written_vars, end.written_vars) || meets(x.read_vars, end.written_vars);
         if (interacts) r.steps_before_end.push_back(h.step);
@@ -513,7 +536,9 @@ std::optional<TemporalState> SnapApplier::apply(const TemporalState& s, const Sn
         case SnapKind::Start:
         case SnapKind::Instant: {
             const GroundAction& a = task_.actions[snap.index];
-            RunningAction r{snap.index, step, 0.0, 0.0};
+            RunningAction r;
+            r.action = snap.index;
+            r.start_step = step;
             double fixed = 0.0;
             if (a.durative && !start_duration(s, snap.index, r, fixed)) return std::nullopt;
             if (!holds(a.at_start, s.facts, s.values, fixed)) return std::nullopt;
@@ -521,8 +546,7 @@ std::optional<TemporalState> SnapApplier::apply(const TemporalState& s, const Sn
             touch.read_false = a.at_start.negative;
             collect_vars(a.at_start, touch.read_vars);
             if (a.durative) {
-                touch.read_true.insert(touch.read_true.end(), a.over_all.positive.begin(), a.over_all.positive.end());
-                touch.read_false.insert(touch.read_false.end(), a.over_all.negative.begin(), a.over_all.negative.end());
+                hold_invariants(a, s.facts, touch);
                 collect_vars(a.over_all, touch.read_vars);
                 a.duration.min.collect_vars(touch.read_vars);
                 a.duration.max.collect_vars(touch.read_vars);
@@ -548,8 +572,7 @@ std::optional<TemporalState> SnapApplier::apply(const TemporalState& s, const Sn
             if (!holds(a.at_end, s.facts, s.values, r.min_duration)) return std::nullopt;
             touch.read_true = a.at_end.positive;
             touch.read_false = a.at_end.negative;
-            touch.read_true.insert(touch.read_true.end(), a.over_all.positive.begin(), a.over_all.positive.end());
-            touch.read_false.insert(touch.read_false.end(), a.over_all.negative.begin(), a.over_all.negative.end());
+            hold_invariants(a, s.facts, touch);
             collect_vars(a.at_end, touch.read_vars);
             collect_vars(a.over_all, touch.read_vars);
             record_reads(a.end_reads, s.facts, touch.read_true, touch.read_false);

@@ -36,6 +36,10 @@ struct Snap {
 // exactly the earlier ones they interact with.
 struct Interactions {
     std::vector<FactId> read_true, read_false, added, deleted;
+    // Read as an over-all condition: it must hold over the open interval of
+    // the action, so its achiever may share the start's happening and its
+    // destroyer the end's; no separation is needed there.
+    std::vector<FactId> invariant_true, invariant_false;
     std::vector<bool> added_changed, deleted_changed;  // false: it already held / did not hold
     std::vector<grounding::VarId> read_vars, written_vars;
 };

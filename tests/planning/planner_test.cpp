@@ -994,12 +994,9 @@ void expect_prompt_cancellation(int after_ms) {
 
 TEST(PlannerControls, CancellationFromAnotherThread) { expect_prompt_cancellation(300); }
 
-// Disabled: the search notices the flag within a millisecond, but then frees
-// every state it stored before it returns, and that takes time in proportion:
-// about 1.2 s after 5 s of search (430k states), 2.2 s after 8 s. The same
-// delay follows a time limit. Enable once the search's storage is released
-// without holding up the return.
-TEST(PlannerControls, DISABLED_CancellationAfterALongSearch) { expect_prompt_cancellation(5000); }
+// After seconds of search the stored states take as long again to free; the
+// search leaves that to another thread, so the answer still comes at once.
+TEST(PlannerControls, CancellationAfterALongSearch) { expect_prompt_cancellation(5000); }
 
 TEST(PlannerControls, SameSeedSameInputSamePlan) {
     const Model m = read_scenario("domain.pddl", "problem.pddl");
