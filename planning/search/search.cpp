@@ -19,6 +19,8 @@ using Clock = std::chrono::steady_clock;
 
 // Evaluations one hill-climbing step may spend looking for a better state.
 constexpr size_t kPlateauLimit = 50000;
+// Hill-climbs of the improvement phase, at most.
+constexpr int kMaxClimbs = 64;
 
 struct Node {
     TemporalState state;
@@ -172,7 +174,8 @@ private:
             for (const Snap& snap : snaps) {
                 if (out_of_budget()) return std::nullopt;
                 auto next = applier_.apply(state, snap);
-                if (!next || !seen.insert(next->situation_hash()).second) continue;
+                if (!next || next->makespan >= climb_bound_ || !seen.insert(next->situation_hash()).second)
+                    continue;
                 ++result_.stats.generated;
                 Evaluation e = evaluate(*next);
                 if (e.value == kDeadEnd) continue;
@@ -262,15 +265,23 @@ private:
         return time_metric ? best_makespan_ - 1e-6 : grounding::kInfinity;
     }
 
-    // First a second hill-climb that starts whatever helps before ending
-    // anything, which packs actions side by side; then best-first search
-    // below the best makespan so far.
+    // Half the budget goes to hill-climbing again from the start, each climb
+    // in another seeded order and cut where it cannot beat the best plan,
+    // every other one starting whatever helps before ending anything (which
+    // packs actions side by side); the rest to best-first search below the
+    // best makespan so far.
     void improve(const TemporalState& init, const Evaluation& init_eval) {
-        const auto spent = static_cast<double>(result_.stats.evaluated);
-        evaluation_cap_ = result_.stats.evaluated + static_cast<size_t>(limits_.improvement_effort * spent) + 1000;
-        eager_starts_ = true;
-        hill_climb(init, init_eval);
+        const size_t spent = result_.stats.evaluated;
+        evaluation_cap_ = spent + static_cast<size_t>(limits_.improvement_effort * static_cast<double>(spent)) + 1000;
+        const size_t climbs_until = spent + (evaluation_cap_ - spent) / 2;
+        for (int climb = 0; climb < kMaxClimbs && stop_ == Stop::None && result_.stats.evaluated < climbs_until;
+             ++climb) {
+            eager_starts_ = climb % 2 == 0;
+            climb_bound_ = best_makespan_bound();
+            hill_climb(init, init_eval);
+        }
         eager_starts_ = false;
+        climb_bound_ = grounding::kInfinity;
         if (stop_ == Stop::None) best_first(init, init_eval, best_makespan_bound());
     }
 
@@ -287,6 +298,7 @@ private:
     size_t stored_bytes_ = 0;
     size_t evaluation_cap_ = SIZE_MAX;  // set for the improvement phase
     bool eager_starts_ = false;         // rank helpful starts before ends, ignoring conflicts
+    double climb_bound_ = grounding::kInfinity;  // hill-climbing cuts states this late
     double best_quality_ = 0.0, best_makespan_ = 0.0;
 };
 
