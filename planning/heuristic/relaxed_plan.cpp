@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace plansim::heuristic {
 
@@ -44,6 +45,7 @@ void RelaxedPlanHeuristic::build() {
     for (int i = 0; i < actions_; ++i) {
         const auto& a = task_.actions[i];
         RelaxedAction start;
+        start_of_.push_back(static_cast<int>(relaxed_.size()));
         start.snap = {a.durative ? SnapKind::Start : SnapKind::Instant, i};
         start.deletes = &a.start_effects.deletes;
         start.preconditions = a.at_start.positive;
@@ -70,7 +72,8 @@ void RelaxedPlanHeuristic::build() {
         add_effects(a.end_effects, end);
         relaxed_.push_back(std::move(end));
     }
-    std::vector<std::vector<int>> consumer_lists(facts_ + 2 * actions_);
+    const int synthetic = add_long_supports();
+    std::vector<std::vector<int>> consumer_lists(facts_ + 2 * actions_ + synthetic);
     for (size_t r = 0; r < relaxed_.size(); ++r) {
         auto& pre = relaxed_[r].preconditions;
         std::sort(pre.begin(), pre.end());
@@ -85,6 +88,62 @@ void RelaxedPlanHeuristic::build() {
     std::vector<std::vector<int>> add_lists;
     for (const auto& r : relaxed_) add_lists.push_back(r.adds);
     adds_ = FlatLists(add_lists);
+}
+
+namespace {
+
+// The duration of an action when it is a constant, else NaN.
+double fixed_duration(const grounding::GroundAction& a) {
+    const auto& d = a.duration;
+    if (!a.durative || !d.min.is_constant() || !d.max.is_constant() || d.min.value != d.max.value)
+        return std::nan("");
+    return d.min.value;
+}
+
+}  // namespace
+
+// Delete relaxation forgets that a fact an action adds at its start and
+// deletes at its end lasts only that action's duration: a kiln fired for 8 s
+// cannot hold a 15 s bake. For each over-all condition that such a short
+// window cannot cover, the action's start needs a synthetic fact, "p for at
+// least d", which every achiever of p but the short windows provides.
+int RelaxedPlanHeuristic::add_long_supports() {
+    std::map<int, std::vector<std::pair<int, double>>> windows;  // fact -> (action, length)
+    for (int i = 0; i < actions_; ++i) {
+        const auto& a = task_.actions[i];
+        const double d = fixed_duration(a);
+        if (std::isnan(d)) continue;
+        for (int f : a.start_effects.adds)
+            if (std::find(a.end_effects.deletes.begin(), a.end_effects.deletes.end(), f) != a.end_effects.deletes.end())
+                windows[f].emplace_back(i, d);
+    }
+    std::map<std::pair<int, double>, int> ids;  // (fact, needed length) -> synthetic fact
+    const int first = facts_ + 2 * actions_;
+    for (int i = 0; i < actions_; ++i) {
+        const double d = fixed_duration(task_.actions[i]);
+        if (std::isnan(d)) continue;
+        for (int& f : relaxed_[start_of_[i]].preconditions) {
+            auto w = windows.find(f);
+            if (w == windows.end()) continue;
+            LongSupport support{f, d, first + static_cast<int>(ids.size()), {}};
+            for (const auto& [action, length] : w->second)
+                if (length < d + 2 * search::kEpsilon) support.short_windows.push_back(action);
+            if (support.short_windows.empty()) continue;
+            auto [it, fresh] = ids.try_emplace({f, d}, support.id);
+            if (fresh) long_supports_.push_back(std::move(support));
+            f = it->second;
+        }
+    }
+    for (const auto& support : long_supports_)
+        for (size_t r = 0; r < relaxed_.size(); ++r) {
+            const auto& adds = relaxed_[r].adds;
+            if (std::find(adds.begin(), adds.end(), support.fact) == adds.end()) continue;
+            const auto& shorts = support.short_windows;
+            const bool short_window = relaxed_[r].snap.kind == SnapKind::Start &&
+                                      std::find(shorts.begin(), shorts.end(), relaxed_[r].snap.index) != shorts.end();
+            if (!short_window) relaxed_[r].adds.push_back(support.id);
+        }
+    return static_cast<int>(long_supports_.size());
 }
 
 RelaxedPlanHeuristic::Interval RelaxedPlanHeuristic::range(const Expr& e) const {
@@ -164,11 +223,29 @@ void RelaxedPlanHeuristic::reset(const search::TemporalState& s) {
     for (int f = 0; f < facts_; ++f)
         if (s.facts.test(f)) reach_fact(f, 0, -1);
     for (const auto& r : s.running) reach_fact(started(r.action), 0, -1);
+    for (const auto& support : long_supports_) reach_long_support(support, s, 0);
     std::swap(frontier_, next_frontier_);
     for (int t = s.next_timed_literal; t < static_cast<int>(task_.timed_literals.size()); ++t) {
         const auto& til = task_.timed_literals[t];
         if (til.positive && fact_layer_[til.fact] == kUnreached) reach_fact(til.fact, 1, til_achiever(t));
     }
+    for (const auto& support : long_supports_) reach_long_support(support, s, 1);
+}
+
+// "p for at least d" holds now (layer 0) when p does and no running short
+// window is what holds it; a timed literal's p (layer 1) lasts.
+void RelaxedPlanHeuristic::reach_long_support(const LongSupport& support, const search::TemporalState& s,
+                                              int layer) {
+    if (fact_layer_[support.fact] != layer) return;
+    if (layer == 1) {
+        reach_fact(support.id, 1, fact_achiever_[support.fact]);
+        return;
+    }
+    const bool held_by_short = std::any_of(s.running.begin(), s.running.end(), [&](const search::RunningAction& r) {
+        return std::find(support.short_windows.begin(), support.short_windows.end(), r.action) !=
+               support.short_windows.end();
+    });
+    if (!held_by_short) reach_fact(support.id, 0, -1);
 }
 
 void RelaxedPlanHeuristic::reach_fact(int fact, int layer, int achiever) {

@@ -47,7 +47,17 @@ private:
         double lo = 0.0, hi = 0.0;
     };
 
+    // "fact holds for at least `length`": see add_long_supports.
+    struct LongSupport {
+        int fact = 0;
+        double length = 0.0;
+        int id = 0;                      // the synthetic relaxed fact
+        std::vector<int> short_windows;  // actions whose window of `fact` is shorter
+    };
+
     void build();
+    int add_long_supports();
+    void reach_long_support(const LongSupport& support, const search::TemporalState& s, int layer);
     void reset(const search::TemporalState& s);
     bool numeric_ok(const RelaxedAction& a) const;
     bool numeric_ok(const grounding::NumericCondition& c) const;
@@ -69,6 +79,8 @@ private:
     const grounding::Task& task_;
     int facts_ = 0, actions_ = 0;
     std::vector<RelaxedAction> relaxed_;
+    std::vector<int> start_of_;  // action -> its start (or instant) relaxed action
+    std::vector<LongSupport> long_supports_;
     // Lists of ints stored back to back: the graph is walked thousands of
     // times per second, and one allocation per list scattered it in memory.
     class FlatLists {
