@@ -2,10 +2,9 @@
 # The README's run command: install what is missing from Debian, configure
 # (Release), build, and run plansim on the exam-reminder scenario.
 #
-# Until the server exists, "run" means the command-line tool: it prints the
-# plan for pddl/exam_reminder once `plansim plan` exists, and until then
-# checks the scenario and prints it back in normalised form. When the server
-# lands, this script starts it instead.
+# Until the server exists, "run" means the command-line tool: it plans the
+# exam-reminder mission and prints the plan. When the server lands, this
+# script starts it instead.
 #
 #   PLANSIM_BUILD_DIR  build folder (default: build)
 #   extra arguments    go to cmake
@@ -19,14 +18,4 @@ scripts/install-deps.sh
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPLANSIM_WERROR=OFF "$@"
 cmake --build "$build" -j"$(nproc)"
 
-plansim="$build/planning/plansim"
-domain=pddl/exam_reminder/domain.pddl
-problem=pddl/exam_reminder/problem.pddl
-help="$("$plansim" --help)"
-if grep -qE '^  plan( |$)' <<<"$help"; then
-  exec "$plansim" plan "$domain" "$problem"
-fi
-echo "== plansim check $domain $problem"
-"$plansim" check "$domain" "$problem"
-echo "== plansim print $problem"
-"$plansim" print "$problem"
+exec "$build/planning/plansim" plan pddl/exam_reminder/domain.pddl pddl/exam_reminder/problem.pddl
