@@ -167,7 +167,13 @@ private:
         queue.emplace_back(from, preferred(from, from_eval));
         // A plateau this wide is better left to best-first search.
         const size_t give_up = std::min(result_.stats.evaluated + kPlateauLimit, evaluation_cap_);
-        while (!queue.empty() && result_.stats.evaluated < give_up) {
+        // Steepest: of the improving children of `from`, the best value, then
+        // the earliest makespan, rather than the first found.
+        std::optional<std::pair<TemporalState, Evaluation>> best;
+        auto better = [](const TemporalState& s, const Evaluation& e, const auto& than) {
+            return !than || std::pair(e.value, s.makespan) < std::pair(than->second.value, than->first.makespan);
+        };
+        for (bool first_level = true; !queue.empty() && result_.stats.evaluated < give_up; first_level = false) {
             auto [state, snaps] = std::move(queue.front());
             queue.pop_front();
             ++result_.stats.expanded;
@@ -179,10 +185,16 @@ private:
                 ++result_.stats.generated;
                 Evaluation e = evaluate(*next);
                 if (e.value == kDeadEnd) continue;
-                if (e.value < h || applier_.is_goal(*next)) return std::pair(std::move(*next), std::move(e));
+                const bool improving = e.value < h || applier_.is_goal(*next);
+                if (improving && steepest_ && first_level) {
+                    if (better(*next, e, best)) best.emplace(std::move(*next), std::move(e));
+                    continue;
+                }
+                if (improving) return std::pair(std::move(*next), std::move(e));
                 auto more = preferred(*next, e);
                 queue.emplace_back(std::move(*next), std::move(more));
             }
+            if (best) return best;
         }
         return std::nullopt;
     }
@@ -193,6 +205,10 @@ private:
     // the earlier makespan. With `bound`, states that cannot beat it are cut.
     void best_first(const TemporalState& init, const Evaluation& init_eval, double bound = grounding::kInfinity) {
         using Entry = std::tuple<int, double, size_t>;  // h, makespan, node
+        const bool improving = bound < grounding::kInfinity;
+        auto entry = [](const TemporalState& st, const Evaluation& ev, size_t id) {
+            return Entry{ev.value, st.makespan, id};
+        };
         std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_all, open_helpful;
         SearchSpace space;
         auto& nodes = space.nodes;
@@ -208,7 +224,7 @@ private:
             }
         } release{space, stop_};
         nodes.push_back({init, init_eval.value, init_eval.helpful});
-        open_all.emplace(init_eval.value, 0.0, 0);
+        open_all.push(entry(init, init_eval, 0));
         by_situation[init.situation_hash()].push_back(0);
         stored_bytes_ = state_bytes(init);
         for (size_t turn = 0; !open_all.empty() || !open_helpful.empty(); ++turn) {
@@ -231,15 +247,15 @@ private:
                     if (!result_.plans.empty()) bound = std::min(bound, best_makespan_bound());
                     continue;
                 }
-                if (is_duplicate(*next, nodes, by_situation, bound < grounding::kInfinity)) continue;
+                if (is_duplicate(*next, nodes, by_situation, improving)) continue;
                 Evaluation ne = evaluate(*next);
                 if (ne.value == kDeadEnd) continue;
                 const size_t nid = nodes.size();
                 stored_bytes_ += state_bytes(*next);
                 by_situation[next->situation_hash()].push_back(nid);
                 const bool is_helpful = std::find(helpful.begin(), helpful.end(), snap) != helpful.end();
-                open_all.emplace(ne.value, next->makespan, nid);
-                if (is_helpful) open_helpful.emplace(ne.value, next->makespan, nid);
+                open_all.push(entry(*next, ne, nid));
+                if (is_helpful) open_helpful.push(entry(*next, ne, nid));
                 nodes.push_back({std::move(*next), ne.value, std::move(ne.helpful)});
             }
         }
@@ -268,8 +284,9 @@ private:
     // Half the budget goes to hill-climbing again from the start, each climb
     // in another seeded order and cut where it cannot beat the best plan,
     // every other one starting whatever helps before ending anything (which
-    // packs actions side by side); the rest to best-first search below the
-    // best makespan so far.
+    // packs actions side by side), and the first two of every four steepest
+    // (the best child, earliest makespan first); the rest to best-first search
+    // below the best makespan so far.
     void improve(const TemporalState& init, const Evaluation& init_eval) {
         const size_t spent = result_.stats.evaluated;
         evaluation_cap_ = spent + static_cast<size_t>(limits_.improvement_effort * static_cast<double>(spent)) + 1000;
@@ -277,10 +294,11 @@ private:
         for (int climb = 0; climb < kMaxClimbs && stop_ == Stop::None && result_.stats.evaluated < climbs_until;
              ++climb) {
             eager_starts_ = climb % 2 == 0;
+            steepest_ = climb % 4 < 2;
             climb_bound_ = best_makespan_bound();
             hill_climb(init, init_eval);
         }
-        eager_starts_ = false;
+        eager_starts_ = steepest_ = false;
         climb_bound_ = grounding::kInfinity;
         if (stop_ == Stop::None) best_first(init, init_eval, best_makespan_bound());
     }
@@ -298,6 +316,7 @@ private:
     size_t stored_bytes_ = 0;
     size_t evaluation_cap_ = SIZE_MAX;  // set for the improvement phase
     bool eager_starts_ = false;         // rank helpful starts before ends, ignoring conflicts
+    bool steepest_ = false;             // hill-climb to the best improving child, not the first
     double climb_bound_ = grounding::kInfinity;  // hill-climbing cuts states this late
     double best_quality_ = 0.0, best_makespan_ = 0.0;
 };
