@@ -210,6 +210,20 @@ bool reported(const std::string& file, const std::function<void()>& f) {
     return false;
 }
 
+// A domain and its problem, each error printed; nullopt when either is unusable.
+struct Model {
+    pddl::Domain domain;
+    pddl::Problem problem;
+};
+std::optional<Model> read_model(const std::string& domain_file, const std::string& problem_file) {
+    std::optional<pddl::Domain> d;
+    std::optional<pddl::Problem> p;
+    if (!reported(domain_file, [&] { d = pddl::read_domain_file(domain_file); }) ||
+        !reported(problem_file, [&] { p = pddl::read_problem_file(problem_file, *d); }))
+        return std::nullopt;
+    return Model{std::move(*d), std::move(*p)};
+}
+
 // --- check ---------------------------------------------------------------------
 
 struct Check {
@@ -325,14 +339,12 @@ struct Validate {
     }
 
     int run() {
-        std::optional<pddl::Domain> d;
-        std::optional<pddl::Problem> p;
+        const std::optional<Model> m = read_model(domain, problem);
         std::optional<plan::Plan> steps;
-        if (!reported(domain, [&] { d = pddl::read_domain_file(domain); }) ||
-            !reported(problem, [&] { p = pddl::read_problem_file(problem, *d); }) ||
-            !reported(plan, [&] { steps = plan::read_plan_file(plan, {.planner_output = planner_output}); }))
+        if (!m || !reported(plan, [&] { steps = plan::read_plan_file(plan, {.planner_output = planner_output}); }))
             return 2;
-        const validation::ValidationResult r = validation::validate(*d, *p, *steps, {.tolerance = tolerance});
+        const validation::ValidationResult r =
+            validation::validate(m->domain, m->problem, *steps, {.tolerance = tolerance});
         if (r.valid) {
             std::cout << "valid makespan=" << format_time(r.makespan) << "\n";
             if (r.metric) std::cout << "metric=" << format_time(*r.metric) << "\n";
@@ -537,13 +549,10 @@ struct Generate {
     }
 
     int run() {
-        std::optional<pddl::Domain> d;
-        std::optional<pddl::Problem> p;
-        if (!reported(domain, [&] { d = pddl::read_domain_file(domain); }) ||
-            !reported(problem, [&] { p = pddl::read_problem_file(problem, *d); }))
-            return 2;
+        const std::optional<Model> m = read_model(domain, problem);
+        if (!m) return 2;
         std::optional<knowledge::KnowledgeBase> kb;
-        if (!reported(problem, [&] { kb.emplace(*d, *p); })) return 2;
+        if (!reported(problem, [&] { kb.emplace(m->domain, m->problem); })) return 2;
         for (std::size_t i = 0; i < updates.size(); ++i) {
             const UpdateReader reader(updates[i], "update " + std::to_string(i + 1));
             try {
@@ -595,13 +604,10 @@ struct Plan {
     }
 
     int run() {
-        std::optional<pddl::Domain> d;
-        std::optional<pddl::Problem> p;
-        if (!reported(domain, [&] { d = pddl::read_domain_file(domain); }) ||
-            !reported(problem, [&] { p = pddl::read_problem_file(problem, *d); }))
-            return 2;
+        const std::optional<Model> m = read_model(domain, problem);
+        if (!m) return 2;
         options.anytime = !first_only;
-        const planner::PlanResult r = planner::solve(*d, *p, options);
+        const planner::PlanResult r = planner::solve(m->domain, m->problem, options);
         std::cout << planner::format_result(r);
         switch (r.status) {
             case planner::PlanStatus::SolvedSatisficing:
