@@ -24,7 +24,6 @@ constexpr int kMaxClimbs = 64;
 
 struct Node {
     TemporalState state;
-    int h = 0;
     std::vector<Snap> helpful;  // from its evaluation, for its expansion
 };
 
@@ -114,7 +113,6 @@ private:
         return true;
     }
 
-    // Helpful snaps first (in a seeded order), ends of running actions always.
     // Helpful snaps and the ends of running actions: the least destructive
     // first, and among those, starts before ends (what starts while others
     // run makes a shorter plan); a seeded order among equals.
@@ -200,15 +198,12 @@ private:
     }
 
     // Greedy best-first search with two open lists (all successors, and those
-    // reached by helpful snaps), taken in turn as in Fast Downward's lazy
-    // search; duplicates are detected on the situation, keeping the one with
+    // reached by helpful snaps), taken in turn as Fast Downward alternates
+    // its open lists; duplicates are detected on the situation, keeping the one with
     // the earlier makespan. With `bound`, states that cannot beat it are cut.
     void best_first(const TemporalState& init, const Evaluation& init_eval, double bound = grounding::kInfinity) {
         using Entry = std::tuple<int, double, size_t>;  // h, makespan, node
         const bool improving = bound < grounding::kInfinity;
-        auto entry = [](const TemporalState& st, const Evaluation& ev, size_t id) {
-            return Entry{ev.value, st.makespan, id};
-        };
         std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_all, open_helpful;
         SearchSpace space;
         auto& nodes = space.nodes;
@@ -223,8 +218,8 @@ private:
                 std::thread([doomed = std::make_unique<SearchSpace>(std::move(space))] {}).detach();
             }
         } release{space, stop_};
-        nodes.push_back({init, init_eval.value, init_eval.helpful});
-        open_all.push(entry(init, init_eval, 0));
+        nodes.push_back({init, init_eval.helpful});
+        open_all.emplace(init_eval.value, 0.0, 0);
         by_situation[init.situation_hash()].push_back(0);
         stored_bytes_ = state_bytes(init);
         for (size_t turn = 0; !open_all.empty() || !open_helpful.empty(); ++turn) {
@@ -254,9 +249,9 @@ private:
                 stored_bytes_ += state_bytes(*next);
                 by_situation[next->situation_hash()].push_back(nid);
                 const bool is_helpful = std::find(helpful.begin(), helpful.end(), snap) != helpful.end();
-                open_all.push(entry(*next, ne, nid));
-                if (is_helpful) open_helpful.push(entry(*next, ne, nid));
-                nodes.push_back({std::move(*next), ne.value, std::move(ne.helpful)});
+                open_all.emplace(ne.value, next->makespan, nid);
+                if (is_helpful) open_helpful.emplace(ne.value, next->makespan, nid);
+                nodes.push_back({std::move(*next), std::move(ne.helpful)});
             }
         }
     }
