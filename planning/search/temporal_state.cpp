@@ -285,12 +285,6 @@ std::vector<const Happening*> SnapApplier::chain(const TemporalState& s) const {
     return out;
 }
 
-std::optional<std::vector<double>> SnapApplier::times(const TemporalState& s) const {
-    std::vector<TemporalConstraint> all;
-    for (const Happening* h : chain(s)) all.insert(all.end(), h->constraints.begin(), h->constraints.end());
-    return earliest_times(s.steps + 1, all);
-}
-
 const SnapApplier::History& SnapApplier::history_of(const TemporalState& s) {
     if (history_valid_ && history_for_ == s.last) return *history_;
     History& h = *history_;
@@ -410,14 +404,11 @@ bool SnapApplier::schedule_step(TemporalState& next, const Happening& h) const {
     const bool violated = std::any_of(h.constraints.begin(), h.constraints.end(), [&](const TemporalConstraint& c) {
         return c.from == h.step && (c.to == h.step ? at : t[c.to]) + kSlack < at + c.weight;
     });
-    if (!violated) {
-        t.push_back(at);
-        next.makespan = std::max(next.makespan, at);
-        note_pending_ends(next, h);
-        return pending_ends_fit(next) || solve_with_pending_ends(next);
-    }
     note_pending_ends(next, h);
-    return solve_with_pending_ends(next);
+    if (violated) return solve_with_pending_ends(next);
+    t.push_back(at);
+    next.makespan = std::max(next.makespan, at);
+    return pending_ends_fit(next) || solve_with_pending_ends(next);
 }
 
 // Records which running actions' ends the new step must precede.

@@ -178,7 +178,6 @@ private:
     };
     std::vector<EndProfile> end_profiles_;
     std::vector<const Happening*> chain(const TemporalState& s) const;
-    std::optional<std::vector<double>> times(const TemporalState& s) const;
     bool start_duration(const TemporalState& s, int action, RunningAction& r, double& fixed) const;
 
     const grounding::Task& task_;
