@@ -279,7 +279,7 @@ private:
     // Half the budget goes to hill-climbing again from the start, each climb
     // in another seeded order and cut where it cannot beat the best plan,
     // every other one starting whatever helps before ending anything (which
-    // packs actions side by side), and the first two of every four steepest
+    // packs actions side by side), and the last two of every four steepest
     // (the best child, earliest makespan first); the rest to best-first search
     // below the best makespan so far.
     void improve(const TemporalState& init, const Evaluation& init_eval) {
@@ -289,7 +289,7 @@ private:
         for (int climb = 0; climb < kMaxClimbs && stop_ == Stop::None && result_.stats.evaluated < climbs_until;
              ++climb) {
             eager_starts_ = climb % 2 == 0;
-            steepest_ = climb % 4 < 2;
+            steepest_ = climb % 4 >= 2;
             climb_bound_ = best_makespan_bound();
             hill_climb(init, init_eval);
         }
