@@ -284,7 +284,7 @@ private:
     // below the best makespan so far.
     void improve(const TemporalState& init, const Evaluation& init_eval) {
         const size_t spent = result_.stats.evaluated;
-        evaluation_cap_ = spent + static_cast<size_t>(limits_.improvement_effort * static_cast<double>(spent)) + 1000;
+        evaluation_cap_ = spent + static_cast<size_t>(limits_.improvement_effort * static_cast<double>(spent)) + 300;
         const size_t climbs_until = spent + (evaluation_cap_ - spent) / 2;
         for (int climb = 0; climb < kMaxClimbs && stop_ == Stop::None && result_.stats.evaluated < climbs_until;
              ++climb) {

@@ -25,7 +25,7 @@ struct SearchLimits {
     uint64_t seed = 1;
     bool improve = true;  // keep searching for a better plan after the first
     // The improvement phase evaluates at most this many times the states the
-    // first plan took (and 1000 more): bounded by work rather than by the
+    // first plan took (and 300 more): bounded by work rather than by the
     // clock, so that the same input and seed give the same plan on any
     // machine (unless the time limit stops it first).
     double improvement_effort = 3.0;
