@@ -44,6 +44,7 @@ void RelaxedPlanHeuristic::build() {
     };
     for (int i = 0; i < actions_; ++i) {
         const auto& a = task_.actions[i];
+        min_duration_.push_back(a.durative && a.duration.min.is_constant() ? std::max(0.0, a.duration.min.value) : 0.0);
         RelaxedAction start;
         start_of_.push_back(static_cast<int>(relaxed_.size()));
         start.snap = {a.durative ? SnapKind::Start : SnapKind::Instant, i};
@@ -201,6 +202,8 @@ void RelaxedPlanHeuristic::reset(const search::TemporalState& s) {
     const size_t n = consumers_.lists();
     fact_layer_.assign(n, kUnreached);
     fact_achiever_.assign(n, -1);
+    fact_time_.assign(n, 0.0);
+    if (time_aware_) set_available_times(s);
     action_layer_.assign(relaxed_.size(), kUnreached);
     unmet_ = initial_unmet_;
     values_.resize(s.values.size());
@@ -221,13 +224,14 @@ void RelaxedPlanHeuristic::reset(const search::TemporalState& s) {
     goals_unreached_ = static_cast<int>(goal_facts_.size());
 
     for (int f = 0; f < facts_; ++f)
-        if (s.facts.test(f)) reach_fact(f, 0, -1);
-    for (const auto& r : s.running) reach_fact(started(r.action), 0, -1);
+        if (s.facts.test(f)) reach_fact(f, 0, -1, fact_time_[f]);
+    for (const auto& r : s.running)
+        reach_fact(started(r.action), 0, -1, s.times[r.start_step] + r.min_duration);
     for (const auto& support : long_supports_) reach_long_support(support, s, 0);
     std::swap(frontier_, next_frontier_);
     for (int t = s.next_timed_literal; t < static_cast<int>(task_.timed_literals.size()); ++t) {
         const auto& til = task_.timed_literals[t];
-        if (til.positive && fact_layer_[til.fact] == kUnreached) reach_fact(til.fact, 1, til_achiever(t));
+        if (til.positive && fact_layer_[til.fact] == kUnreached) reach_fact(til.fact, 1, til_achiever(t), til.time);
     }
     for (const auto& support : long_supports_) reach_long_support(support, s, 1);
 }
@@ -238,20 +242,48 @@ void RelaxedPlanHeuristic::reach_long_support(const LongSupport& support, const 
                                               int layer) {
     if (fact_layer_[support.fact] != layer) return;
     if (layer == 1) {
-        reach_fact(support.id, 1, fact_achiever_[support.fact]);
+        reach_fact(support.id, 1, fact_achiever_[support.fact], fact_time_[support.fact]);
         return;
     }
     const bool held_by_short = std::any_of(s.running.begin(), s.running.end(), [&](const search::RunningAction& r) {
         return std::find(support.short_windows.begin(), support.short_windows.end(), r.action) !=
                support.short_windows.end();
     });
-    if (!held_by_short) reach_fact(support.id, 0, -1);
+    if (!held_by_short) reach_fact(support.id, 0, -1, fact_time_[support.fact]);
 }
 
-void RelaxedPlanHeuristic::reach_fact(int fact, int layer, int achiever) {
-    if (fact_layer_[fact] != kUnreached) return;
+// When each fact of `s` came true: the time of the latest happening that
+// added it, looking back a bounded number of happenings (older ones count as
+// the start of the plan: the estimate errs early).
+void RelaxedPlanHeuristic::set_available_times(const search::TemporalState& s) {
+    constexpr int kLookBack = 256;
+    dated_.assign(facts_, 0);
+    int walked = 0;
+    for (const search::Happening* h = s.last.get(); h && walked < kLookBack; h = h->previous.get(), ++walked)
+        for (grounding::FactId f : h->interactions.added)
+            if (!dated_[f]) {
+                dated_[f] = 1;
+                fact_time_[f] = s.times[h->step];
+            }
+}
+
+double RelaxedPlanHeuristic::earliest_start(const RelaxedAction& a) const {
+    double t = 0.0;
+    for (int f : a.preconditions) t = std::max(t, fact_time_[f]);
+    return t;
+}
+
+void RelaxedPlanHeuristic::reach_fact(int fact, int layer, int achiever, double time) {
+    if (fact_layer_[fact] != kUnreached) {
+        if (time_aware_ && fact_layer_[fact] == layer && achiever >= 0 && time < fact_time_[fact]) {
+            fact_time_[fact] = time;
+            fact_achiever_[fact] = achiever;
+        }
+        return;
+    }
     fact_layer_[fact] = layer;
     fact_achiever_[fact] = achiever;
+    fact_time_[fact] = time;
     next_frontier_.push_back(fact);
     if (is_goal_[fact]) --goals_unreached_;
 }
@@ -306,7 +338,13 @@ bool RelaxedPlanHeuristic::expand() {
         for (int r : ready) {
             action_layer_[r] = layer_;
             const RelaxedAction& a = relaxed_[r];
-            for (int f : adds_.of(r)) reach_fact(f, layer_ + 1, r);
+            const double start = time_aware_ ? earliest_start(a) : 0.0;
+            const bool starts = a.snap.kind == SnapKind::Start;
+            for (int f : adds_.of(r)) {
+                // An action's end can come no sooner than its shortest duration after its start.
+                const bool ends_later = starts && f == started(a.snap.index);
+                reach_fact(f, layer_ + 1, r, ends_later ? start + min_duration_[a.snap.index] : start);
+            }
             if (!a.numeric_effects.empty()) widened |= apply_numeric(a, r);
         }
         ready.clear();

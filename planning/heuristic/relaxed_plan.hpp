@@ -31,6 +31,12 @@ class RelaxedPlanHeuristic {
 public:
     explicit RelaxedPlanHeuristic(const grounding::Task& task);
     Evaluation evaluate(const search::TemporalState& s);
+    // Time aware (the default): of the achievers that reach a fact in one
+    // layer, the relaxed plan takes the one that has it soonest on the
+    // state's schedule, not the first found. The count is the same, but the
+    // helpful actions then favour an agent that is idle over one that is
+    // busy, and plans come out more parallel. Off: FF's first achiever.
+    void set_time_aware(bool on) { time_aware_ = on; }
 
 private:
     struct RelaxedAction {
@@ -62,7 +68,9 @@ private:
     bool numeric_ok(const RelaxedAction& a) const;
     bool numeric_ok(const grounding::NumericCondition& c) const;
     Interval range(const grounding::Expr& e) const;
-    void reach_fact(int fact, int layer, int achiever);
+    void reach_fact(int fact, int layer, int achiever, double time = 0.0);
+    void set_available_times(const search::TemporalState& s);
+    double earliest_start(const RelaxedAction& a) const;
     bool apply_numeric(const RelaxedAction& a, int action);
     bool expand();
     bool goal_reached() const;
@@ -80,6 +88,8 @@ private:
     int facts_ = 0, actions_ = 0;
     std::vector<RelaxedAction> relaxed_;
     std::vector<int> start_of_;  // action -> its start (or instant) relaxed action
+    std::vector<double> min_duration_;  // action -> a lower bound of its duration
+    bool time_aware_ = true;
     std::vector<LongSupport> long_supports_;
     // Lists of ints stored back to back: the graph is walked thousands of
     // times per second, and one allocation per list scattered it in memory.
@@ -108,6 +118,8 @@ private:
 
     // Per evaluation.
     std::vector<int> fact_layer_, fact_achiever_, unmet_, action_layer_;
+    std::vector<double> fact_time_;  // earliest time a fact can hold, on the state's schedule
+    std::vector<char> dated_;        // fact -> its time was read off the plan
     std::vector<Interval> values_;
     std::vector<int> raise_achiever_, lower_achiever_;  // var -> action that widened it
     std::vector<int> frontier_, next_frontier_, waiting_;

@@ -46,9 +46,16 @@ public:
         const TemporalState init = applier_.initial_state();
         const Evaluation e = evaluate(init);
         if (e.value == kDeadEnd) return finish(SearchOutcome::ProvenUnsolvable);
+        // The time-aware heuristic gives more parallel plans; where its
+        // hill-climbing gets stuck, FF's plain one sometimes does not.
         if (!hill_climb(init, e) && stop_ == Stop::None) {
-            result_.stats.used_best_first = true;
-            best_first(init, e);
+            heuristic_.set_time_aware(false);
+            const Evaluation plain = evaluate(init);
+            if (!hill_climb(init, plain) && stop_ == Stop::None) {
+                result_.stats.used_best_first = true;
+                best_first(init, plain);
+            }
+            heuristic_.set_time_aware(true);
         }
         if (!result_.plans.empty() && limits_.improve && stop_ == Stop::None) improve(init, e);
         if (!result_.plans.empty()) return finish(SearchOutcome::Solved);

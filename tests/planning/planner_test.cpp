@@ -850,6 +850,37 @@ std::string routes_problem(const std::string& metric) {
            " (:goal (arrived)) (:metric " + metric + "))";
 }
 
+// Two couriers wait at the hub with four letters; each round trip takes 10 s.
+// Every courier costs the relaxed plan the same, so a heuristic that only
+// counts actions hands all four letters to the first one (40 s). The
+// time-aware one sees the second courier free at 0 and the first busy until
+// 10, and the first plan, before any improvement, shares the work (20 s).
+TEST(PlannerMakespan, FirstPlanSharesTheWorkBetweenIdleAgents) {
+    const Model m = parse(R"(
+(define (domain couriers)
+  (:requirements :typing :durative-actions)
+  (:types courier letter)
+  (:predicates (free ?c - courier) (waiting ?l - letter) (delivered ?l - letter))
+  (:durative-action deliver
+    :parameters (?c - courier ?l - letter)
+    :duration (= ?duration 10)
+    :condition (and (at start (free ?c)) (at start (waiting ?l)))
+    :effect (and (at start (not (free ?c))) (at start (not (waiting ?l)))
+                 (at end (free ?c)) (at end (delivered ?l)))))
+)",
+                          R"(
+(define (problem four_letters) (:domain couriers)
+  (:objects c1 c2 - courier l1 l2 l3 l4 - letter)
+  (:init (free c1) (free c2) (waiting l1) (waiting l2) (waiting l3) (waiting l4))
+  (:goal (and (delivered l1) (delivered l2) (delivered l3) (delivered l4))))
+)");
+    PlannerOptions first_plan_only = quick();
+    first_plan_only.anytime = false;
+    const Solution s = solve_valid(m, first_plan_only);
+    ASSERT_TRUE(s.ok);
+    EXPECT_LE(s.result.makespan, 20.0 + 2 * kEps) << plan::to_text(s.plan());
+}
+
 TEST(PlannerMetric, MinimizeTotalTimeTakesTheFastRoute) {
     const Model m = parse(kRoutesDomain, routes_problem("minimize (total-time)"));
     const Solution s = solve_valid(m);
