@@ -23,3 +23,12 @@ if(PLANSIM_TESTS)
   target_link_libraries(child_run_test PRIVATE GTest::gtest_main)
   gtest_discover_tests(child_run_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endif()
+
+# The speech bench: `cmake --build BUILD --target bench-speech` runs it.
+if(NOT PLANSIM_PLANNING_ONLY)
+  add_executable(plansim-bench-speech speech_bench.cpp)
+  target_link_libraries(plansim-bench-speech PRIVATE plansim_speech)
+  add_custom_target(bench-speech COMMAND plansim-bench-speech USES_TERMINAL
+    COMMENT "Running the speech bench")
+  add_dependencies(bench bench-speech)
+endif()

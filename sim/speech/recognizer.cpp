@@ -1,0 +1,96 @@
+#include "sim/speech/recognizer.hpp"
+
+#include <pocketsphinx.h>
+#include <sphinxbase/cmn.h>
+#include <sphinxbase/feat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <set>
+#include <stdexcept>
+#include <type_traits>
+
+namespace plansim::speech {
+namespace {
+
+static_assert(std::is_same_v<mfcc_t, float>, "sphinxbase built with fixed-point features");
+
+void require_file(const std::filesystem::path& path, const char* what) {
+  if (!std::filesystem::exists(path))
+    throw std::runtime_error(std::string("recognizer: ") + what + " " + path.string() +
+                             " not found (is pocketsphinx-en-us installed?)");
+}
+
+// The dictionary's words, alternative pronunciations ("two(2)") folded in.
+std::set<std::string> dictionary_words(const std::filesystem::path& dict, const std::vector<std::string>& wanted) {
+  const std::set<std::string> want(wanted.begin(), wanted.end());
+  std::set<std::string> found;
+  std::ifstream in(dict);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::string word = line.substr(0, line.find_first_of(" \t("));
+    if (want.count(word)) found.insert(std::move(word));
+  }
+  return found;
+}
+
+}  // namespace
+
+Recognizer::Recognizer(const std::string& jsgf, const std::vector<std::string>& words, RecognizerOptions options)
+    : options_(std::move(options)) {
+  require_file(options_.acoustic_model / "mdef", "acoustic model");
+  require_file(options_.dictionary, "dictionary");
+  const auto known = dictionary_words(options_.dictionary, words);
+  for (const std::string& w : words)
+    if (!known.count(w))
+      throw std::runtime_error("recognizer: the word '" + w + "' is not in the dictionary " +
+                               options_.dictionary.string());
+  // Not /dev/null: pocketsphinx's error messages go to this file too.
+  if (options_.log_file.empty())
+    options_.log_file =
+        std::filesystem::temp_directory_path() / ("plansim-pocketsphinx-" + std::to_string(getpid()) + ".log");
+
+  cmd_ln_t* config = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", options_.acoustic_model.c_str(), "-dict",
+                                 options_.dictionary.c_str(), "-logfn", options_.log_file.c_str(), "-samprate",
+                                 "16000", nullptr);
+  if (config == nullptr)
+    throw std::runtime_error("recognizer: pocketsphinx rejected its configuration; see " +
+                             options_.log_file.string());
+  decoder_ = ps_init(config);
+  cmd_ln_free_r(config);  // the decoder holds its own reference
+  if (decoder_ == nullptr)
+    throw std::runtime_error("recognizer: pocketsphinx did not start; see " + options_.log_file.string());
+  if (ps_set_jsgf_string(decoder_, "message", jsgf.c_str()) != 0 || ps_set_search(decoder_, "message") != 0) {
+    ps_free(decoder_);
+    throw std::runtime_error("recognizer: pocketsphinx rejected the grammar; see " + options_.log_file.string());
+  }
+  cmn_t* cmn = ps_get_feat(decoder_)->cmn_struct;
+  initial_cmn_.resize(cmn->veclen);
+  cmn_live_get(cmn, initial_cmn_.data());
+}
+
+Recognizer::~Recognizer() { ps_free(decoder_); }
+
+Transcript Recognizer::recognize(const Audio& audio) {
+  if (audio.sample_rate != sample_rate)
+    throw std::invalid_argument("recognizer: audio at " + std::to_string(audio.sample_rate) + " Hz, needs " +
+                                std::to_string(sample_rate) + " Hz");
+  std::lock_guard guard(lock_);
+  const auto start = std::chrono::steady_clock::now();
+  ps_start_stream(decoder_);
+  cmn_live_set(ps_get_feat(decoder_)->cmn_struct, initial_cmn_.data());
+  if (ps_start_utt(decoder_) < 0 ||
+      ps_process_raw(decoder_, audio.samples.data(), audio.samples.size(), FALSE, TRUE) < 0 ||
+      ps_end_utt(decoder_) < 0)
+    throw std::runtime_error("recognizer: decoding failed; see " + options_.log_file.string());
+  Transcript transcript;
+  const char* hyp = ps_get_hyp(decoder_, &transcript.score);
+  if (hyp != nullptr) transcript.text = hyp;
+  transcript.confidence = hyp != nullptr ? logmath_exp(ps_get_logmath(decoder_), ps_get_prob(decoder_)) : 0.0;
+  transcript.decode_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return transcript;
+}
+
+}  // namespace plansim::speech

@@ -1,0 +1,17 @@
+#pragma once
+// Whole numbers as English words, the way the robot says them and the
+// recogniser writes them: 25 <-> "twenty five".
+#include <optional>
+#include <string>
+
+namespace plansim::speech {
+
+inline constexpr int max_spoken_number = 99;
+
+// Throws std::out_of_range outside 1..max_spoken_number.
+std::string spoken_number(int n);
+
+// The number the words name, if they name one in 1..max_spoken_number.
+std::optional<int> parse_spoken_number(const std::string& words);
+
+}  // namespace plansim::speech

@@ -1,0 +1,34 @@
+#pragma once
+// Text to speech with espeak-ng. espeak-ng keeps its state in globals and hangs
+// when terminated and initialised again, so it is initialised once per process
+// (on the first Synthesizer) and every synthesis holds one process-wide lock:
+// Synthesizers may be used from any thread, one synthesis at a time.
+// Synthesis is deterministic: the same text and options give the same samples.
+#include <string>
+
+#include "sim/speech/audio.hpp"
+
+namespace plansim::speech {
+
+struct VoiceOptions {
+  std::string voice = "en-us";  // an espeak-ng voice name
+  int words_per_minute = 150;   // espeak-ng allows 80..450
+};
+
+class Synthesizer {
+ public:
+  // Throws std::invalid_argument for a rate out of range and
+  // std::runtime_error when espeak-ng cannot start or lacks the voice.
+  explicit Synthesizer(VoiceOptions options = {});
+
+  // The utterance at espeak-ng's own rate (22,050 Hz), without leading or
+  // trailing padding. Throws std::runtime_error when espeak-ng fails.
+  Audio synthesize(const std::string& text) const;
+
+  const VoiceOptions& options() const { return options_; }
+
+ private:
+  VoiceOptions options_;
+};
+
+}  // namespace plansim::speech

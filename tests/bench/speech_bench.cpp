@@ -1,0 +1,53 @@
+// The speech bench (issue 7, item 4): synthesis time, recognition time per
+// second of audio, and how often the exam-reminder messages are recognised and
+// matched over a sweep of room SNRs. Prints medians and a table.
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "sim/speech/speech_channel.hpp"
+
+namespace speech = plansim::speech;
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int seeds = argc > 1 ? std::stoi(argv[1]) : 4;
+  const std::vector<std::string> rooms = {"one", "two", "three", "four", "five"};
+  const std::vector<int> minutes = {5, 10, 20, 25, 45};
+  speech::SpeechChannel channel(speech::MessageTemplate(speech::MessageTemplate::exam_reminder, rooms));
+
+  std::vector<double> synth_ms, decode_ms_per_s, total_ms;
+  std::printf("SNR dB  matched/said  nothing heard  wrong content  median confidence\n");
+  for (double snr : {30.0, 20.0, 10.0, 6.0, 3.0, 0.0, -2.0, -5.0, -10.0}) {
+    int said = 0, matched = 0, silent = 0, wrong = 0;
+    std::vector<double> confidence;
+    for (int seed = 0; seed < seeds; ++seed) {
+      for (std::size_t r = 0; r < rooms.size(); ++r) {
+        const speech::Message m{rooms[r], minutes[(r + seed) % minutes.size()]};
+        const auto u = channel.say(m, {snr}, 1000 * seed + r);
+        ++said;
+        matched += u.check.matched;
+        silent += u.transcript.text.empty();
+        wrong += u.check.heard && !u.check.matched;
+        confidence.push_back(u.transcript.confidence);
+        synth_ms.push_back(u.synthesis_ms);
+        decode_ms_per_s.push_back(u.transcript.decode_ms / u.heard.seconds());
+        total_ms.push_back(u.synthesis_ms + u.transcript.decode_ms);
+      }
+    }
+    std::printf("%6.0f  %5d/%-6d  %13d  %13d  %17.3f\n", snr, matched, said, silent, wrong, median(confidence));
+  }
+  std::printf("\nmedian synthesis: %.1f ms per message\n", median(synth_ms));
+  std::printf("median recognition: %.1f ms per second of audio\n", median(decode_ms_per_s));
+  std::printf("median synthesis + recognition: %.1f ms per message\n", median(total_ms));
+  return 0;
+}
