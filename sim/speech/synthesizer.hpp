@@ -1,9 +1,11 @@
 #pragma once
-// Text to speech with espeak-ng. espeak-ng keeps its state in globals and hangs
-// when terminated and initialised again, so it is initialised once per process
-// (on the first Synthesizer) and every synthesis holds one process-wide lock:
-// Synthesizers may be used from any thread, one synthesis at a time.
-// Synthesis is deterministic: the same text and options give the same samples.
+// Text to speech with espeak-ng. espeak-ng keeps its state in globals, hangs
+// when terminated and initialised again, and lets one utterance change the
+// next; so it is initialised once per process (on the first Synthesizer) and
+// each synthesis runs in a forked child process from that initialised state,
+// under one process-wide lock: Synthesizers may be used from any thread, one
+// synthesis at a time. Synthesis is deterministic: the same text and options
+// give the same samples, whatever was synthesised before.
 #include <string>
 
 #include "sim/speech/audio.hpp"
