@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sim/speech/speech_channel.hpp"
+#include "sim/speech/spoken_number.hpp"
 
 namespace speech = plansim::speech;
 
@@ -46,6 +47,19 @@ int main(int argc, char** argv) {
     }
     std::printf("%6.0f  %5d/%-6d  %13d  %13d  %17.3f\n", snr, matched, said, silent, wrong, median(confidence));
   }
+  // Which minute values the recogniser mistakes for another at a moderate SNR:
+  // the ones a mission should not choose.
+  std::printf("\nminutes misheard at 10 dB (room one, seeds 0..%d):", seeds - 1);
+  int misheard = 0;
+  for (int n = 1; n <= speech::max_spoken_number; ++n) {
+    for (int seed = 0; seed < seeds; ++seed) {
+      const auto u = channel.say({"one", n}, {10.0}, seed);
+      if (u.check.matched) continue;
+      ++misheard;
+      std::printf(" %d->%s", n, u.check.heard ? std::to_string(u.check.heard->minutes).c_str() : "nothing");
+    }
+  }
+  std::printf("%s\n", misheard == 0 ? " none" : "");
   std::printf("\nmedian synthesis: %.1f ms per message\n", median(synth_ms));
   std::printf("median recognition: %.1f ms per second of audio\n", median(decode_ms_per_s));
   std::printf("median synthesis + recognition: %.1f ms per message\n", median(total_ms));
