@@ -1,20 +1,15 @@
 #include "sim/speech/recognizer.hpp"
 
 #include <pocketsphinx.h>
-#include <sphinxbase/cmn.h>
-#include <sphinxbase/feat.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <fstream>
 #include <set>
 #include <stdexcept>
-#include <type_traits>
 
 namespace plansim::speech {
 namespace {
-
-static_assert(std::is_same_v<mfcc_t, float>, "sphinxbase built with fixed-point features");
 
 void require_file(const std::filesystem::path& path, const char* what) {
   if (!std::filesystem::exists(path))
@@ -65,9 +60,6 @@ Recognizer::Recognizer(const std::string& jsgf, const std::vector<std::string>& 
     ps_free(decoder_);
     throw std::runtime_error("recognizer: pocketsphinx rejected the grammar; see " + options_.log_file.string());
   }
-  cmn_t* cmn = ps_get_feat(decoder_)->cmn_struct;
-  initial_cmn_.resize(cmn->veclen);
-  cmn_live_get(cmn, initial_cmn_.data());
 }
 
 Recognizer::~Recognizer() { ps_free(decoder_); }
@@ -78,8 +70,11 @@ Transcript Recognizer::recognize(const Audio& audio) {
                                 std::to_string(sample_rate) + " Hz");
   std::lock_guard guard(lock_);
   const auto start = std::chrono::steady_clock::now();
+  // The whole utterance in one call (full_utt): the model's batch cepstral
+  // mean normalisation then uses this utterance's own mean. Fed block by
+  // block, the live mean carried over from earlier utterances and changed
+  // the result; restoring a snapshot of it before each one cost accuracy.
   ps_start_stream(decoder_);
-  cmn_live_set(ps_get_feat(decoder_)->cmn_struct, initial_cmn_.data());
   if (ps_start_utt(decoder_) < 0 ||
       ps_process_raw(decoder_, audio.samples.data(), audio.samples.size(), FALSE, TRUE) < 0 ||
       ps_end_utt(decoder_) < 0)

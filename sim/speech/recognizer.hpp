@@ -6,9 +6,9 @@
 //
 // Each Recognizer owns one decoder. recognize() locks it, so an instance may be
 // shared between threads (they take turns); for parallel recognition give each
-// thread its own Recognizer. The decoder's cepstral-mean estimate is put back
-// to its initial value before each utterance, so a result does not depend on
-// what the decoder heard before.
+// thread its own Recognizer. Each utterance is decoded whole, normalised by its
+// own cepstral mean, so a result does not depend on what the decoder heard
+// before.
 #include <filesystem>
 #include <memory>
 #include <mutex>
@@ -56,7 +56,6 @@ class Recognizer {
  private:
   RecognizerOptions options_;
   ps_decoder_s* decoder_ = nullptr;
-  std::vector<float> initial_cmn_;
   std::mutex lock_;
 };
 
