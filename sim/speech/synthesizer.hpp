@@ -14,7 +14,8 @@ namespace plansim::speech {
 
 struct VoiceOptions {
   std::string voice = "en-us";  // an espeak-ng voice name
-  int words_per_minute = 150;   // espeak-ng allows 80..450
+  // espeak-ng allows 80..450; its normal 175 was heard better than 130 or 150.
+  int words_per_minute = 175;
 };
 
 class Synthesizer {

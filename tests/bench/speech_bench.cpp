@@ -21,14 +21,16 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int seeds = argc > 1 ? std::stoi(argv[1]) : 4;
+  // Usage: plansim-bench-speech [SEEDS]: SEEDS runs of the five messages per SNR (default 20).
+  const int seeds = argc > 1 ? std::stoi(argv[1]) : 20;
+  const int number_seeds = std::min(seeds, 4);
   const std::vector<std::string> rooms = {"one", "two", "three", "four", "five"};
   const std::vector<int> minutes = {5, 10, 20, 25, 45};
   speech::SpeechChannel channel(speech::MessageTemplate(speech::MessageTemplate::exam_reminder, rooms));
 
   std::vector<double> synth_ms, decode_ms_per_s, total_ms;
   std::printf("SNR dB  matched/said  nothing heard  wrong content  median confidence\n");
-  for (double snr : {30.0, 20.0, 10.0, 6.0, 3.0, 0.0, -2.0, -5.0, -10.0}) {
+  for (double snr : {30.0, 20.0, 15.0, 12.0, 10.0, 8.0, 6.0, 3.0, 0.0, -2.0, -5.0, -10.0}) {
     int said = 0, matched = 0, silent = 0, wrong = 0;
     std::vector<double> confidence;
     for (int seed = 0; seed < seeds; ++seed) {
@@ -49,10 +51,10 @@ int main(int argc, char** argv) {
   }
   // Which minute values the recogniser mistakes for another at a moderate SNR:
   // the ones a mission should not choose.
-  std::printf("\nminutes misheard at 10 dB (room one, seeds 0..%d):", seeds - 1);
+  std::printf("\nminutes misheard at 10 dB (room one, seeds 0..%d):", number_seeds - 1);
   int misheard = 0;
   for (int n = 1; n <= speech::max_spoken_number; ++n) {
-    for (int seed = 0; seed < seeds; ++seed) {
+    for (int seed = 0; seed < number_seeds; ++seed) {
       const auto u = channel.say({"one", n}, {10.0}, seed);
       if (u.check.matched) continue;
       ++misheard;
