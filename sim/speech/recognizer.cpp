@@ -1,6 +1,8 @@
 #include "sim/speech/recognizer.hpp"
 
 #include <pocketsphinx.h>
+#include <sphinxbase/fsg_model.h>
+#include <sphinxbase/jsgf.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -30,6 +32,22 @@ std::set<std::string> dictionary_words(const std::filesystem::path& dict, const 
   return found;
 }
 
+// What ps_set_jsgf_string does, without its leak: this pocketsphinx never
+// frees the parsed grammar.
+bool set_grammar(ps_decoder_t* decoder, const std::string& jsgf_text) {
+  jsgf_t* jsgf = jsgf_parse_string(jsgf_text.c_str(), nullptr);
+  if (jsgf == nullptr) return false;
+  jsgf_rule_t* rule = jsgf_get_public_rule(jsgf);
+  fsg_model_t* fsg = rule == nullptr ? nullptr
+                                     : jsgf_build_fsg(jsgf, rule, ps_get_logmath(decoder),
+                                                      cmd_ln_float32_r(ps_get_config(decoder), "-lw"));
+  jsgf_grammar_free(jsgf);
+  if (fsg == nullptr) return false;
+  const bool ok = ps_set_fsg(decoder, "message", fsg) == 0 && ps_set_search(decoder, "message") == 0;
+  fsg_model_free(fsg);  // the search holds its own reference
+  return ok;
+}
+
 }  // namespace
 
 Recognizer::Recognizer(const std::string& jsgf, const std::vector<std::string>& words, RecognizerOptions options)
@@ -56,7 +74,7 @@ Recognizer::Recognizer(const std::string& jsgf, const std::vector<std::string>& 
   cmd_ln_free_r(config);  // the decoder holds its own reference
   if (decoder_ == nullptr)
     throw std::runtime_error("recognizer: pocketsphinx did not start; see " + options_.log_file.string());
-  if (ps_set_jsgf_string(decoder_, "message", jsgf.c_str()) != 0 || ps_set_search(decoder_, "message") != 0) {
+  if (!set_grammar(decoder_, jsgf)) {
     ps_free(decoder_);
     throw std::runtime_error("recognizer: pocketsphinx rejected the grammar; see " + options_.log_file.string());
   }

@@ -11,6 +11,11 @@
 
 namespace speech = plansim::speech;
 
+// sphinxbase's JSGF lexer leaks a token (4 bytes) when the grammar has a
+// syntax error, as SaysNothingItCannotSay's does on purpose. Read by
+// LeakSanitizer in the sanitizer build; unused otherwise.
+extern "C" const char* __lsan_default_suppressions() { return "leak:yylex\n"; }
+
 namespace {
 
 const std::vector<std::string> rooms = {"one", "two", "three", "four", "five"};
@@ -27,7 +32,7 @@ speech::SpeechChannel& channel() {
 
 }  // namespace
 
-// At 10 dB a message is missed now and then (2 in 100 in the bench's sweep);
+// At 10 dB a message is missed now and then (1 of 100 in the bench's sweep);
 // from 12 dB up none was.
 TEST(SpeechChannel, EveryMissionMessageIsHeardAt12DbAndAbove) {
   for (double snr : {30.0, 12.0}) {
