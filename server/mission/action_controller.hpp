@@ -1,0 +1,51 @@
+// What carries out one action in the world. The Dispatcher's action interface
+// (running_action.hpp) does ROSPlan's bookkeeping around it — conditions,
+// effects, events — so a controller only acts and reports, from what it
+// senses, whether the action really succeeded.
+#pragma once
+
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "server/mission/ground_action.hpp"
+
+namespace plansim::mission {
+
+struct ActionRequest {
+    int id = 0;                  // the dispatch's number within the mission
+    const GroundAction* action = nullptr;
+    double planned_duration = 0;
+    double start_time = 0;       // sim time it starts
+};
+
+struct Progress {
+    enum class State { running, succeeded, failed };
+    State state = State::running;
+    std::string reason;  // why it failed
+
+    static Progress running() { return {}; }
+    static Progress succeeded() { return {State::succeeded, ""}; }
+    static Progress failed(std::string why) { return {State::failed, std::move(why)}; }
+};
+
+// One action being carried out. Stepped on the sim clock; never sleeps.
+class ActionExecution {
+public:
+    virtual ~ActionExecution() = default;
+    // The sim time it next needs to be stepped at (infinity: only when asked).
+    virtual double next_wake() const = 0;
+    virtual Progress step(double now) = 0;
+    // Stop acting (the Dispatcher cancelled it); no further step follows.
+    virtual void cancel(double now) = 0;
+};
+
+class ActionController {
+public:
+    virtual ~ActionController() = default;
+    virtual std::unique_ptr<ActionExecution> execute(const ActionRequest& request) = 0;
+};
+
+inline constexpr double kNever = std::numeric_limits<double>::infinity();
+
+}  // namespace plansim::mission

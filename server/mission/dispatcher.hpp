@@ -1,0 +1,90 @@
+// The Dispatcher: runs one plan on the sim clock. A step is dispatched at its
+// planned time (plan start + step time), and not before the nodes its start
+// depends on in the plan graph have happened — ROSPlan's esterel dispatch,
+// with the timing its simple dispatcher ignores. Actions overlap as the plan
+// says; a step dispatched after its planned time is reported late; an action
+// running past its planned duration by more than a fraction is cancelled.
+// After a failure the Dispatcher dispatches nothing more and lets the running
+// actions end, so that the knowledge base is left as the world really is.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planning/plan/plan.hpp"
+#include "server/mission/action_interface.hpp"
+#include "server/mission/plan_graph.hpp"
+
+namespace plansim::mission {
+
+struct DispatchOptions {
+    double overrun_fraction = 0.5;
+    double late_tolerance = 0.01;  // seconds after its planned time a step counts as late
+};
+
+struct DispatchFailure {
+    std::string cause;   // action_failed | precondition_false | timeout | plan_invalid
+    std::string action;  // "(goto_waypoint kenny wp2 wp3)"
+    std::string reason;
+};
+
+// A running action's effects still to come, for validating the rest of the plan.
+struct PendingEnd {
+    double time = 0;  // absolute sim time it is expected to end
+    const ActionInterface* action = nullptr;
+};
+
+class Dispatcher {
+public:
+    using ControllerFor = std::function<ActionController&(const std::string& op)>;
+
+    // `next_id` numbers dispatches across the plans of one mission.
+    Dispatcher(const plan::Plan& plan, const PlanGraph& graph, double plan_start, ControllerFor controllers,
+               KnowledgeWriter& knowledge, EventLog& log, DispatchOptions options, int& next_id);
+
+    // Steps due now whose dependencies have happened, in plan order.
+    std::vector<std::size_t> ready(double now) const;
+    void dispatch(std::size_t step, double now);
+    // Steps the running actions (over-all checks, controllers, overrun limits).
+    void step(double now);
+    // The next sim time something may happen here (kNever when nothing will).
+    double next_time(double now) const;
+
+    bool running() const;
+    // Nothing runs and nothing more will be dispatched.
+    bool finished() const;
+    void cancel_all(double now, const std::string& reason);
+    // Dispatch nothing more (the rest of the plan no longer holds); running actions go on.
+    void abandon(const std::string& reason);
+    const std::optional<DispatchFailure>& failure() const { return failure_; }
+
+    // The steps not dispatched yet, with absolute planned times.
+    std::vector<plan::PlanStep> remaining_steps() const;
+    std::vector<PendingEnd> pending_ends() const;
+
+private:
+    struct Slot {
+        std::unique_ptr<ActionInterface> action;  // once dispatched
+        double deadline = kNever;
+    };
+    double planned_time(std::size_t step) const { return plan_start_ + plan_.steps[step].time; }
+    bool dependencies_met(std::size_t step) const;
+    void fail(std::string cause, const ActionInterface& a);
+
+    const plan::Plan& plan_;
+    const PlanGraph& graph_;
+    double plan_start_;
+    ControllerFor controllers_;
+    KnowledgeWriter& knowledge_;
+    EventLog& log_;
+    DispatchOptions options_;
+    int& next_id_;
+    std::vector<Slot> slots_;
+    std::vector<char> happened_;  // by plan-graph node
+    std::optional<DispatchFailure> failure_;
+};
+
+}  // namespace plansim::mission

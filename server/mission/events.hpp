@@ -1,0 +1,62 @@
+// What a mission reports as it goes: its status, and every step of the loop as
+// an event in ROSPlan's vocabulary (plan_found, action_dispatched,
+// action_enabled, action_achieved, action_failed, precondition_false,
+// action_late, action_cancelled, fact_added, fact_removed, fluent_set,
+// replan, plan_invalid, fault_injected, status_changed, mission_finished).
+#pragma once
+
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace plansim::mission {
+
+enum class MissionStatus { queued, planning, executing, replanning, succeeded, failed, cancelled, interrupted };
+
+std::string_view to_string(MissionStatus status);
+bool is_final(MissionStatus status);
+
+struct MissionEvent {
+    std::int64_t seq = 0;   // 0, 1, 2... within the mission
+    double sim_time = 0;    // seconds on the mission's clock
+    std::string wall_time;  // ISO-8601 UTC with milliseconds, "2026-12-12T14:03:07.123Z"
+    std::string type;
+    nlohmann::json data = nlohmann::json::object();
+};
+
+nlohmann::json to_json(const MissionEvent& event);
+
+// Told of each event as it happens, on the thread that caused it (the
+// mission's worker, or an HTTP thread posting an exogenous update).
+class EventSink {
+public:
+    virtual ~EventSink() = default;
+    virtual void on_event(const MissionEvent& event) = 0;
+};
+
+// Numbers the events of one mission, stamps them with the wall clock, keeps
+// them and hands each to the sink. Thread-safe; the sink is called under the
+// log's lock, so it sees events in sequence order. The lock is recursive: a
+// sink on the mission's thread may post to the knowledge base, whose change
+// events come back here.
+class EventLog {
+public:
+    explicit EventLog(EventSink& sink) : sink_(sink) {}
+
+    void record(double sim_time, std::string type, nlohmann::json data = nlohmann::json::object());
+    std::vector<MissionEvent> events() const;
+
+private:
+    EventSink& sink_;
+    mutable std::recursive_mutex mutex_;
+    std::vector<MissionEvent> events_;
+};
+
+// The current wall-clock time, as MissionEvent::wall_time writes it.
+std::string wall_clock_iso8601();
+
+}  // namespace plansim::mission

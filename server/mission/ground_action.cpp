@@ -1,0 +1,128 @@
+#include "server/mission/ground_action.hpp"
+
+#include <algorithm>
+#include <optional>
+#include <stdexcept>
+
+namespace plansim::mission {
+namespace {
+
+using pddl::Condition;
+using pddl::TimeSpec;
+
+// Fluents an expression reads.
+void collect_reads(const pddl::NumericExpr& e, const state::Evaluator& ev,
+                   const state::Bindings& b, std::set<pddl::Atom>& out) {
+    if (e.kind == pddl::NumericExpr::Kind::Fluent) {
+        const pddl::Atom a = ev.ground(e.head, b);
+        if (std::none_of(a.args.begin(), a.args.end(), [](const pddl::Term& t) { return t.is_variable(); }))
+            out.insert(a);
+    }
+    for (const auto& c : e.children) collect_reads(c, ev, b, out);
+}
+
+bool is_ground(const pddl::Atom& a) {
+    for (const auto& t : a.args)
+        if (t.is_variable()) return false;
+    return true;
+}
+
+// The literals of `c` for time point `t` (all of them when `t` is unset, as
+// for a plain action), positive or negative, and under or/imply/quantifiers
+// just read (they require nothing one supporter could give).
+void collect(const Condition& c, const TimeSpec* t, bool within_timed, bool positive,
+             bool exact, const state::Evaluator& ev, const state::Bindings& b, Footprint& out) {
+    switch (c.kind) {
+        case Condition::Kind::And:
+            for (const auto& child : c.children) collect(child, t, within_timed, positive, exact, ev, b, out);
+            return;
+        case Condition::Kind::Timed:
+            if (t && c.time != *t) return;
+            for (const auto& child : c.children) collect(child, t, true, positive, exact, ev, b, out);
+            return;
+        case Condition::Kind::Not:
+            for (const auto& child : c.children) collect(child, t, within_timed, !positive, exact, ev, b, out);
+            return;
+        case Condition::Kind::Atom: {
+            if (t && !within_timed) return;  // durative: only under its own Timed node
+            const pddl::Atom a = ev.ground(c.atom, b);
+            if (!is_ground(a)) return;
+            if (!exact) out.reads.insert(a);
+            else (positive ? out.need_true : out.need_false).insert(a);
+            return;
+        }
+        case Condition::Kind::Compare:
+            if (t && !within_timed) return;
+            for (const auto& e : c.operands) collect_reads(e, ev, b, out.reads);
+            return;
+        case Condition::Kind::Equality:
+            return;
+        case Condition::Kind::Or:
+        case Condition::Kind::Imply:
+        case Condition::Kind::Exists:
+        case Condition::Kind::Forall:
+            for (const auto& child : c.children) collect(child, t, within_timed, positive, false, ev, b, out);
+            return;
+    }
+}
+
+}  // namespace
+
+GroundAction::GroundAction(const pddl::Domain& domain, const plan::PlanStep& step)
+    : op_(step.action.name), text_(plan::to_text(step.action)) {
+    const std::vector<pddl::TypedName>* parameters = nullptr;
+    if ((durative_ = domain.find_durative_action(op_))) {
+        parameters = &durative_->parameters;
+        if (!step.duration)
+            throw std::invalid_argument("plan step " + text_ + " is durative but has no duration");
+        duration_ = *step.duration;
+    } else if ((plain_ = domain.find_action(op_))) {
+        parameters = &plain_->parameters;
+    } else {
+        throw std::invalid_argument("plan step " + text_ + ": the domain has no operator " + op_);
+    }
+    if (parameters->size() != step.action.args.size())
+        throw std::invalid_argument("plan step " + text_ + ": " + op_ + " takes " +
+                                    std::to_string(parameters->size()) + " arguments");
+    for (size_t i = 0; i < parameters->size(); ++i)
+        bindings_[(*parameters)[i].name] = step.action.args[i].name;
+}
+
+const pddl::Condition* GroundAction::condition(TimeSpec t) const {
+    if (durative_) return &durative_->condition;
+    return t == TimeSpec::AtStart ? &plain_->precondition : nullptr;
+}
+
+state::Phase GroundAction::phase(TimeSpec t, const state::State* start_state) const {
+    if (!durative_) return {};
+    return state::Phase{t, duration_, start_state};
+}
+
+std::string GroundAction::first_false(const state::Evaluator& evaluator, const state::State& s,
+                                      TimeSpec t) const {
+    const pddl::Condition* c = condition(t);
+    if (!c) return "";
+    return evaluator.first_failure(*c, s, bindings_, phase(t));
+}
+
+state::Changes GroundAction::effects(const state::Evaluator& evaluator, const state::State& s,
+                                     TimeSpec t, const state::State* start_state) const {
+    if (t == TimeSpec::OverAll) return {};
+    if (durative_) return evaluator.effects(durative_->effect, s, bindings_, phase(t, start_state));
+    if (t == TimeSpec::AtEnd) return evaluator.effects(plain_->effect, s, bindings_);
+    return {};
+}
+
+Footprint GroundAction::footprint(const state::Evaluator& evaluator, TimeSpec t,
+                                  const state::Changes& changes) const {
+    Footprint out;
+    if (const pddl::Condition* c = condition(t)) {
+        collect(*c, durative_ ? &t : nullptr, false, true, true, evaluator, bindings_, out);
+    }
+    out.adds.insert(changes.adds.begin(), changes.adds.end());
+    out.deletes.insert(changes.deletes.begin(), changes.deletes.end());
+    for (const auto& u : changes.numeric) out.writes.insert(u.fluent);
+    return out;
+}
+
+}  // namespace plansim::mission

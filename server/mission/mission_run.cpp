@@ -1,0 +1,342 @@
+#include "server/mission/mission_run.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "planning/knowledge/problem_generator.hpp"
+#include "planning/pddl/error.hpp"
+#include "planning/pddl/parser.hpp"
+#include "planning/pddl/printer.hpp"
+#include "planning/planner/external_planner.hpp"
+#include "planning/planner/planner.hpp"
+#include "server/mission/dispatcher.hpp"
+#include "server/mission/knowledge_writer.hpp"
+#include "server/mission/plan_monitor.hpp"
+#include "server/mission/symbolic_controller.hpp"
+
+namespace plansim::mission {
+namespace {
+
+std::string read_text(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    if (!in) throw WorldError(path.string() + ": cannot be read");
+    std::ostringstream out;
+    out << in.rdbuf();
+    return out.str();
+}
+
+std::string describe(const DispatchFailure& f) {
+    if (f.cause == "plan_invalid") return "the rest of the plan no longer holds: " + f.reason;
+    return f.cause + " " + f.action + ": " + f.reason;
+}
+
+}  // namespace
+
+struct MissionRun::Execution {
+    enum class End { goals_reached, plan_done, failed, cancelled };
+    End end = End::plan_done;
+    std::string reason;
+};
+
+MissionRun::MissionRun(MissionSpec spec, std::filesystem::path world_dir, std::filesystem::path artifact_dir,
+                       EventSink& sink)
+    : spec_(std::move(spec)), world_(load_world(world_dir)), artifact_dir_(std::move(artifact_dir)), log_(sink) {
+    std::string domain_text, problem_text, domain_file = "domain", problem_file = "problem";
+    if (spec_.domain) {
+        domain_text = *spec_.domain;
+        problem_text = *spec_.problem;
+    } else if (world_.domain) {
+        domain_text = read_text(*world_.domain);
+        problem_text = read_text(*world_.problem);
+        domain_file = world_.domain->string();
+        problem_file = world_.problem->string();
+    } else {
+        throw SpecError("domain", "world " + world_.name + " has no PDDL model: the mission must bring a domain and a problem");
+    }
+    pddl::Domain domain;
+    pddl::Problem problem;
+    try {
+        domain = pddl::parse_domain(domain_text, domain_file);
+    } catch (const pddl::PddlError& e) {
+        throw SpecError("domain", e.what());
+    }
+    try {
+        problem = pddl::parse_problem(problem_text, problem_file, domain);
+        kb_ = std::make_unique<knowledge::KnowledgeBase>(domain, problem);
+    } catch (const std::exception& e) {
+        throw SpecError("problem", e.what());
+    }
+    if (!spec_.goals.empty()) {
+        kb_->clear_goals();
+        for (std::size_t i = 0; i < spec_.goals.size(); ++i) try {
+                kb_->add_goal(spec_.goals[i]);
+            } catch (const knowledge::KnowledgeError& e) {
+                throw SpecError("goals[" + std::to_string(i) + "]", e.what());
+            }
+    }
+    if (!spec_.faults.empty())
+        throw SpecError("faults[0].type", spec_.faults[0].type +
+                                              " needs the simulated world, which this build of the loop does not have yet");
+    bind_controllers();
+    std::filesystem::create_directories(artifact_dir_);
+}
+
+MissionRun::~MissionRun() = default;
+
+void MissionRun::bind_controllers() {
+    for (const std::string& op : kb_->operators()) {
+        const ControllerConfig config = world_.controller_for(op);
+        const std::string field = (world_.dir / "world.json").string() + ": controllers." +
+                                  (world_.controllers.count(op) ? op : std::string("*"));
+        if (config.type != "symbolic")
+            throw WorldError(field + ".type: the " + config.type + " controller (operator " + op +
+                             ") needs the simulation, which this build of the loop does not have yet");
+        try {
+            controllers_[op] =
+                std::make_unique<SymbolicController>(parse_symbolic_options(config.options, field), spec_.seed);
+        } catch (const std::invalid_argument& e) {
+            throw WorldError(e.what());
+        }
+    }
+}
+
+void MissionRun::set_status(MissionStatus status) {
+    const MissionStatus before = status_.exchange(status);
+    if (before != status)
+        log_.record(clock_.now(), "status_changed", {{"from", to_string(before)}, {"to", to_string(status)}});
+}
+
+MissionOutcome MissionRun::finish(MissionStatus status, std::string reason, int replans) {
+    set_status(status);
+    std::size_t plan_count;
+    {
+        std::lock_guard lock(records_mutex_);
+        plan_count = plans_.size();
+    }
+    log_.record(clock_.now(), "mission_finished",
+                {{"status", to_string(status)},
+                 {"reason", reason},
+                 {"sim_duration", clock_.now()},
+                 {"replans", replans},
+                 {"plans", plan_count}});
+    return {status, std::move(reason), clock_.now(), replans};
+}
+
+MissionOutcome MissionRun::run(std::stop_token stop) {
+    if (ran_.exchange(true)) throw std::logic_error("MissionRun::run called twice");
+    std::atomic<bool> cancel_planner{false};
+    std::stop_callback on_stop(stop, [&] {
+        cancel_planner = true;
+        pause_cv_.notify_all();
+    });
+    KnowledgeWriter writer(*kb_, log_, clock_);
+    int next_id = 1;
+    int replans = 0;
+    std::string cause = "initial";
+    set_status(MissionStatus::planning);
+    while (true) {
+        if (stop.stop_requested()) return finish(MissionStatus::cancelled, "cancelled", replans);
+        apply_timed_literals(writer);
+        const PlanAttempt attempt = make_plan(cause, cancel_planner);
+        if (stop.stop_requested()) return finish(MissionStatus::cancelled, "cancelled while planning", replans);
+        if (!attempt.plan) return finish(MissionStatus::failed, "no plan: " + attempt.failure, replans);
+        set_status(MissionStatus::executing);
+        const Execution e = execute(attempt, writer, stop, next_id);
+        if (e.end == Execution::End::cancelled) return finish(MissionStatus::cancelled, e.reason, replans);
+        if (kb_->goals_open().empty()) return finish(MissionStatus::succeeded, "every goal holds", replans);
+        const std::string why = e.end == Execution::End::plan_done
+                                    ? "the plan was carried out but goals are still open"
+                                    : e.reason;
+        if (spec_.replan_strategy == "none") return finish(MissionStatus::failed, why, replans);
+        if (replans >= spec_.max_replans)
+            return finish(MissionStatus::failed,
+                          "re-plan limit of " + std::to_string(spec_.max_replans) + " reached; last: " + why, replans);
+        ++replans;
+        cause = why;
+        set_status(MissionStatus::replanning);
+        log_.record(clock_.now(), "replan", {{"cause", why}, {"replan", replans}});
+    }
+}
+
+MissionRun::PlanAttempt MissionRun::make_plan(const std::string& cause, const std::atomic<bool>& cancel) {
+    PlanAttempt out;
+    knowledge::GeneratorOptions generator;
+    generator.now = clock_.now();
+    out.problem = knowledge::ProblemGenerator(*kb_).generate(generator);
+    const std::string problem_text = pddl::to_pddl(out.problem);
+    planner::PlanResult result;
+    if (spec_.planner_command) {
+        planner::ExternalPlannerOptions options;
+        options.command_template = *spec_.planner_command;
+        options.time_limit_s = spec_.planner_time_limit_s;
+        options.cancel = &cancel;
+        result = planner::solve_external(kb_->domain(), out.problem, pddl::to_pddl(kb_->domain()), problem_text,
+                                         options);
+    } else {
+        planner::PlannerOptions options;
+        options.time_limit_s = spec_.planner_time_limit_s;
+        options.seed = spec_.seed;
+        options.cancel = &cancel;
+        result = planner::solve(kb_->domain(), out.problem, options);
+    }
+
+    std::size_t index;
+    {
+        std::lock_guard lock(records_mutex_);
+        index = plans_.size();
+    }
+    const std::string stem = "plan_" + std::to_string(index);
+    add_artifact("problem", "problem_" + std::to_string(index) + ".pddl", problem_text);
+    nlohmann::json record = {{"index", index},
+                             {"cause", cause},
+                             {"sim_time", clock_.now()},
+                             {"problem_pddl", problem_text},
+                             {"status", planner::to_string(result.status)},
+                             {"message", result.message},
+                             {"statistics",
+                              {{"grounding_seconds", result.stats.grounding_seconds},
+                               {"search_seconds", result.stats.search_seconds},
+                               {"facts", result.stats.facts},
+                               {"actions", result.stats.actions},
+                               {"evaluated", result.stats.evaluated},
+                               {"expanded", result.stats.expanded},
+                               {"plans_found", result.stats.plan_makespans.size()}}}};
+    if (planner::is_solved(result.status) && result.plan) {
+        const PlanGraph graph(kb_->domain(), out.problem, *result.plan);
+        const std::string plan_text = plan::to_text(*result.plan);
+        record["plan_text"] = plan_text;
+        record["makespan"] = result.makespan;
+        record["graph"] = graph.to_json();
+        add_artifact("plan", stem + ".txt", plan_text);
+        add_artifact("plan_graph", stem + ".dot", graph.to_dot());
+        log_.record(clock_.now(), "plan_found",
+                    {{"index", index}, {"cause", cause}, {"makespan", result.makespan},
+                     {"steps", result.plan->steps.size()}, {"plan", plan_text}});
+        out.plan = *result.plan;
+    } else {
+        out.failure = planner::to_string(result.status) + (result.message.empty() ? "" : ": " + result.message);
+        log_.record(clock_.now(), "planning_failed",
+                    {{"index", index}, {"cause", cause}, {"status", planner::to_string(result.status)},
+                     {"message", result.message}});
+    }
+    std::lock_guard lock(records_mutex_);
+    plans_.push_back(std::move(record));
+    return out;
+}
+
+MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeWriter& writer, std::stop_token stop,
+                                          int& next_id) {
+    const plan::Plan& plan = *attempt.plan;
+    const PlanGraph graph(kb_->domain(), attempt.problem, plan);
+    DispatchOptions options;
+    options.overrun_fraction = spec_.overrun_fraction;
+    Dispatcher dispatcher(
+        plan, graph, clock_.now(), [this](const std::string& op) -> ActionController& { return *controllers_.at(op); },
+        writer, log_, options, next_id);
+    std::optional<std::uint64_t> validated_revision;
+    while (true) {
+        if (stop.stop_requested()) {
+            dispatcher.cancel_all(clock_.now(), "mission cancelled");
+            return {Execution::End::cancelled, "cancelled"};
+        }
+        wait_while_paused(stop);
+        const double now = clock_.now();
+        apply_timed_literals(writer);
+        dispatcher.step(now);
+        if (!dispatcher.running() && kb_->goals_open().empty()) return {Execution::End::goals_reached, ""};
+        std::vector<std::size_t> ready = dispatcher.ready(now);
+        if (!ready.empty() && spec_.replan_strategy == "validate" && kb_->revision() != validated_revision) {
+            if (!plan_still_valid(dispatcher, writer)) ready.clear();
+            validated_revision = kb_->revision();
+        }
+        for (std::size_t step : ready) {
+            if (dispatcher.failure()) break;
+            dispatcher.dispatch(step, now);
+        }
+        if (dispatcher.finished()) {
+            if (const auto& f = dispatcher.failure()) return {Execution::End::failed, describe(*f)};
+            return {Execution::End::plan_done, ""};
+        }
+        const double next = std::min(dispatcher.next_time(now), next_timed_literal());
+        if (next == kNever) return {Execution::End::failed, "the plan is stuck: nothing left can happen"};
+        clock_.advance_to(std::max(next, now));
+    }
+}
+
+bool MissionRun::plan_still_valid(Dispatcher& dispatcher, KnowledgeWriter& writer) {
+    const double now = clock_.now();
+    const validation::ValidationResult v =
+        validate_rest(writer, now, dispatcher.remaining_steps(), dispatcher.pending_ends());
+    if (v.valid) return true;
+    nlohmann::json data = {{"reason", v.reason}};
+    if (!v.action.empty()) data["action"] = v.action;
+    if (!v.condition.empty()) data["condition"] = v.condition;
+    log_.record(now, "plan_invalid", data);
+    dispatcher.abandon(v.reason);
+    return false;
+}
+
+void MissionRun::apply_timed_literals(KnowledgeWriter& writer) {
+    for (const pddl::TimedLiteral& til : kb_->timed_knowledge()) {
+        if (til.time > clock_.now()) continue;
+        writer.update(til.positive ? knowledge::Update::add_fact(til.atom) : knowledge::Update::remove_fact(til.atom),
+                      "timed literal at " + pddl::format_number(til.time));
+        writer.update(knowledge::Update::remove_timed_literal(til), "timed literal happened");
+    }
+}
+
+double MissionRun::next_timed_literal() const {
+    double next = kNever;
+    for (const pddl::TimedLiteral& til : kb_->timed_knowledge()) next = std::min(next, til.time);
+    return next;
+}
+
+void MissionRun::wait_while_paused(std::stop_token stop) {
+    std::unique_lock lock(pause_mutex_);
+    pause_cv_.wait(lock, stop, [&] { return !paused_; });
+}
+
+void MissionRun::pause() {
+    std::lock_guard lock(pause_mutex_);
+    if (paused_ || is_final(status())) return;
+    paused_ = true;
+    log_.record(clock_.now(), "mission_paused");
+}
+
+void MissionRun::resume() {
+    {
+        std::lock_guard lock(pause_mutex_);
+        if (!paused_) return;
+        paused_ = false;
+        log_.record(clock_.now(), "mission_resumed");
+    }
+    pause_cv_.notify_all();
+}
+
+void MissionRun::inject_fault(FaultSpec fault) {
+    throw SpecError("type", fault.type + " needs the simulated world, which this build of the loop does not have yet");
+}
+
+std::filesystem::path MissionRun::render_snapshot_now() {
+    throw std::runtime_error("rendering is not part of this build of the loop yet");
+}
+
+void MissionRun::add_artifact(std::string kind, const std::string& name, const std::string& content) {
+    const std::filesystem::path path = artifact_dir_ / name;
+    std::ofstream(path) << content;
+    std::lock_guard lock(records_mutex_);
+    artifacts_.push_back({std::move(kind), path, clock_.now()});
+}
+
+std::vector<Artifact> MissionRun::artifacts() const {
+    std::lock_guard lock(records_mutex_);
+    return artifacts_;
+}
+
+std::vector<nlohmann::json> MissionRun::plans() const {
+    std::lock_guard lock(records_mutex_);
+    return plans_;
+}
+
+}  // namespace plansim::mission

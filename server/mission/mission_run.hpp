@@ -1,0 +1,128 @@
+// One mission: the closed loop of DESIGN.md on the sim clock. The knowledge
+// base is loaded from the world's (or the mission's own) domain and problem,
+// the mission's goals are posted, a problem is generated and planned, the plan
+// is dispatched, the controllers act, effects and sensed facts update the
+// knowledge base, and the mission re-plans by its strategy until every goal
+// holds (succeeded), no plan exists or the re-plan limit is reached (failed),
+// or it is cancelled. Each mission has its own knowledge base and world.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <stop_token>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "planning/knowledge/knowledge_base.hpp"
+#include "planning/plan/plan.hpp"
+#include "server/mission/action_controller.hpp"
+#include "server/mission/events.hpp"
+#include "server/mission/mission_spec.hpp"
+#include "server/mission/plan_graph.hpp"
+#include "server/mission/sim_clock.hpp"
+#include "server/mission/world.hpp"
+
+namespace plansim::mission {
+
+struct Artifact {
+    std::string kind;  // video | snapshot | audio | problem | plan | plan_graph | transcript
+    std::filesystem::path path;
+    double sim_time = 0;
+};
+
+struct MissionOutcome {
+    MissionStatus status = MissionStatus::failed;
+    std::string reason;
+    double sim_duration = 0;
+    int replans = 0;
+};
+
+class KnowledgeWriter;
+class Dispatcher;
+
+class MissionRun {
+public:
+    // world_dir: the world's folder (assets/worlds/<name>/, holding world.json);
+    // artifacts are written under artifact_dir (created if missing). Throws
+    // SpecError for a spec that does not fit the world (a PDDL error in its
+    // domain, problem or goals names the field and the line), WorldError for
+    // a world file that cannot be used.
+    MissionRun(MissionSpec spec, std::filesystem::path world_dir, std::filesystem::path artifact_dir,
+               EventSink& sink);
+    ~MissionRun();
+    MissionRun(const MissionRun&) = delete;
+    MissionRun& operator=(const MissionRun&) = delete;
+
+    // Runs the mission to its end on the calling (worker) thread; once only.
+    // A stop request cancels it (status cancelled) at the next step.
+    MissionOutcome run(std::stop_token stop);
+
+    // Thread-safe, also while run() is going.
+    MissionStatus status() const { return status_.load(); }
+    double sim_time() const { return clock_.now(); }
+    // Throws SpecError: a fault needs the simulated world, which this build
+    // of the loop does not have yet.
+    void inject_fault(FaultSpec fault);
+    void pause();
+    void resume();
+    // The knowledge base is synchronised itself; updates posted through it
+    // while the mission runs are exogenous changes (events with source
+    // "exogenous"), which the validate strategy catches before the next dispatch.
+    template <class F>
+    decltype(auto) with_knowledge_base(F&& f) {
+        return f(*kb_);
+    }
+    std::vector<Artifact> artifacts() const;
+    // Every plan made: {index, cause, sim_time, problem_pddl, status, message,
+    // plan_text, makespan, statistics, graph}.
+    std::vector<nlohmann::json> plans() const;
+    std::vector<MissionEvent> events() const { return log_.events(); }
+    // Throws std::runtime_error: rendering is not part of this build yet.
+    std::filesystem::path render_snapshot_now();
+
+private:
+    struct Execution;  // what executing one plan ended with
+    struct PlanAttempt {
+        std::optional<plan::Plan> plan;
+        pddl::Problem problem;  // the problem it was made from
+        std::string failure;    // why there is no plan
+    };
+
+    void bind_controllers();
+    PlanAttempt make_plan(const std::string& cause, const std::atomic<bool>& cancel);
+    Execution execute(const PlanAttempt& attempt, KnowledgeWriter& writer, std::stop_token stop, int& next_id);
+    bool plan_still_valid(Dispatcher& dispatcher, KnowledgeWriter& writer);
+    void apply_timed_literals(KnowledgeWriter& writer);
+    double next_timed_literal() const;
+    void wait_while_paused(std::stop_token stop);
+    void set_status(MissionStatus status);
+    MissionOutcome finish(MissionStatus status, std::string reason, int replans);
+    void add_artifact(std::string kind, const std::string& name, const std::string& content);
+
+    MissionSpec spec_;
+    WorldModel world_;
+    std::filesystem::path artifact_dir_;
+    EventLog log_;
+    SimClock clock_;
+    std::unique_ptr<knowledge::KnowledgeBase> kb_;
+    std::map<std::string, std::unique_ptr<ActionController>> controllers_;  // by operator
+    std::atomic<MissionStatus> status_{MissionStatus::queued};
+    std::atomic<bool> ran_{false};
+
+    mutable std::mutex records_mutex_;  // guards plans_ and artifacts_
+    std::vector<nlohmann::json> plans_;
+    std::vector<Artifact> artifacts_;
+
+    std::mutex pause_mutex_;
+    std::condition_variable_any pause_cv_;
+    bool paused_ = false;
+};
+
+}  // namespace plansim::mission

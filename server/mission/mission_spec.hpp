@@ -1,0 +1,66 @@
+// What a client asks of a mission (the body of POST /missions, DESIGN.md's
+// "Mission spec"), read strictly: every field is optional, but a field that is
+// present must have the right type and value, and a field nobody knows is an
+// error, so that a typo never silently runs the default mission.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace plansim::mission {
+
+// A spec that does not fit; field() is a JSON path such as "faults[1].at".
+class SpecError : public std::runtime_error {
+public:
+    SpecError(std::string field, const std::string& message)
+        : std::runtime_error(field + ": " + message), field_(std::move(field)) {}
+    const std::string& field() const { return field_; }
+
+private:
+    std::string field_;
+};
+
+// An exogenous event in the simulated world, at sim time `at`. `args` holds the
+// type's own fields ("from"/"to" of block_path, "snr_db" of noise, ...).
+struct FaultSpec {
+    std::string id;  // "fault<N>" when the client gives none
+    double at = 0;
+    std::string type;  // block_path | close_door | clear | noise | kidnap | motor
+    nlohmann::json args = nlohmann::json::object();
+};
+
+struct RenderSpec {
+    bool video = false;
+    int width = 640, height = 480;
+    double fps = 10, playback_speed = 4;
+    std::string camera = "overview";
+    double snapshot_every_s = 0;  // 0: no periodic snapshots
+};
+
+struct MissionSpec {
+    std::string world = "campus";
+    std::vector<std::string> goals;              // PDDL literals; replace the world problem's goals
+    std::optional<std::string> domain, problem;  // PDDL text; replace the world's model
+    std::string replan_strategy = "on_failure";  // none | on_failure | validate
+    int max_replans = 5;
+    double planner_time_limit_s = 10;
+    std::optional<std::string> planner_command;  // external planner, "popf {domain} {problem}"
+    // The Dispatcher cancels an action running longer than its planned
+    // duration times (1 + overrun_fraction).
+    double overrun_fraction = 0.5;
+    std::vector<FaultSpec> faults;
+    RenderSpec render;
+    std::uint64_t seed = 1;
+};
+
+// Throws SpecError naming the field at fault.
+MissionSpec parse_mission_spec(const nlohmann::json& body);
+// The spec in the form parse_mission_spec reads, every field written.
+nlohmann::json to_json(const MissionSpec& spec);
+
+}  // namespace plansim::mission
