@@ -1,0 +1,94 @@
+// parse_mission_spec: defaults, every field, and errors that name the field.
+#include <gtest/gtest.h>
+
+#include "server/mission/mission_spec.hpp"
+
+namespace plansim::mission {
+namespace {
+
+using nlohmann::json;
+
+std::string error_field(const json& body) {
+    try {
+        parse_mission_spec(body);
+    } catch (const SpecError& e) {
+        return e.field();
+    }
+    return "(accepted)";
+}
+
+TEST(MissionSpec, EmptyBodyIsTheWorldsDefaultMission) {
+    const MissionSpec spec = parse_mission_spec(json::object());
+    EXPECT_EQ(spec.world, "campus");
+    EXPECT_TRUE(spec.goals.empty());
+    EXPECT_FALSE(spec.domain);
+    EXPECT_EQ(spec.replan_strategy, "on_failure");
+    EXPECT_EQ(spec.max_replans, 5);
+    EXPECT_EQ(spec.seed, 1u);
+    EXPECT_FALSE(spec.render.video);
+}
+
+TEST(MissionSpec, ReadsEveryField) {
+    const json body = json::parse(R"json({
+      "world": "campus", "goals": ["(notified wp1)", "(notified wp2)"],
+      "replan": {"strategy": "validate", "max_replans": 2},
+      "planner": {"time_limit_s": 3, "command": "popf {domain} {problem}"},
+      "dispatch": {"overrun_fraction": 0.25},
+      "faults": [{"at": 40.0, "type": "block_path", "from": "wp2", "to": "wp3"},
+                 {"id": "loud", "at": 0, "type": "noise", "waypoint": "wp3", "snr_db": -5}],
+      "render": {"video": true, "width": 320, "height": 240, "fps": 5, "playback_speed": 8,
+                 "camera": "lobby", "snapshot_every_s": 10},
+      "seed": 7})json");
+    const MissionSpec spec = parse_mission_spec(body);
+    EXPECT_EQ(spec.goals.size(), 2u);
+    EXPECT_EQ(spec.replan_strategy, "validate");
+    EXPECT_EQ(spec.max_replans, 2);
+    EXPECT_DOUBLE_EQ(spec.planner_time_limit_s, 3);
+    EXPECT_EQ(*spec.planner_command, "popf {domain} {problem}");
+    EXPECT_DOUBLE_EQ(spec.overrun_fraction, 0.25);
+    ASSERT_EQ(spec.faults.size(), 2u);
+    EXPECT_EQ(spec.faults[0].id, "fault1");
+    EXPECT_EQ(spec.faults[0].args, json({{"from", "wp2"}, {"to", "wp3"}}));
+    EXPECT_EQ(spec.faults[1].id, "loud");
+    EXPECT_DOUBLE_EQ(spec.faults[1].args["snr_db"].get<double>(), -5);
+    EXPECT_TRUE(spec.render.video);
+    EXPECT_EQ(spec.render.camera, "lobby");
+    EXPECT_EQ(spec.seed, 7u);
+    // to_json writes what parse reads.
+    const MissionSpec again = parse_mission_spec(to_json(spec));
+    EXPECT_EQ(to_json(again), to_json(spec));
+}
+
+TEST(MissionSpec, ErrorsNameTheField) {
+    EXPECT_EQ(error_field(json::array()), "(mission spec)");
+    EXPECT_EQ(error_field({{"wrold", "campus"}}), "wrold");
+    EXPECT_EQ(error_field({{"world", 3}}), "world");
+    EXPECT_EQ(error_field({{"world", "../etc"}}), "world");
+    EXPECT_EQ(error_field({{"goals", "(notified wp1)"}}), "goals");
+    EXPECT_EQ(error_field({{"goals", {"(notified wp1)", 2}}}), "goals[1]");
+    EXPECT_EQ(error_field({{"domain", "(define (domain d))"}}), "problem");
+    EXPECT_EQ(error_field({{"replan", {{"strategy", "sometimes"}}}}), "replan.strategy");
+    EXPECT_EQ(error_field({{"replan", {{"max_replans", -1}}}}), "replan.max_replans");
+    EXPECT_EQ(error_field({{"replan", {{"max_replans", 1.5}}}}), "replan.max_replans");
+    EXPECT_EQ(error_field({{"planner", {{"time_limit_s", 0}}}}), "planner.time_limit_s");
+    EXPECT_EQ(error_field({{"planner", {{"command", "popf"}}}}), "planner.command");
+    EXPECT_EQ(error_field({{"dispatch", {{"overrun", 1}}}}), "dispatch.overrun");
+    EXPECT_EQ(error_field({{"faults", {{{"at", 1}}}}}), "faults[0].type");
+    EXPECT_EQ(error_field({{"faults", {{{"at", -1}, {"type", "noise"}}}}}), "faults[0].at");
+    EXPECT_EQ(error_field({{"faults", {{{"type", "earthquake"}}}}}), "faults[0].type");
+    EXPECT_EQ(error_field({{"render", {{"fps", "ten"}}}}), "render.fps");
+    EXPECT_EQ(error_field({{"render", {{"width", 1}}}}), "render.width");
+    EXPECT_EQ(error_field({{"seed", -3}}), "seed");
+}
+
+TEST(MissionSpec, MessageSaysWhatIsExpected) {
+    try {
+        parse_mission_spec({{"replan", {{"strategy", "sometimes"}}}});
+        FAIL();
+    } catch (const SpecError& e) {
+        EXPECT_NE(std::string(e.what()).find("none, on_failure, validate"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace plansim::mission
