@@ -2,6 +2,7 @@
 // against the exam-reminder domain with distances and real planner runs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <thread>
 
 #include "planning/pddl/parser.hpp"
@@ -53,6 +54,363 @@ TEST(MissionRun, ExamReminderSucceedsWithEveryRoomNotified) {
     EXPECT_TRUE(sink.of_type("action_failed").empty());
     EXPECT_EQ(sink.events().back().type, "mission_finished");
     expect_plans_valid(run);
+}
+
+}  // namespace
+}  // namespace plansim::mission
+
+namespace plansim::mission {
+namespace {
+
+using testing::RecordingSink;
+
+const char* kTwoDomain = R"(
+  (define (domain two) (:requirements :durative-actions :typing)
+    (:types r)
+    (:predicates (ready ?x - r) (done ?x - r))
+    (:durative-action work :parameters (?x - r) :duration (= ?duration 5)
+      :condition (at start (ready ?x)) :effect (at end (done ?x)))))";
+const char* kTwoProblem = R"(
+  (define (problem p) (:domain two) (:objects a b - r)
+    (:init (ready a) (ready b)) (:goal (and (done a) (done b)))))";
+
+MissionSpec two_spec() {
+    MissionSpec spec;
+    spec.world = "symbolic";
+    spec.domain = kTwoDomain;
+    spec.problem = kTwoProblem;
+    return spec;
+}
+
+std::filesystem::path exam_world(const std::string& name, const nlohmann::json& controllers) {
+    return testing::make_world(name, {{"domain", "pddl/exam_reminder/domain_distance.pddl"},
+                                      {"problem", "pddl/exam_reminder/problem_distance.pddl"},
+                                      {"controllers", controllers}});
+}
+
+// The events without their wall time, which alone may differ between runs.
+std::vector<std::string> comparable(const std::vector<MissionEvent>& events) {
+    std::vector<std::string> out;
+    for (const MissionEvent& e : events) {
+        nlohmann::json j = to_json(e);
+        j.erase("wall_time");
+        out.push_back(j.dump());
+    }
+    return out;
+}
+
+// The first step of `plan_text` whose action starts with `prefix`, after `skip` of them.
+std::vector<std::string> step_args(const std::string& plan_text, const std::string& prefix, int skip) {
+    const plan::Plan plan = plan::parse_plan(plan_text, "plan");
+    for (const plan::PlanStep& s : plan.steps)
+        if (s.action.name == prefix && skip-- == 0) {
+            std::vector<std::string> args;
+            for (const auto& t : s.action.args) args.push_back(t.name);
+            return args;
+        }
+    return {};
+}
+
+TEST(Dispatcher, DispatchesEachActionAtItsPlannedTime) {
+    RecordingSink sink;
+    MissionRun run(exam_spec(), testing::test_world("exam_symbolic"), testing::artifact_dir("timing"), sink);
+    ASSERT_EQ(run.run({}).status, MissionStatus::succeeded);
+    const auto dispatched = sink.of_type("action_dispatched");
+    ASSERT_EQ(dispatched.size(), 10u);
+    for (const MissionEvent& e : dispatched)
+        EXPECT_NEAR(e.sim_time, e.data["planned_time"].get<double>(), 1e-9) << e.data.dump();
+    EXPECT_TRUE(sink.of_type("action_late").empty());
+}
+
+TEST(Dispatcher, RunsOverlappingActionsConcurrently) {
+    RecordingSink sink;
+    MissionRun run(two_spec(), testing::test_world("symbolic"), testing::artifact_dir("concurrent"), sink);
+    const MissionOutcome outcome = run.run({});
+    ASSERT_EQ(outcome.status, MissionStatus::succeeded) << outcome.reason;
+    const auto dispatched = sink.of_type("action_dispatched");
+    const auto achieved = sink.of_type("action_achieved");
+    ASSERT_EQ(dispatched.size(), 2u);
+    ASSERT_EQ(achieved.size(), 2u);
+    EXPECT_DOUBLE_EQ(dispatched[0].sim_time, 0);
+    EXPECT_DOUBLE_EQ(dispatched[1].sim_time, 0);
+    EXPECT_DOUBLE_EQ(achieved[0].sim_time, 5);
+    EXPECT_DOUBLE_EQ(achieved[1].sim_time, 5);
+    EXPECT_DOUBLE_EQ(outcome.sim_duration, 5);
+}
+
+TEST(Dispatcher, ReportsLateActionsWhenDurationsSpread) {
+    RecordingSink sink;
+    MissionSpec spec = exam_spec();
+    spec.overrun_fraction = 1.0;  // let every stretched action finish
+    spec.seed = 3;
+    MissionRun run(spec, exam_world("spread", {{"*", {{"type", "symbolic"}, {"duration_spread", 0.3}}}}),
+                   testing::artifact_dir("late"), sink);
+    const MissionOutcome outcome = run.run({});
+    ASSERT_EQ(outcome.status, MissionStatus::succeeded) << outcome.reason;
+    // A drive that takes longer makes the notification after it late, never early.
+    const auto late = sink.of_type("action_late");
+    EXPECT_FALSE(late.empty());
+    for (const MissionEvent& e : late) EXPECT_GT(e.data["delay"].get<double>(), 0);
+    for (const MissionEvent& e : sink.of_type("action_dispatched"))
+        EXPECT_GE(e.sim_time + 1e-9, e.data["planned_time"].get<double>());
+    EXPECT_TRUE(sink.of_type("precondition_false").empty());
+}
+
+TEST(Dispatcher, CancelsAnActionThatOverrunsItsPlannedDuration) {
+    RecordingSink sink;
+    MissionSpec spec = two_spec();
+    spec.overrun_fraction = 0.2;
+    spec.max_replans = 10;
+    MissionRun run(spec,
+                   testing::make_world("overrun", {{"controllers", {{"*", {{"type", "symbolic"}, {"duration_spread", 1.0}}}}}}),
+                   testing::artifact_dir("overrun"), sink);
+    const MissionOutcome outcome = run.run({});
+    const auto cancelled = sink.of_type("action_cancelled");
+    ASSERT_FALSE(cancelled.empty());
+    for (const MissionEvent& e : cancelled) {
+        EXPECT_NE(e.data["reason"].get<std::string>().find("ran past its planned duration of 5 s by more than 20%"),
+                  std::string::npos) << e.data.dump();
+        // Cancelled exactly when 5 s * 1.2 had passed since its dispatch.
+        for (const MissionEvent& d : sink.of_type("action_dispatched"))
+            if (d.data["id"] == e.data["id"]) {
+                EXPECT_NEAR(e.sim_time - d.sim_time, 6.0, 1e-9);
+            }
+    }
+    const auto replans = sink.of_type("replan");
+    ASSERT_FALSE(replans.empty());
+    EXPECT_NE(replans[0].data["cause"].get<std::string>().find("timeout (work"), std::string::npos);
+    EXPECT_EQ(outcome.status, MissionStatus::succeeded) << outcome.reason;
+}
+
+nlohmann::json flaky_notify() {
+    return {{"notify_waypoint", {{"type", "symbolic"}, {"failure_probability", 0.5}}}, {"*", {{"type", "symbolic"}}}};
+}
+
+TEST(Replanning, OnFailureReplansAfterAFailedAction) {
+    RecordingSink sink;
+    MissionSpec spec = exam_spec();
+    spec.max_replans = 20;
+    MissionRun run(spec, exam_world("flaky", flaky_notify()), testing::artifact_dir("on_failure"), sink);
+    const MissionOutcome outcome = run.run({});
+    ASSERT_EQ(outcome.status, MissionStatus::succeeded) << outcome.reason;
+    const auto failed = sink.of_type("action_failed");
+    ASSERT_FALSE(failed.empty());
+    EXPECT_EQ(outcome.replans, static_cast<int>(failed.size()));
+    EXPECT_EQ(run.plans().size(), failed.size() + 1);
+    for (const MissionEvent& e : failed) {
+        EXPECT_EQ(e.data["reason"], "the symbolic controller drew a failure");
+        EXPECT_TRUE(e.data["applied"]["add"].empty());  // notify applies nothing before its end
+    }
+    // Each re-plan starts from the knowledge base: a room notified already is no goal any more.
+    const pddl::Domain domain = pddl::read_domain_file(std::string(PLANSIM_SOURCE_DIR) +
+                                                       "/pddl/exam_reminder/domain_distance.pddl");
+    for (const nlohmann::json& p : run.plans()) {
+        if (p["index"].get<int>() == 0) continue;
+        EXPECT_NE(p["cause"].get<std::string>().find("action_failed (notify_waypoint"), std::string::npos);
+        const pddl::Problem problem = pddl::parse_problem(p["problem_pddl"].get<std::string>(), "problem", domain);
+        for (const pddl::Condition& goal : problem.goal.children)
+            EXPECT_EQ(std::count(problem.init.begin(), problem.init.end(), goal.atom), 0) << goal.atom.name;
+    }
+    expect_plans_valid(run);
+}
+
+TEST(Replanning, NoneFailsTheMissionAtTheFirstFailure) {
+    RecordingSink sink;
+    MissionSpec spec = exam_spec();
+    spec.replan_strategy = "none";
+    MissionRun run(spec, exam_world("flaky", flaky_notify()), testing::artifact_dir("none"), sink);
+    const MissionOutcome outcome = run.run({});
+    EXPECT_EQ(outcome.status, MissionStatus::failed);
+    EXPECT_NE(outcome.reason.find("action_failed (notify_waypoint"), std::string::npos) << outcome.reason;
+    EXPECT_EQ(outcome.replans, 0);
+    EXPECT_TRUE(sink.of_type("replan").empty());
+}
+
+TEST(Replanning, TheReplanLimitEndsAHopelessMission) {
+    RecordingSink sink;
+    MissionSpec spec = exam_spec();
+    spec.max_replans = 2;
+    MissionRun run(spec,
+                   exam_world("hopeless", {{"notify_waypoint", {{"type", "symbolic"}, {"failure_probability", 1.0}}},
+                                           {"*", {{"type", "symbolic"}}}}),
+                   testing::artifact_dir("limit"), sink);
+    const MissionOutcome outcome = run.run({});
+    EXPECT_EQ(outcome.status, MissionStatus::failed);
+    EXPECT_EQ(outcome.replans, 2);
+    EXPECT_EQ(outcome.reason.rfind("re-plan limit of 2 reached", 0), 0u) << outcome.reason;
+    EXPECT_EQ(sink.of_type("replan").size(), 2u);
+}
+
+// Scenario d: an exogenous change posted to the knowledge base mid-mission
+// (the corridor to the next room closed) is caught by validate before the
+// affected action is dispatched; on_failure only finds out when it is.
+struct ExogenousRun {
+    std::vector<std::string> closed;  // from, to
+    RecordingSink sink;
+    MissionOutcome outcome;
+    std::vector<nlohmann::json> plans;
+};
+
+void run_with_corridor_closed(const std::string& strategy, ExogenousRun& out) {
+    MissionSpec spec = exam_spec();
+    spec.replan_strategy = strategy;
+    MissionRun run(spec, testing::test_world("exam_symbolic"), testing::artifact_dir("exogenous_" + strategy), out.sink);
+    bool posted = false;
+    out.sink.on_each = [&](const MissionEvent& e) {
+        if (e.type == "plan_found" && out.closed.empty())
+            out.closed = step_args(e.data["plan"].get<std::string>(), "goto_waypoint", 1);
+        if (e.type == "action_achieved" && !posted) {
+            posted = true;
+            run.with_knowledge_base([&](auto& kb) {
+                kb.remove_fact("(connected " + out.closed[1] + " " + out.closed[2] + ")");
+            });
+        }
+    };
+    out.outcome = run.run({});
+    out.plans = run.plans();
+}
+
+TEST(Replanning, ValidateCatchesAnExogenousChangeBeforeDispatch) {
+    ExogenousRun r;
+    run_with_corridor_closed("validate", r);
+    ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason;
+    ASSERT_EQ(r.closed.size(), 3u);
+    const std::string corridor = "(connected " + r.closed[1] + " " + r.closed[2] + ")";
+    int exogenous = 0;
+    for (const MissionEvent& e : r.sink.of_type("fact_removed"))
+        if (e.data["fact"] == corridor) {
+            EXPECT_EQ(e.data["source"], "exogenous");
+            ++exogenous;
+        }
+    EXPECT_EQ(exogenous, 1);
+    ASSERT_EQ(r.sink.of_type("plan_invalid").size(), 1u);
+    EXPECT_TRUE(r.sink.of_type("precondition_false").empty());
+    EXPECT_TRUE(r.sink.of_type("action_failed").empty());
+    const std::string blocked = "(goto_waypoint kenny " + r.closed[1] + " " + r.closed[2] + ")";
+    for (const MissionEvent& e : r.sink.of_type("action_dispatched")) EXPECT_NE(e.data["action"], blocked);
+    ASSERT_EQ(r.plans.size(), 2u);
+    EXPECT_NE(r.plans[1]["cause"].get<std::string>().find("no longer holds"), std::string::npos);
+}
+
+TEST(Replanning, OnFailureFindsTheSameChangeOnlyAtDispatch) {
+    ExogenousRun r;
+    run_with_corridor_closed("on_failure", r);
+    ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason;
+    const auto refused = r.sink.of_type("precondition_false");
+    ASSERT_EQ(refused.size(), 1u);
+    EXPECT_EQ(refused[0].data["action"], "(goto_waypoint kenny " + r.closed[1] + " " + r.closed[2] + ")");
+    EXPECT_EQ(refused[0].data["condition"], "(connected " + r.closed[1] + " " + r.closed[2] + ")");
+    EXPECT_TRUE(r.sink.of_type("plan_invalid").empty());
+}
+
+TEST(MissionRun, SameSeedSameEventLog) {
+    auto once = [](std::uint64_t seed) {
+        RecordingSink sink;
+        MissionSpec spec = exam_spec();
+        spec.seed = seed;
+        spec.max_replans = 20;
+        MissionRun run(spec,
+                       exam_world("seeded", {{"notify_waypoint", {{"type", "symbolic"}, {"failure_probability", 0.3}}},
+                                             {"*", {{"type", "symbolic"}, {"duration_spread", 0.2}}}}),
+                       testing::artifact_dir("seeded"), sink);
+        run.run({});
+        EXPECT_EQ(comparable(sink.events()), comparable(run.events()));
+        return comparable(sink.events());
+    };
+    const auto first = once(11);
+    EXPECT_EQ(first, once(11));
+    EXPECT_NE(first, once(12));
+}
+
+TEST(MissionRun, CancelStopsTheRunningAction) {
+    RecordingSink sink;
+    std::stop_source stop;
+    MissionRun run(exam_spec(), testing::test_world("exam_symbolic"), testing::artifact_dir("cancel"), sink);
+    sink.on_each = [&](const MissionEvent& e) {
+        if (e.type == "action_enabled") stop.request_stop();
+    };
+    const MissionOutcome outcome = run.run(stop.get_token());
+    EXPECT_EQ(outcome.status, MissionStatus::cancelled);
+    EXPECT_EQ(run.status(), MissionStatus::cancelled);
+    ASSERT_EQ(sink.of_type("action_cancelled").size(), 1u);
+    EXPECT_EQ(sink.of_type("action_cancelled")[0].data["reason"], "mission cancelled");
+}
+
+TEST(MissionRun, PauseHoldsTheClockUntilResume) {
+    RecordingSink sink;
+    MissionRun run(exam_spec(), testing::test_world("exam_symbolic"), testing::artifact_dir("pause"), sink);
+    std::atomic<bool> paused{false};
+    sink.on_each = [&](const MissionEvent& e) {
+        if (e.type == "action_achieved" && !paused.exchange(true)) run.pause();
+    };
+    MissionOutcome outcome;
+    std::jthread worker([&] { outcome = run.run({}); });
+    while (!paused) std::this_thread::yield();
+    const double held = run.sim_time();
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    EXPECT_EQ(run.sim_time(), held);
+    EXPECT_EQ(run.status(), MissionStatus::executing);
+    run.resume();
+    worker.join();
+    EXPECT_EQ(outcome.status, MissionStatus::succeeded);
+    EXPECT_EQ(sink.of_type("mission_paused").size(), 1u);
+    EXPECT_EQ(sink.of_type("mission_resumed").size(), 1u);
+}
+
+TEST(MissionRun, GoalsOfTheSpecReplaceTheProblemsGoals) {
+    RecordingSink sink;
+    MissionSpec spec = exam_spec();
+    spec.goals = {"(notified wp3)"};
+    MissionRun run(spec, testing::test_world("exam_symbolic"), testing::artifact_dir("goals"), sink);
+    ASSERT_EQ(run.run({}).status, MissionStatus::succeeded);
+    EXPECT_EQ(sink.of_type("action_achieved").size(), 2u);
+}
+
+TEST(MissionRun, BadInputNamesTheField) {
+    RecordingSink sink;
+    MissionSpec spec = exam_spec();
+    spec.goals = {"(notified wp1)", "(notified wp9)"};
+    try {
+        MissionRun run(spec, testing::test_world("exam_symbolic"), testing::artifact_dir("bad"), sink);
+        FAIL();
+    } catch (const SpecError& e) {
+        EXPECT_EQ(e.field(), "goals[1]");
+        EXPECT_NE(std::string(e.what()).find("wp9"), std::string::npos) << e.what();
+    }
+    MissionSpec broken = two_spec();
+    broken.domain = "(define (domain two) (:predicates (p ?x)) (:action a :parameters (?x) :precondition (q ?x)))";
+    try {
+        MissionRun run(broken, testing::test_world("symbolic"), testing::artifact_dir("bad"), sink);
+        FAIL();
+    } catch (const SpecError& e) {
+        EXPECT_EQ(e.field(), "domain");
+        EXPECT_NE(std::string(e.what()).find(":1:"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(MissionRun(exam_spec(), testing::make_world("navigating", {{"controllers", {{"goto_waypoint", {{"type", "navigate"}}}}},
+                                                                          {"domain", "pddl/exam_reminder/domain_distance.pddl"},
+                                                                          {"problem", "pddl/exam_reminder/problem_distance.pddl"}}),
+                            testing::artifact_dir("bad"), sink),
+                 WorldError);
+    EXPECT_THROW(MissionRun(exam_spec(), testing::make_world("typo", {{"controllers", {{"*", {{"type", "symbolic"}, {"spread", 1}}}}},
+                                                                {"domain", "pddl/exam_reminder/domain_distance.pddl"},
+                                                                {"problem", "pddl/exam_reminder/problem_distance.pddl"}}),
+                            testing::artifact_dir("bad"), sink),
+                 WorldError);
+}
+
+TEST(MissionRun, PlansAndProblemsAreArtifacts) {
+    RecordingSink sink;
+    MissionRun run(exam_spec(), testing::test_world("exam_symbolic"), testing::artifact_dir("artifacts"), sink);
+    run.run({});
+    std::vector<std::string> kinds;
+    for (const Artifact& a : run.artifacts()) {
+        kinds.push_back(a.kind);
+        EXPECT_TRUE(std::filesystem::is_regular_file(a.path)) << a.path;
+    }
+    EXPECT_EQ(kinds, (std::vector<std::string>{"problem", "plan", "plan_graph"}));
+    const nlohmann::json plan = run.plans()[0];
+    EXPECT_EQ(plan["cause"], "initial");
+    EXPECT_TRUE(plan["graph"]["edges"].is_array());
 }
 
 }  // namespace

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "server/mission/events.hpp"
 
 namespace plansim::mission::testing {
@@ -48,6 +50,18 @@ inline std::filesystem::path test_world(const std::string& name) {
 inline std::filesystem::path artifact_dir(const std::string& test) {
     const auto dir = std::filesystem::path(PLANSIM_BINARY_DIR) / "test-artifacts/mission" / test;
     std::filesystem::remove_all(dir);
+    return dir;
+}
+
+// A world folder made for one test: `world` is its world.json; relative
+// "domain"/"problem" paths are taken from the source tree's root.
+inline std::filesystem::path make_world(const std::string& name, nlohmann::json world) {
+    const auto dir = std::filesystem::path(PLANSIM_BINARY_DIR) / "test-worlds" / name;
+    std::filesystem::create_directories(dir);
+    for (const char* key : {"domain", "problem"})
+        if (world.contains(key))
+            world[key] = (std::filesystem::path(PLANSIM_SOURCE_DIR) / world[key].get<std::string>()).string();
+    std::ofstream(dir / "world.json") << world.dump(2);
     return dir;
 }
 
