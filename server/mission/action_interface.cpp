@@ -58,18 +58,21 @@ ActionInterface::Outcome ActionInterface::begin(double now) {
         return fail(now, std::string("its at-start effects cannot be applied: ") + e.what());
     }
     execution_ = controller_.execute({id_, &action_, action_.duration(), now});
+    if (check_invariant(now) != Outcome::running) return outcome_;
     return step(now);
 }
 
-ActionInterface::Outcome ActionInterface::step(double now) {
+ActionInterface::Outcome ActionInterface::check_invariant(double now) {
     if (outcome_ != Outcome::running) return outcome_;
     const std::string broken =
         action_.first_false(knowledge_.evaluator(), knowledge_.kb().state(), TimeSpec::OverAll);
-    if (!broken.empty()) {
-        execution_->cancel(now);
-        return fail(now, "over-all condition " + broken + " became false");
-    }
-    if (now < execution_->next_wake()) return outcome_;
+    if (broken.empty()) return outcome_;
+    execution_->cancel(now);
+    return fail(now, "over-all condition " + broken + " became false");
+}
+
+ActionInterface::Outcome ActionInterface::step(double now) {
+    if (outcome_ != Outcome::running || now < execution_->next_wake()) return outcome_;
     const Progress p = execution_->step(now);
     if (p.state == Progress::State::failed) return fail(now, p.reason);
     if (p.state == Progress::State::succeeded) return finish(now);

@@ -25,6 +25,9 @@ public:
                     ActionController& controller, KnowledgeWriter& knowledge, EventLog& log);
 
     Outcome begin(double now);
+    // Fails the action when an over-all condition is false in the current state.
+    Outcome check_invariant(double now);
+    // Lets the controller act at `now`; on success, the at-end part.
     Outcome step(double now);
     void cancel(double now, const std::string& reason);
 

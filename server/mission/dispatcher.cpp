@@ -59,6 +59,10 @@ void Dispatcher::dispatch(std::size_t step, double now) {
 }
 
 void Dispatcher::step(double now) {
+    // Over-all conditions must hold up to now, so they are judged before the
+    // happenings of this instant (an invariant may end where another action's
+    // end deletes it), and again after them for the actions still running.
+    check_invariants(now);
     for (std::size_t i = 0; i < slots_.size(); ++i) {
         Slot& slot = slots_[i];
         if (!slot.action || slot.action->outcome() != ActionInterface::Outcome::running) continue;
@@ -73,6 +77,13 @@ void Dispatcher::step(double now) {
         if (outcome == ActionInterface::Outcome::achieved) happened_[PlanGraph::end_node(i)] = 1;
         if (outcome == ActionInterface::Outcome::failed) fail("action_failed", *slot.action);
     }
+    check_invariants(now);
+}
+
+void Dispatcher::check_invariants(double now) {
+    for (Slot& slot : slots_)
+        if (slot.action && slot.action->check_invariant(now) == ActionInterface::Outcome::failed)
+            fail("action_failed", *slot.action);
 }
 
 void Dispatcher::fail(std::string cause, const ActionInterface& a) {

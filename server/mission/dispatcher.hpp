@@ -72,6 +72,7 @@ private:
     };
     double planned_time(std::size_t step) const { return plan_start_ + plan_.steps[step].time; }
     bool dependencies_met(std::size_t step) const;
+    void check_invariants(double now);
     void fail(std::string cause, const ActionInterface& a);
 
     const plan::Plan& plan_;

@@ -10,50 +10,53 @@ namespace {
 using pddl::Condition;
 using pddl::TimeSpec;
 
-// Fluents an expression reads.
-void collect_reads(const pddl::NumericExpr& e, const state::Evaluator& ev,
-                   const state::Bindings& b, std::set<pddl::Atom>& out) {
-    if (e.kind == pddl::NumericExpr::Kind::Fluent) {
-        const pddl::Atom a = ev.ground(e.head, b);
-        if (std::none_of(a.args.begin(), a.args.end(), [](const pddl::Term& t) { return t.is_variable(); }))
-            out.insert(a);
+// `a` with the action's parameters replaced; none when a variable of a
+// quantifier remains (that atom has no single ground form).
+std::optional<pddl::Atom> ground(const pddl::Atom& a, const state::Bindings& b) {
+    pddl::Atom out = a;
+    for (auto& t : out.args) {
+        if (!t.is_variable()) continue;
+        auto it = b.find(t.name);
+        if (it == b.end()) return std::nullopt;
+        t.name = it->second;
     }
-    for (const auto& c : e.children) collect_reads(c, ev, b, out);
+    return out;
 }
 
-bool is_ground(const pddl::Atom& a) {
-    for (const auto& t : a.args)
-        if (t.is_variable()) return false;
-    return true;
+// Fluents an expression reads.
+void collect_reads(const pddl::NumericExpr& e, const state::Bindings& b, std::set<pddl::Atom>& out) {
+    if (e.kind == pddl::NumericExpr::Kind::Fluent)
+        if (auto a = ground(e.head, b)) out.insert(*a);
+    for (const auto& c : e.children) collect_reads(c, b, out);
 }
 
 // The literals of `c` for time point `t` (all of them when `t` is unset, as
 // for a plain action), positive or negative, and under or/imply/quantifiers
 // just read (they require nothing one supporter could give).
 void collect(const Condition& c, const TimeSpec* t, bool within_timed, bool positive,
-             bool exact, const state::Evaluator& ev, const state::Bindings& b, Footprint& out) {
+             bool exact, const state::Bindings& b, Footprint& out) {
     switch (c.kind) {
         case Condition::Kind::And:
-            for (const auto& child : c.children) collect(child, t, within_timed, positive, exact, ev, b, out);
+            for (const auto& child : c.children) collect(child, t, within_timed, positive, exact, b, out);
             return;
         case Condition::Kind::Timed:
             if (t && c.time != *t) return;
-            for (const auto& child : c.children) collect(child, t, true, positive, exact, ev, b, out);
+            for (const auto& child : c.children) collect(child, t, true, positive, exact, b, out);
             return;
         case Condition::Kind::Not:
-            for (const auto& child : c.children) collect(child, t, within_timed, !positive, exact, ev, b, out);
+            for (const auto& child : c.children) collect(child, t, within_timed, !positive, exact, b, out);
             return;
         case Condition::Kind::Atom: {
             if (t && !within_timed) return;  // durative: only under its own Timed node
-            const pddl::Atom a = ev.ground(c.atom, b);
-            if (!is_ground(a)) return;
-            if (!exact) out.reads.insert(a);
-            else (positive ? out.need_true : out.need_false).insert(a);
+            const std::optional<pddl::Atom> a = ground(c.atom, b);
+            if (!a) return;
+            if (!exact) out.reads.insert(*a);
+            else (positive ? out.need_true : out.need_false).insert(*a);
             return;
         }
         case Condition::Kind::Compare:
             if (t && !within_timed) return;
-            for (const auto& e : c.operands) collect_reads(e, ev, b, out.reads);
+            for (const auto& e : c.operands) collect_reads(e, b, out.reads);
             return;
         case Condition::Kind::Equality:
             return;
@@ -61,7 +64,7 @@ void collect(const Condition& c, const TimeSpec* t, bool within_timed, bool posi
         case Condition::Kind::Imply:
         case Condition::Kind::Exists:
         case Condition::Kind::Forall:
-            for (const auto& child : c.children) collect(child, t, within_timed, positive, false, ev, b, out);
+            for (const auto& child : c.children) collect(child, t, within_timed, positive, false, b, out);
             return;
     }
 }
@@ -113,11 +116,10 @@ state::Changes GroundAction::effects(const state::Evaluator& evaluator, const st
     return {};
 }
 
-Footprint GroundAction::footprint(const state::Evaluator& evaluator, TimeSpec t,
-                                  const state::Changes& changes) const {
+Footprint GroundAction::footprint(TimeSpec t, const state::Changes& changes) const {
     Footprint out;
     if (const pddl::Condition* c = condition(t)) {
-        collect(*c, durative_ ? &t : nullptr, false, true, true, evaluator, bindings_, out);
+        collect(*c, durative_ ? &t : nullptr, false, true, true, bindings_, out);
     }
     out.adds.insert(changes.adds.begin(), changes.adds.end());
     out.deletes.insert(changes.deletes.begin(), changes.deletes.end());

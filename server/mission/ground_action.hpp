@@ -41,8 +41,7 @@ public:
                            pddl::TimeSpec t, const state::State* start_state = nullptr) const;
     // What time point `t` needs and does, for the plan graph; `changes` are
     // its effects as they happened.
-    Footprint footprint(const state::Evaluator& evaluator, pddl::TimeSpec t,
-                        const state::Changes& changes) const;
+    Footprint footprint(pddl::TimeSpec t, const state::Changes& changes) const;
 
 private:
     const pddl::Condition* condition(pddl::TimeSpec t) const;

@@ -163,6 +163,9 @@ MissionRun::PlanAttempt MissionRun::make_plan(const std::string& cause, const st
     PlanAttempt out;
     knowledge::GeneratorOptions generator;
     generator.now = clock_.now();
+    // Goals that hold already stay goals, so that the plan must keep them
+    // (an undock at the start would otherwise leave a "docked" goal broken).
+    generator.open_goals_only = false;
     out.problem = knowledge::ProblemGenerator(*kb_).generate(generator);
     const std::string problem_text = pddl::to_pddl(out.problem);
     planner::PlanResult result;

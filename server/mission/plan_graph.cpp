@@ -82,8 +82,8 @@ PlanGraph::PlanGraph(const pddl::Domain& domain, const pddl::Problem& problem, c
         } catch (const state::EvalError&) {
             changes = {};  // an invalid plan: the graph keeps the edges it can know
         }
-        replayed[id].at = a.footprint(evaluator, t, changes);
-        if (t == TimeSpec::AtStart) replayed[id].over_all = a.footprint(evaluator, TimeSpec::OverAll, {});
+        replayed[id].at = a.footprint(t, changes);
+        if (t == TimeSpec::AtStart) replayed[id].over_all = a.footprint(TimeSpec::OverAll, {});
     }
 
     auto before = [&](size_t m, size_t n) {

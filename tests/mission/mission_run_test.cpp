@@ -201,15 +201,22 @@ TEST(Replanning, OnFailureReplansAfterAFailedAction) {
         EXPECT_EQ(e.data["reason"], "the symbolic controller drew a failure");
         EXPECT_TRUE(e.data["applied"]["add"].empty());  // notify applies nothing before its end
     }
-    // Each re-plan starts from the knowledge base: a room notified already is no goal any more.
+    // Each re-plan starts from the knowledge base as it is: the rooms notified
+    // before the failure are facts of its initial state.
     const pddl::Domain domain = pddl::read_domain_file(std::string(PLANSIM_SOURCE_DIR) +
                                                        "/pddl/exam_reminder/domain_distance.pddl");
     for (const nlohmann::json& p : run.plans()) {
         if (p["index"].get<int>() == 0) continue;
         EXPECT_NE(p["cause"].get<std::string>().find("action_failed (notify_waypoint"), std::string::npos);
         const pddl::Problem problem = pddl::parse_problem(p["problem_pddl"].get<std::string>(), "problem", domain);
-        for (const pddl::Condition& goal : problem.goal.children)
-            EXPECT_EQ(std::count(problem.init.begin(), problem.init.end(), goal.atom), 0) << goal.atom.name;
+        const auto notified = std::count_if(problem.init.begin(), problem.init.end(),
+                                            [](const pddl::Atom& a) { return a.name == "notified"; });
+        long before = 0;
+        for (const MissionEvent& e : sink.of_type("action_achieved"))
+            if (e.sim_time <= p["sim_time"].get<double>() &&
+                e.data["action"].get<std::string>().rfind("(notify_waypoint", 0) == 0)
+                ++before;
+        EXPECT_EQ(notified, before) << p["problem_pddl"];
     }
     expect_plans_valid(run);
 }
