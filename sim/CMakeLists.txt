@@ -8,3 +8,6 @@ target_compile_features(plansim_sim PUBLIC cxx_std_20)
 target_link_libraries(plansim_sim
   PUBLIC plansim::ode plansim::ompl nlohmann_json::nlohmann_json
   PRIVATE plansim::assimp plansim::opencv Threads::Threads)
+
+add_executable(plansim-sim ${CMAKE_CURRENT_SOURCE_DIR}/cli/plansim_sim.cpp)
+target_link_libraries(plansim-sim PRIVATE plansim_sim CLI11::CLI11)

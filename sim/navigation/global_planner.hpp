@@ -1,0 +1,49 @@
+// The global planner, move_base's global_planner: a collision-free path in
+// SE2 over an inflated occupancy grid, by OMPL (RRTConnect by default), then
+// shortened. Deterministic for a seed: OMPL's RNGs draw their seeds from one
+// process-wide generator, so each plan re-seeds it (ompl::RNG::setSeed)
+// and builds its planner under one lock.
+#pragma once
+
+#include "sim/map/occupancy_grid.hpp"
+#include "sim/world/world_spec.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace plansim::sim {
+
+struct GlobalPlannerOptions {
+  std::string algorithm = "rrtconnect";  // rrtconnect, rrt, rrtstar, prm, kpiece
+  double time_limit = 1.0;               // s of CPU per plan
+  // Distance between the states checked along a motion. OMPL's default (1 %
+  // of the space's extent, here about 0.5 m) steps straight through a 0.2 m
+  // wall, so it is set from the map's cell size.
+  double check_step = 0.025;             // m
+  bool simplify = true;
+};
+
+using Path = std::vector<Vec2>;
+
+class GlobalPlanner {
+ public:
+  // `map` must outlive the planner; it is read at every plan.
+  GlobalPlanner(const OccupancyGrid& map, GlobalPlannerOptions options = {});
+
+  // nullopt when no path was found within the time limit (or the start or
+  // goal cell is occupied).
+  std::optional<Path> plan(Pose2 from, Pose2 to, std::uint32_t seed) const;
+
+  // The names `algorithm` accepts.
+  static const std::vector<std::string>& algorithms();
+
+ private:
+  const OccupancyGrid& map_;
+  GlobalPlannerOptions options_;
+};
+
+double path_length(const Path& path);
+
+}  // namespace plansim::sim
