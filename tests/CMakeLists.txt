@@ -19,5 +19,6 @@ endfunction()
 
 plansim_add_tests(planning plansim_planning)
 if(NOT PLANSIM_PLANNING_ONLY)
+  plansim_add_tests(speech plansim_speech)
   plansim_add_tests(mission plansim_mission)
 endif()
