@@ -322,8 +322,8 @@ nlohmann::ordered_json world_file(const Layout& l) {
       {{"name", "lobby"}, {"eye", {-3.5, -2.5, 2.2}}, {"target", {3.0, 2.0, 0.5}}, {"fov_deg", 70}},
       {{"name", "top"}, {"eye", {11.0, -2.0, 45.0}}, {"target", {11.0, -1.99, 0.0}}, {"fov_deg", 60}},
   });
-  j["domain"] = "../../../pddl/exam_reminder/domain.pddl";
-  j["problem"] = "../../../pddl/exam_reminder/problem.pddl";
+  j["domain"] = "../../../pddl/exam_reminder/domain_distance.pddl";
+  j["problem"] = "../../../pddl/exam_reminder/problem_distance.pddl";
   j["controllers"] = {
       {"goto_waypoint", {{"type", "navigate"}}},
       {"notify_waypoint", {{"type", "speak"}, {"message", "The exam ends in {minutes} minutes."}}},

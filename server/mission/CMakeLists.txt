@@ -8,8 +8,11 @@ add_library(plansim_mission STATIC
   knowledge_writer.cpp
   mission_run.cpp
   mission_spec.cpp
+  physical_controllers.cpp
   plan_graph.cpp
   plan_monitor.cpp
+  pose_sensing.cpp
+  simulated_world.cpp
   symbolic_controller.cpp
   world.cpp)
-target_link_libraries(plansim_mission PUBLIC plansim_planning nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(plansim_mission PUBLIC plansim_planning plansim_sim plansim_speech nlohmann_json::nlohmann_json Threads::Threads)

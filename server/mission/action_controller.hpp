@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "planning/state/state.hpp"
 #include "server/mission/ground_action.hpp"
 
 namespace plansim::mission {
@@ -23,10 +24,15 @@ struct Progress {
     enum class State { running, succeeded, failed };
     State state = State::running;
     std::string reason;  // why it failed
+    // What the controller found out about the world (a corridor that is
+    // blocked: the waypoints are not connected), applied to the knowledge base.
+    state::Changes learned;
 
     static Progress running() { return {}; }
-    static Progress succeeded() { return {State::succeeded, ""}; }
-    static Progress failed(std::string why) { return {State::failed, std::move(why)}; }
+    static Progress succeeded() { return {State::succeeded, "", {}}; }
+    static Progress failed(std::string why, state::Changes learned = {}) {
+        return {State::failed, std::move(why), std::move(learned)};
+    }
 };
 
 // One action being carried out. Stepped on the sim clock; never sleeps.

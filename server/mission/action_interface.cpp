@@ -74,6 +74,10 @@ ActionInterface::Outcome ActionInterface::check_invariant(double now) {
 ActionInterface::Outcome ActionInterface::step(double now) {
     if (outcome_ != Outcome::running || now < execution_->next_wake()) return outcome_;
     const Progress p = execution_->step(now);
+    if (!p.learned.empty()) {
+        knowledge_.apply(p.learned, source() + " learned");
+        applied_.append(p.learned);
+    }
     if (p.state == Progress::State::failed) return fail(now, p.reason);
     if (p.state == Progress::State::succeeded) return finish(now);
     return outcome_;

@@ -87,8 +87,10 @@ GroundAction::GroundAction(const pddl::Domain& domain, const plan::PlanStep& ste
     if (parameters->size() != step.action.args.size())
         throw std::invalid_argument("plan step " + text_ + ": " + op_ + " takes " +
                                     std::to_string(parameters->size()) + " arguments");
-    for (size_t i = 0; i < parameters->size(); ++i)
+    for (size_t i = 0; i < parameters->size(); ++i) {
         bindings_[(*parameters)[i].name] = step.action.args[i].name;
+        arguments_.push_back(step.action.args[i].name);
+    }
 }
 
 const pddl::Condition* GroundAction::condition(TimeSpec t) const {

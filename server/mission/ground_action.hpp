@@ -29,6 +29,7 @@ public:
     const std::string& text() const { return text_; }
     const pddl::Name& op() const { return op_; }
     const state::Bindings& bindings() const { return bindings_; }
+    const std::vector<pddl::Name>& arguments() const { return arguments_; }
     bool durative() const { return durative_ != nullptr; }
     double duration() const { return duration_; }
 
@@ -51,6 +52,7 @@ private:
     const pddl::Action* plain_ = nullptr;
     pddl::Name op_;
     state::Bindings bindings_;
+    std::vector<pddl::Name> arguments_;
     double duration_ = 0;
     std::string text_;
 };

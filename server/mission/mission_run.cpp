@@ -1,6 +1,7 @@
 #include "server/mission/mission_run.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -12,7 +13,10 @@
 #include "planning/planner/planner.hpp"
 #include "server/mission/dispatcher.hpp"
 #include "server/mission/knowledge_writer.hpp"
+#include "server/mission/physical_controllers.hpp"
 #include "server/mission/plan_monitor.hpp"
+#include "server/mission/pose_sensing.hpp"
+#include "server/mission/simulated_world.hpp"
 #include "server/mission/symbolic_controller.hpp"
 
 namespace plansim::mission {
@@ -75,9 +79,16 @@ MissionRun::MissionRun(MissionSpec spec, std::filesystem::path world_dir, std::f
                 throw SpecError("goals[" + std::to_string(i) + "]", e.what());
             }
     }
-    if (!spec_.faults.empty())
-        throw SpecError("faults[0].type", spec_.faults[0].type +
-                                              " needs the simulated world, which this build of the loop does not have yet");
+    if (world_.simulated) {
+        simulated_ = std::make_unique<SimulatedWorld>(world_dir / "world.json", spec_.seed);
+        for (std::size_t i = 0; i < spec_.faults.size(); ++i)
+            simulated_->inject(spec_.faults[i], "faults[" + std::to_string(i) + "]");
+        if (!world_.sensing.empty())
+            sensing_ = std::make_unique<PoseSensing>(world_.sensing, kb_->domain(), simulated_->spec().robot_name);
+    } else if (!spec_.faults.empty()) {
+        throw SpecError("faults[0].type", spec_.faults[0].type + " needs a simulated world; " + world_.name +
+                                              " has no physical geometry");
+    }
     bind_controllers();
     std::filesystem::create_directories(artifact_dir_);
 }
@@ -89,12 +100,24 @@ void MissionRun::bind_controllers() {
         const ControllerConfig config = world_.controller_for(op);
         const std::string field = (world_.dir / "world.json").string() + ": controllers." +
                                   (world_.controllers.count(op) ? op : std::string("*"));
-        if (config.type != "symbolic")
+        if (config.type != "symbolic" && !simulated_)
             throw WorldError(field + ".type: the " + config.type + " controller (operator " + op +
-                             ") needs the simulation, which this build of the loop does not have yet");
+                             ") needs a simulated world; " + world_.name + " has no physical geometry");
         try {
-            controllers_[op] =
-                std::make_unique<SymbolicController>(parse_symbolic_options(config.options, field), spec_.seed);
+            if (config.type == "navigate")
+                controllers_[op] = std::make_unique<NavigateController>(
+                    *simulated_, kb_->domain(), parse_navigate_options(config.options, field));
+            else if (config.type == "speak")
+                controllers_[op] = std::make_unique<SpeakController>(
+                    *simulated_, parse_speak_options(config.options, field), artifact_dir_,
+                    [this](const std::string& kind, const std::filesystem::path& path) {
+                        std::lock_guard lock(records_mutex_);
+                        artifacts_.push_back({kind, path, clock_.now()});
+                    },
+                    spec_.seed);
+            else
+                controllers_[op] =
+                    std::make_unique<SymbolicController>(parse_symbolic_options(config.options, field), spec_.seed);
         } catch (const std::invalid_argument& e) {
             throw WorldError(e.what());
         }
@@ -135,6 +158,7 @@ MissionOutcome MissionRun::run(std::stop_token stop) {
     int replans = 0;
     std::string cause = "initial";
     set_status(MissionStatus::planning);
+    measure_distances(writer);
     while (true) {
         if (stop.stop_requested()) return finish(MissionStatus::cancelled, "cancelled", replans);
         apply_timed_literals(writer);
@@ -246,6 +270,7 @@ MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeW
         wait_while_paused(stop);
         const double now = clock_.now();
         apply_timed_literals(writer);
+        sync_world(writer);
         dispatcher.step(now);
         if (!dispatcher.running() && kb_->goals_open().empty()) return {Execution::End::goals_reached, ""};
         std::vector<std::size_t> ready = dispatcher.ready(now);
@@ -261,7 +286,7 @@ MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeW
             if (const auto& f = dispatcher.failure()) return {Execution::End::failed, describe(*f)};
             return {Execution::End::plan_done, ""};
         }
-        const double next = std::min(dispatcher.next_time(now), next_timed_literal());
+        const double next = std::min({dispatcher.next_time(now), next_timed_literal(), next_world_change()});
         if (next == kNever) return {Execution::End::failed, "the plan is stuck: nothing left can happen"};
         clock_.advance_to(std::max(next, now));
     }
@@ -318,7 +343,63 @@ void MissionRun::resume() {
 }
 
 void MissionRun::inject_fault(FaultSpec fault) {
-    throw SpecError("type", fault.type + " needs the simulated world, which this build of the loop does not have yet");
+    if (!simulated_) throw SpecError("type", fault.type + " needs a simulated world; " + world_.name + " has none");
+    if (fault.type != "noise" && fault.type != "clear") {
+        nlohmann::json j = fault.args;
+        j["type"] = fault.type;
+        try {
+            sim::parse_fault(j, "fault");  // checks the fields now, on the caller's thread
+        } catch (const std::exception& e) {
+            throw SpecError("fault", e.what());
+        }
+    }
+    std::lock_guard lock(faults_mutex_);
+    injected_.push_back(std::move(fault));
+}
+
+void MissionRun::sync_world(KnowledgeWriter& writer) {
+    if (!simulated_) return;
+    std::vector<FaultSpec> injected;
+    {
+        std::lock_guard lock(faults_mutex_);
+        injected.swap(injected_);
+    }
+    for (FaultSpec& f : injected) {
+        if (f.id.empty()) f.id = "injected" + std::to_string(clock_.now());
+        try {
+            simulated_->inject(f, "fault " + f.id);
+            log_.record(clock_.now(), "fault_injected", {{"id", f.id}, {"type", f.type}, {"at", f.at}});
+        } catch (const SpecError& e) {
+            log_.record(clock_.now(), "fault_rejected", {{"id", f.id}, {"type", f.type}, {"reason", e.what()}});
+        }
+    }
+    simulated_->advance_to(clock_.now());
+    for (const std::string& id : simulated_->apply_due_noise(clock_.now()))
+        log_.record(clock_.now(), "fault_applied", {{"id", id}, {"type", "noise"}});
+    for (const sim::SimEvent& e : simulated_->simulation().take_events())
+        log_.record(e.time, "sim_" + e.type, {{"detail", e.detail}});
+    if (sensing_) sensing_->update(*simulated_, writer);
+}
+
+// The problem's travel distances are a model; a simulated world has the real
+// ones. Every (distance a b) the knowledge base defines between two waypoints
+// of the world becomes the length of the shortest free path on its map.
+void MissionRun::measure_distances(KnowledgeWriter& writer) {
+    if (!simulated_ || !kb_->domain().find_function("distance")) return;
+    const sim::DistanceTable table = simulated_->simulation().distances();
+    for (const pddl::FluentValue& f : kb_->function_values("distance")) {
+        if (f.head.args.size() != 2) continue;
+        const auto a = std::find(table.waypoints.begin(), table.waypoints.end(), f.head.args[0].name);
+        const auto b = std::find(table.waypoints.begin(), table.waypoints.end(), f.head.args[1].name);
+        if (a == table.waypoints.end() || b == table.waypoints.end()) continue;
+        const auto& metres = table.metres[a - table.waypoints.begin()][b - table.waypoints.begin()];
+        if (metres && std::abs(*metres - f.value) > 1e-3)
+            writer.update(knowledge::Update::set_fluent(f.head, std::round(*metres * 1000) / 1000), "sensor map");
+    }
+}
+
+double MissionRun::next_world_change() const {
+    return simulated_ ? simulated_->next_noise_change() : kNever;
 }
 
 std::filesystem::path MissionRun::render_snapshot_now() {

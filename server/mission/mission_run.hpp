@@ -46,6 +46,8 @@ struct MissionOutcome {
 
 class KnowledgeWriter;
 class Dispatcher;
+class SimulatedWorld;
+class PoseSensing;
 
 class MissionRun {
 public:
@@ -67,8 +69,8 @@ public:
     // Thread-safe, also while run() is going.
     MissionStatus status() const { return status_.load(); }
     double sim_time() const { return clock_.now(); }
-    // Throws SpecError: a fault needs the simulated world, which this build
-    // of the loop does not have yet.
+    // Applied at the next step (or at fault.at if that lies ahead). Throws
+    // SpecError for a fault that does not fit (a symbolic world has none).
     void inject_fault(FaultSpec fault);
     void pause();
     void resume();
@@ -100,6 +102,10 @@ private:
     Execution execute(const PlanAttempt& attempt, KnowledgeWriter& writer, std::stop_token stop, int& next_id);
     bool plan_still_valid(Dispatcher& dispatcher, KnowledgeWriter& writer);
     void apply_timed_literals(KnowledgeWriter& writer);
+    // Brings the simulated world to the clock's time and the knowledge base to what it senses.
+    void sync_world(KnowledgeWriter& writer);
+    double next_world_change() const;
+    void measure_distances(KnowledgeWriter& writer);
     double next_timed_literal() const;
     void wait_while_paused(std::stop_token stop);
     void set_status(MissionStatus status);
@@ -112,6 +118,8 @@ private:
     EventLog log_;
     SimClock clock_;
     std::unique_ptr<knowledge::KnowledgeBase> kb_;
+    std::unique_ptr<SimulatedWorld> simulated_;  // none for a symbolic world
+    std::unique_ptr<PoseSensing> sensing_;
     std::map<std::string, std::unique_ptr<ActionController>> controllers_;  // by operator
     std::atomic<MissionStatus> status_{MissionStatus::queued};
     std::atomic<bool> ran_{false};
@@ -119,6 +127,9 @@ private:
     mutable std::mutex records_mutex_;  // guards plans_ and artifacts_
     std::vector<nlohmann::json> plans_;
     std::vector<Artifact> artifacts_;
+
+    std::mutex faults_mutex_;
+    std::vector<FaultSpec> injected_;  // posted by inject_fault, not yet applied
 
     std::mutex pause_mutex_;
     std::condition_variable_any pause_cv_;

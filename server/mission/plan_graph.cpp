@@ -127,14 +127,15 @@ PlanGraph::PlanGraph(const pddl::Domain& domain, const pddl::Problem& problem, c
             if (clash)
                 add_edge({m, n, PlanEdge::Kind::interference, 0, std::numeric_limits<double>::infinity(),
                           pddl::to_pddl(*clash)});
-            // An invariant holds until its action ends: a later destroyer waits for that end.
+            // An invariant holds until its action ends: a later destroyer waits
+            // for that end, even one the plan puts at the very same time.
             if (nodes_[m].kind == PlanNode::Kind::start) {
                 const size_t end = end_node(nodes_[m].step);
                 const Footprint& inv = replayed[m].over_all;
                 const pddl::Atom* broken = first_common(fn.deletes, inv.need_true);
                 if (!broken) broken = first_common(fn.adds, inv.need_false);
                 if (!broken) broken = first_common(fn.writes, inv.reads);
-                if (broken && before(end, n))
+                if (broken && nodes_[end].time <= nodes_[n].time + kSameTime)
                     add_edge({end, n, PlanEdge::Kind::interference, 0,
                               std::numeric_limits<double>::infinity(), pddl::to_pddl(*broken)});
             }

@@ -67,6 +67,20 @@ TEST(PlanGraph, InterferenceKeepsAnInvariantBeforeWhatBreaksIt) {
     EXPECT_EQ(e->reason, "(robot_at kenny wp1)");
 }
 
+TEST(PlanGraph, ADestroyerAtTheInvariantsVeryEndStillWaitsForIt) {
+    const Model m = exam_distance();
+    // The planner may start the next drive exactly when the notification ends.
+    const plan::Plan plan = plan::parse_plan(
+        "0.000: (goto_waypoint kenny wp0 wp1)  [70.000]\n"
+        "70.001: (notify_waypoint kenny wp1)  [20.000]\n"
+        "90.001: (goto_waypoint kenny wp1 wp2)  [60.000]\n",
+        "plan");
+    const PlanGraph g(m.domain, m.problem, plan);
+    const PlanEdge* e = find_edge(g, PlanGraph::end_node(1), PlanGraph::start_node(2));
+    ASSERT_TRUE(e);
+    EXPECT_EQ(e->kind, PlanEdge::Kind::interference);
+}
+
 TEST(PlanGraph, ExportsJsonAndDot) {
     const Model m = exam_distance();
     const plan::Plan plan = plan::parse_plan(

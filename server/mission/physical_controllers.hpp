@@ -1,0 +1,72 @@
+// The controllers that act in the simulated world.
+//   navigate (goto_waypoint): the goal waypoint's pose from the world; sim/'s
+//     OMPL planner and path follower drive the ODE robot. Achieved only when
+//     the sensed pose is within tolerance of the waypoint. Failed when the
+//     navigation ends blocked, unreachable or timed out, or when it has to
+//     re-plan around something in its corridor: then the knowledge base
+//     learns which waypoints the map no longer connects, and the task planner,
+//     not the path planner, chooses the way round.
+//   speak (notify_waypoint): the message is synthesised, played into the
+//     room with its noise and recognised (sim/speech); achieved only when the
+//     robot is in the room and the words heard match the message. The WAVs
+//     and the transcript are mission artifacts.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "planning/pddl/ast.hpp"
+#include "server/mission/action_controller.hpp"
+#include "server/mission/simulated_world.hpp"
+
+namespace plansim::mission {
+
+struct NavigateOptions {
+    std::string from_parameter = "?from", to_parameter = "?to";
+    double tolerance = 0.3;                       // m between the sensed pose and the waypoint
+    std::string connected_predicate = "connected";
+};
+
+class NavigateController : public ActionController {
+public:
+    // `domain` tells whether the connected predicate exists to learn about.
+    NavigateController(SimulatedWorld& world, const pddl::Domain& domain, NavigateOptions options);
+    std::unique_ptr<ActionExecution> execute(const ActionRequest& request) override;
+
+private:
+    SimulatedWorld& world_;
+    NavigateOptions options_;
+    bool learns_connections_;
+};
+
+struct SpeakOptions {
+    std::string message = speech::MessageTemplate::exam_reminder;
+    int minutes = 5;                      // said in the message ({minutes})
+    std::string waypoint_parameter = "";  // "": the operator's last parameter
+};
+
+using ArtifactCallback = std::function<void(const std::string& kind, const std::filesystem::path& path)>;
+
+class SpeakController : public ActionController {
+public:
+    SpeakController(SimulatedWorld& world, SpeakOptions options, std::filesystem::path artifact_dir,
+                    ArtifactCallback add_artifact, std::uint64_t seed);
+    std::unique_ptr<ActionExecution> execute(const ActionRequest& request) override;
+
+private:
+    SimulatedWorld& world_;
+    SpeakOptions options_;
+    std::filesystem::path artifact_dir_;
+    ArtifactCallback add_artifact_;
+    std::uint64_t seed_;
+};
+
+// The world file's options for each (the controller entry without "type");
+// throw std::invalid_argument naming `field`.
+NavigateOptions parse_navigate_options(const nlohmann::json& options, const std::string& field);
+SpeakOptions parse_speak_options(const nlohmann::json& options, const std::string& field);
+
+}  // namespace plansim::mission
