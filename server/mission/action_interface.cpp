@@ -75,8 +75,13 @@ ActionInterface::Outcome ActionInterface::step(double now) {
     if (outcome_ != Outcome::running || now < execution_->next_wake()) return outcome_;
     const Progress p = execution_->step(now);
     if (!p.learned.empty()) {
-        knowledge_.apply(p.learned, source() + " learned");
-        applied_.append(p.learned);
+        // What it learned about facts the knowledge base does not hold (or
+        // objects it does not have) changes nothing.
+        state::Changes learned = p.learned;
+        const state::State s = knowledge_.kb().state();
+        std::erase_if(learned.deletes, [&](const pddl::Atom& a) { return !s.holds(a); });
+        knowledge_.apply(learned, source() + " learned");
+        applied_.append(learned);
     }
     if (p.state == Progress::State::failed) return fail(now, p.reason);
     if (p.state == Progress::State::succeeded) return finish(now);

@@ -41,20 +41,30 @@ public:
     Progress step(double now) override {
         next_ = now + world_.control_period();
         const sim::NavigationStatus& nav = world_.simulation().navigation();
+        if (!failure_.empty()) return retreat(nav);
         if (nav.state == sim::NavigationState::running && nav.replans == 0) return Progress::running();
         if (nav.state == sim::NavigationState::reached) return check_arrival();
-        if (nav.state == sim::NavigationState::running) {  // re-planning around an obstacle
-            world_.simulation().cancel_navigation();
-            return Progress::failed("the way from " + from_ + " to " + to_ + " is blocked (" + nav.reason + ")",
-                                    learned());
-        }
-        return Progress::failed("navigation " + std::string(sim::to_string(nav.state)) + ": " + nav.reason,
-                                learned());
+        failure_ = nav.state == sim::NavigationState::running
+                       ? "the way from " + from_ + " to " + to_ + " is blocked (" + nav.reason + ")"
+                       : "navigation " + std::string(sim::to_string(nav.state)) + ": " + nav.reason;
+        learned_ = learned();
+        // Recovery, as move_base's: back to where the action began, so that
+        // the re-plan starts from a waypoint and the task planner picks the way round.
+        if (from_.empty()) return Progress::failed(failure_, learned_);
+        world_.simulation().navigate_to(from_);
+        return Progress::running();
     }
-
     void cancel(double) override { world_.simulation().cancel_navigation(); }
 
 private:
+    Progress retreat(const sim::NavigationStatus& nav) const {
+        if (nav.state == sim::NavigationState::running) return Progress::running();
+        const std::string back = nav.state == sim::NavigationState::reached
+                                     ? "; kenny went back to " + from_
+                                     : "; going back to " + from_ + " failed too (" + nav.reason + ")";
+        return Progress::failed(failure_ + back, learned_);
+    }
+
     Progress check_arrival() const {
         const sim::Pose2 sensed = world_.simulation().pose_estimate().pose;
         const sim::Pose2 goal = world_.spec().waypoint(to_).pose;
@@ -86,6 +96,8 @@ private:
     bool learns_;
     std::string from_, to_;
     double next_;
+    std::string failure_;     // why the drive failed, once it has
+    state::Changes learned_;  // what the map showed then
 };
 
 class SpeakExecution : public ActionExecution {

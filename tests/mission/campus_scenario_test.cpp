@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "planning/pddl/parser.hpp"
 #include "planning/plan/plan.hpp"
@@ -41,8 +42,10 @@ struct CampusRun {
     }
 };
 
-void run_campus(const nlohmann::json& body, const std::string& name, CampusRun& out) {
+void run_campus(const nlohmann::json& body, const std::string& name, CampusRun& out,
+                std::function<void(MissionRun&, const MissionEvent&)> hook = {}) {
     MissionRun run(parse_mission_spec(body), kCampus, testing::artifact_dir(name), out.sink);
+    if (hook) out.sink.on_each = [&](const MissionEvent& e) { hook(run, e); };
     out.outcome = run.run({});
     out.plans = run.plans();
     out.artifacts = run.artifacts();
@@ -75,6 +78,75 @@ TEST(CampusScenario, FiveRoomsVisitedAndEveryNotificationRecognised) {
         }
     EXPECT_EQ(transcripts, 5u);
     EXPECT_GT(r.outcome.sim_duration, 300);
+}
+
+bool removed_by_controller(const CampusRun& r, const std::string& fact) {
+    for (const MissionEvent& e : r.sink.of_type("fact_removed"))
+        if (e.data["fact"] == fact && e.data["source"].get<std::string>().find("learned") != std::string::npos)
+            return true;
+    return false;
+}
+
+// b. The east corridor (wp2-wp3) blocked: the drive fails, the knowledge base
+// learns the two are not connected, and the re-plan goes round by wp4.
+TEST(CampusScenario, BlockedCorridorIsDrivenRound) {
+    CampusRun r;
+    run_campus(nlohmann::json::parse(R"({"faults": [{"at": 0, "type": "block_path", "from": "wp2", "to": "wp3"}]})"),
+               "campus_blocked", r);
+    ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason << "\n" << r.trouble();
+    bool blocked = false;
+    for (const MissionEvent& e : r.sink.of_type("action_failed"))
+        blocked |= e.data["action"] == "(goto_waypoint kenny wp2 wp3)" &&
+                   e.data["reason"].get<std::string>().find("blocked") != std::string::npos;
+    EXPECT_TRUE(blocked) << r.trouble();
+    EXPECT_TRUE(removed_by_controller(r, "(connected wp2 wp3)"));
+    EXPECT_TRUE(removed_by_controller(r, "(connected wp3 wp2)"));
+    EXPECT_GE(r.outcome.replans, 1);
+    EXPECT_EQ(r.count("action_achieved", "(goto_waypoint kenny wp2 wp3)"), 0u);
+    EXPECT_EQ(r.count("action_achieved", "(notify_waypoint"), 5u);
+}
+
+// b. With both corridors into wp3 blocked there is no way round: the mission
+// fails, and says why.
+TEST(CampusScenario, NoWayRoundFailsWithTheReason) {
+    CampusRun r;
+    run_campus(nlohmann::json::parse(R"({"faults": [
+                   {"at": 0, "type": "block_path", "from": "wp2", "to": "wp3"},
+                   {"at": 0, "type": "block_path", "from": "wp3", "to": "wp4"}]})"),
+               "campus_no_way_round", r);
+    ASSERT_EQ(r.outcome.status, MissionStatus::failed) << r.trouble();
+    EXPECT_NE(r.outcome.reason.find("no plan"), std::string::npos) << r.outcome.reason << "\n" << r.trouble();
+    EXPECT_EQ(r.count("action_achieved", "(notify_waypoint kenny wp3)"), 0u);
+}
+
+// c. A noisy room: the notification is not recognised, the action fails and
+// the re-plan retries it; once the room is quiet again, it is heard.
+TEST(CampusScenario, NoisyRoomIsNotifiedAgainOnceQuiet) {
+    CampusRun r;
+    run_campus(nlohmann::json::parse(R"({"faults": [{"id": "loud", "at": 0, "type": "noise", "waypoint": "wp3", "snr_db": -5}]})"),
+               "campus_noisy", r, [](MissionRun& run, const MissionEvent& e) {
+                   if (e.type == "action_failed" && e.data["action"] == "(notify_waypoint kenny wp3)")
+                       run.inject_fault({"quiet", 0, "clear", {{"fault", "loud"}}});
+               });
+    ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason << "\n" << r.trouble();
+    const auto failed = r.sink.of_type("action_failed");
+    ASSERT_EQ(failed.size(), 1u) << r.trouble();
+    EXPECT_EQ(failed[0].data["action"], "(notify_waypoint kenny wp3)");
+    EXPECT_NE(failed[0].data["reason"].get<std::string>().find("did not hear"), std::string::npos);
+    EXPECT_EQ(r.outcome.replans, 1);
+    EXPECT_EQ(r.count("action_achieved", "(notify_waypoint kenny wp3)"), 1u);
+}
+
+// c. A room that stays noisy ends the mission within the re-plan limit.
+TEST(CampusScenario, RoomThatStaysNoisyEndsAtTheReplanLimit) {
+    CampusRun r;
+    run_campus(nlohmann::json::parse(R"({"replan": {"max_replans": 2},
+                   "faults": [{"at": 0, "type": "noise", "room": "room3", "snr_db": -8}]})"),
+               "campus_stays_noisy", r);
+    ASSERT_EQ(r.outcome.status, MissionStatus::failed) << r.trouble();
+    EXPECT_EQ(r.outcome.replans, 2);
+    EXPECT_EQ(r.outcome.reason.rfind("re-plan limit of 2 reached", 0), 0u) << r.outcome.reason;
+    EXPECT_EQ(r.count("action_failed", "(notify_waypoint kenny wp3)"), 3u) << r.trouble();
 }
 
 }  // namespace
