@@ -32,3 +32,13 @@ if(NOT PLANSIM_PLANNING_ONLY)
     COMMENT "Running the speech bench")
   add_dependencies(bench bench-speech)
 endif()
+
+# plansim-bench-mission (issue 7): the campus mission's simulated time over wall time.
+if(NOT PLANSIM_PLANNING_ONLY)
+  add_executable(plansim-bench-mission mission_bench.cpp)
+  target_link_libraries(plansim-bench-mission PRIVATE plansim_mission CLI11::CLI11)
+  target_compile_definitions(plansim-bench-mission PRIVATE PLANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_custom_target(bench-mission COMMAND plansim-bench-mission USES_TERMINAL
+    COMMENT "Running the mission bench (the five-room campus mission, without rendering)")
+  add_dependencies(bench bench-mission)
+endif()

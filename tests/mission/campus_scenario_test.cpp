@@ -80,6 +80,28 @@ TEST(CampusScenario, FiveRoomsVisitedAndEveryNotificationRecognised) {
     EXPECT_GT(r.outcome.sim_duration, 300);
 }
 
+// Same seed, same mission: the same event log, to the event (wall time aside),
+// physics, navigation and speech included.
+TEST(CampusScenario, SameSeedSameEventLog) {
+    auto log_of = [](const nlohmann::json& body) {
+        CampusRun r;
+        run_campus(body, "campus_seeded", r);
+        std::vector<std::string> out;
+        for (const MissionEvent& e : r.sink.events()) {
+            nlohmann::json j = to_json(e);
+            j.erase("wall_time");
+            out.push_back(j.dump());
+        }
+        return out;
+    };
+    const nlohmann::json body = nlohmann::json::parse(
+        R"json({"seed": 4, "goals": ["(notified wp2)", "(notified wp3)"],
+            "faults": [{"at": 0, "type": "noise", "waypoint": "wp2", "snr_db": -5}]})json");
+    const auto first = log_of(body);
+    EXPECT_GT(first.size(), 20u);
+    EXPECT_EQ(first, log_of(body));
+}
+
 bool removed_by_controller(const CampusRun& r, const std::string& fact) {
     for (const MissionEvent& e : r.sink.of_type("fact_removed"))
         if (e.data["fact"] == fact && e.data["source"].get<std::string>().find("learned") != std::string::npos)
