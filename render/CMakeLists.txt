@@ -1,0 +1,18 @@
+# plansim_render: offscreen OpenGL (OSMesa alone, never libGL), the HUD and
+# video with OpenCV, campus meshes with assimp. See README.md.
+find_package(glm REQUIRED)
+
+add_library(plansim_render STATIC
+  camera.cpp
+  gl_context.cpp
+  mesh_file.cpp
+  scene_description.cpp
+  scene_renderer.cpp
+  text.cpp
+  triangle_batch.cpp)
+target_link_libraries(plansim_render
+  PUBLIC plansim::opencv glm::glm Threads::Threads
+  PRIVATE plansim::osmesa plansim::assimp nlohmann_json::nlohmann_json)
+
+add_executable(plansim-render cli/plansim_render.cpp)
+target_link_libraries(plansim-render PRIVATE plansim_render CLI11::CLI11)

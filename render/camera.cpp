@@ -1,0 +1,72 @@
+#include "render/camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace plansim::render {
+namespace {
+
+constexpr double kOverviewFovDeg = 40;
+// Seen a little from the south, so walls show their height and read as walls.
+constexpr double kOverviewTiltDeg = 12;
+constexpr double kFollowBack = 3.2;
+constexpr double kFollowUp = 2.6;
+constexpr double kFollowFovDeg = 60;
+
+glm::vec3 to_glm(const Vec3& v) { return {float(v.x), float(v.y), float(v.z)}; }
+
+}  // namespace
+
+Camera::Camera(const SceneDescription& scene, const std::string& name)
+    : name_(name), bounds_min_(scene.bounds_min), bounds_max_(scene.bounds_max) {
+  if (name == "overview" || name == "follow") return;
+  auto it = std::find_if(scene.cameras.begin(), scene.cameras.end(), [&](const auto& c) { return c.name == name; });
+  if (it == scene.cameras.end()) {
+    std::string known = "overview, follow";
+    for (const auto& c : scene.cameras) known += ", " + c.name;
+    throw std::invalid_argument("camera '" + name + "': not one of " + known);
+  }
+  fixed_ = *it;
+}
+
+View Camera::view(const FrameState& frame, double aspect) const {
+  if (fixed_) {
+    View v;
+    v.view = glm::lookAt(to_glm(fixed_->eye), to_glm(fixed_->target), glm::vec3(0, 0, 1));
+    v.projection = glm::perspective(glm::radians(float(fixed_->fov_deg)), float(aspect), 0.1f, 500.0f);
+    return v;
+  }
+  return name_ == "follow" ? follow(frame.robot, aspect) : overview(aspect);
+}
+
+// Fits the bounds: the distance at which both the width and the depth of the
+// campus fill the field of view, plus a margin.
+View Camera::overview(double aspect) const {
+  const double cx = (bounds_min_.x + bounds_max_.x) / 2, cy = (bounds_min_.y + bounds_max_.y) / 2;
+  const double half_w = (bounds_max_.x - bounds_min_.x) / 2, half_h = (bounds_max_.y - bounds_min_.y) / 2;
+  const double tan_y = std::tan(kOverviewFovDeg * M_PI / 360);
+  const double distance = 1.04 * std::max(half_h / tan_y, half_w / (tan_y * aspect));
+  const double tilt = kOverviewTiltDeg * M_PI / 180;
+  const glm::vec3 target(float(cx), float(cy), 0);
+  const glm::vec3 eye(float(cx), float(cy - distance * std::sin(tilt)), float(distance * std::cos(tilt)));
+  View v;
+  v.view = glm::lookAt(eye, target, glm::vec3(0, 1, 0));
+  v.projection = glm::perspective(glm::radians(float(kOverviewFovDeg)), float(aspect), float(distance * 0.3),
+                                  float(distance * 2));
+  return v;
+}
+
+View Camera::follow(const Pose2& robot, double aspect) const {
+  const double c = std::cos(robot.yaw), s = std::sin(robot.yaw);
+  const glm::vec3 eye(float(robot.x - kFollowBack * c), float(robot.y - kFollowBack * s), float(kFollowUp));
+  const glm::vec3 target(float(robot.x + 1.5 * c), float(robot.y + 1.5 * s), 0.2f);
+  View v;
+  v.view = glm::lookAt(eye, target, glm::vec3(0, 0, 1));
+  v.projection = glm::perspective(glm::radians(float(kFollowFovDeg)), float(aspect), 0.1f, 200.0f);
+  return v;
+}
+
+}  // namespace plansim::render

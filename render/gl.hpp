@@ -1,0 +1,9 @@
+#pragma once
+// The one place render/ includes OpenGL. Debian's libOSMesa exports the whole
+// GL 4.5 core API itself, so prototypes link straight against it; no loader
+// and no libGL (which, linked beside OSMesa, makes every GL call fail).
+#ifndef GL_GLEXT_PROTOTYPES
+#define GL_GLEXT_PROTOTYPES 1
+#endif
+#include <GL/osmesa.h>
+#include <GL/glext.h>

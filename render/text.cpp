@@ -1,0 +1,23 @@
+#include "render/text.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+namespace plansim::render {
+namespace {
+constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+}
+
+void draw_text(cv::Mat& image, const std::string& text, cv::Point origin, const TextStyle& style) {
+  if (style.outline)
+    cv::putText(image, text, origin, kFont, style.scale, cv::Scalar(20, 20, 20), style.thickness + 2, cv::LINE_AA);
+  cv::putText(image, text, origin, kFont, style.scale, style.color, style.thickness, cv::LINE_AA);
+}
+
+cv::Size text_size(const std::string& text, const TextStyle& style, int* baseline) {
+  int base = 0;
+  auto size = cv::getTextSize(text, kFont, style.scale, style.thickness + (style.outline ? 2 : 0), &base);
+  if (baseline) *baseline = base;
+  return size;
+}
+
+}  // namespace plansim::render
