@@ -4,12 +4,17 @@ find_package(glm REQUIRED)
 
 add_library(plansim_render STATIC
   camera.cpp
+  demo_tour.cpp
   gl_context.cpp
+  hud.cpp
   mesh_file.cpp
+  mission_recorder.cpp
   scene_description.cpp
   scene_renderer.cpp
+  snapshot.cpp
   text.cpp
-  triangle_batch.cpp)
+  triangle_batch.cpp
+  video_writer.cpp)
 target_link_libraries(plansim_render
   PUBLIC plansim::opencv glm::glm Threads::Threads
   PRIVATE plansim::osmesa plansim::assimp nlohmann_json::nlohmann_json)

@@ -20,8 +20,10 @@ glm::vec3 to_glm(const Vec3& v) { return {float(v.x), float(v.y), float(v.z)}; }
 
 }  // namespace
 
-Camera::Camera(const SceneDescription& scene, const std::string& name)
-    : name_(name), bounds_min_(scene.bounds_min), bounds_max_(scene.bounds_max) {
+Camera::Camera(const SceneDescription& scene, const std::string& name, Insets insets)
+    : name_(name), bounds_min_(scene.bounds_min), bounds_max_(scene.bounds_max), insets_(insets) {
+  if (insets.top < 0 || insets.bottom < 0 || insets.top + insets.bottom > 0.8)
+    throw std::invalid_argument("camera insets must be non-negative and leave at least a fifth of the frame");
   if (name == "overview" || name == "follow") return;
   auto it = std::find_if(scene.cameras.begin(), scene.cameras.end(), [&](const auto& c) { return c.name == name; });
   if (it == scene.cameras.end()) {
@@ -48,13 +50,16 @@ View Camera::overview(double aspect) const {
   const double cx = (bounds_min_.x + bounds_max_.x) / 2, cy = (bounds_min_.y + bounds_max_.y) / 2;
   const double half_w = (bounds_max_.x - bounds_min_.x) / 2, half_h = (bounds_max_.y - bounds_min_.y) / 2;
   const double tan_y = std::tan(kOverviewFovDeg * M_PI / 360);
-  const double distance = 1.04 * std::max(half_h / tan_y, half_w / (tan_y * aspect));
+  const double visible = 1 - insets_.top - insets_.bottom;
+  const double distance = 1.04 * std::max(half_h / (tan_y * visible), half_w / (tan_y * aspect));
   const double tilt = kOverviewTiltDeg * M_PI / 180;
   const glm::vec3 target(float(cx), float(cy), 0);
   const glm::vec3 eye(float(cx), float(cy - distance * std::sin(tilt)), float(distance * std::cos(tilt)));
   View v;
   v.view = glm::lookAt(eye, target, glm::vec3(0, 1, 0));
-  v.projection = glm::perspective(glm::radians(float(kOverviewFovDeg)), float(aspect), float(distance * 0.3),
+  // Shifted in clip space so the campus is centred between the insets.
+  v.projection = glm::translate(glm::mat4(1), glm::vec3(0, float(insets_.bottom - insets_.top), 0)) *
+                 glm::perspective(glm::radians(float(kOverviewFovDeg)), float(aspect), float(distance * 0.3),
                                   float(distance * 2));
   return v;
 }
