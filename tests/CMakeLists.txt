@@ -18,3 +18,6 @@ function(plansim_add_tests dir lib)
 endfunction()
 
 plansim_add_tests(planning plansim_planning)
+if(NOT PLANSIM_PLANNING_ONLY)
+  plansim_add_tests(render plansim_render)
+endif()
