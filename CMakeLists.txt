@@ -101,6 +101,8 @@ if(NOT PLANSIM_PLANNING_ONLY)
   target_compile_options(plansim_sphinx INTERFACE ${SPHINX_CFLAGS_OTHER})
   add_library(plansim::sphinx ALIAS plansim_sphinx)
 
+  add_subdirectory(assets/generator)
+  add_subdirectory(sim)
   add_subdirectory(render)
 endif()
 
