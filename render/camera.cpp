@@ -12,8 +12,9 @@ namespace {
 constexpr double kOverviewFovDeg = 40;
 // Seen a little from the south, so walls show their height and read as walls.
 constexpr double kOverviewTiltDeg = 12;
-constexpr double kFollowBack = 3.2;
-constexpr double kFollowUp = 2.6;
+// High enough to look over the campus's walls into the next corridor.
+constexpr double kFollowBack = 3.5;
+constexpr double kFollowUp = 4.5;
 constexpr double kFollowFovDeg = 60;
 
 glm::vec3 to_glm(const Vec3& v) { return {float(v.x), float(v.y), float(v.z)}; }
@@ -67,7 +68,7 @@ View Camera::overview(double aspect) const {
 View Camera::follow(const Pose2& robot, double aspect) const {
   const double c = std::cos(robot.yaw), s = std::sin(robot.yaw);
   const glm::vec3 eye(float(robot.x - kFollowBack * c), float(robot.y - kFollowBack * s), float(kFollowUp));
-  const glm::vec3 target(float(robot.x + 1.5 * c), float(robot.y + 1.5 * s), 0.2f);
+  const glm::vec3 target(float(robot.x + 2.0 * c), float(robot.y + 2.0 * s), 0.0f);
   View v;
   v.view = glm::lookAt(eye, target, glm::vec3(0, 0, 1));
   v.projection = glm::perspective(glm::radians(float(kFollowFovDeg)), float(aspect), 0.1f, 200.0f);

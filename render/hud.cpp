@@ -167,7 +167,7 @@ void draw_timeline(cv::Mat& image, double sim_time, const HudState& hud, double 
     cv::rectangle(image, bar, timeline_color(item.state), cv::FILLED);
     cv::rectangle(image, bar, {30, 30, 30}, 1);
     const std::string label = fit(item.label, bar_style, bar.width - px(6, s));
-    if (label.size() > 3) draw_text(image, label, {bar.x + px(3, s), y + lane_height - px(4, s)}, bar_style);
+    if (label.size() > 5) draw_text(image, label, {bar.x + px(3, s), y + lane_height - px(4, s)}, bar_style);
   }
   for (double t : hud.replans) {
     const int x = x_of(t);

@@ -126,6 +126,7 @@ SceneDescription load_scene_description(const std::filesystem::path& world_file)
     room.name = r.string(r.field(j, at, "name"), at + ".name");
     const json* label = r.optional(j, "label");
     room.label = label ? r.string(*label, at + ".label") : room.name;
+    if (const json* waypoint = r.optional(j, "waypoint")) room.waypoint = r.string(*waypoint, at + ".waypoint");
     room.min = r.vec2(r.field(j, at, "min"), at + ".min");
     room.max = r.vec2(r.field(j, at, "max"), at + ".max");
     return room;

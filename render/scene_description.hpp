@@ -41,6 +41,7 @@ struct Waypoint {
 struct Room {
   std::string name;
   std::string label;
+  std::string waypoint;  // the waypoint inside it, if any
   Vec2 min;
   Vec2 max;
 };

@@ -1,6 +1,7 @@
 #include "render/scene_renderer.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <stdexcept>
 
@@ -294,20 +295,40 @@ void SceneRenderer::draw_labels(cv::Mat& image, const FrameState& frame, const g
     pixel = {int(std::lround((ndc.x * 0.5 + 0.5) * image.cols)), int(std::lround((0.5 - ndc.y * 0.5) * image.rows))};
     return true;
   };
-  const TextStyle room_style{0.40 * scale, cv::Scalar(70, 60, 50), 1, false};
-  for (const auto& room : scene_.rooms) {
-    cv::Point at;
-    if (to_pixel(room.min.x + 0.3, room.max.y - 0.3, 0.02, at))
-      draw_text(image, room.label, at + cv::Point(0, text_size(room.label, room_style).height), room_style);
-  }
+  // Labels are placed in order, each moved below its anchor when it would
+  // cover one already placed (the dock beside the lobby's waypoint).
+  std::vector<cv::Rect> placed_labels;
+  auto place = [&](const std::string& text, cv::Point anchor, const TextStyle& style, int above, int below) {
+    const cv::Size size = text_size(text, style);
+    for (int offset : {above, below}) {
+      const cv::Point origin = anchor + cv::Point(-size.width / 2, offset);
+      const cv::Rect box(origin.x, origin.y - size.height, size.width, size.height + 2);
+      const bool free = std::none_of(placed_labels.begin(), placed_labels.end(),
+                                     [&](const cv::Rect& other) { return (box & other).area() > 0; });
+      if (free || offset == below) {
+        draw_text(image, text, origin, style);
+        placed_labels.push_back(box);
+        return;
+      }
+    }
+  };
   const TextStyle waypoint_style{0.42 * scale, cv::Scalar(255, 255, 255), 1, true};
   for (const auto& wp : scene_.waypoints) {
     cv::Point at;
-    const std::string text = wp.label == wp.name ? wp.name : wp.name + " " + wp.label;
-    if (to_pixel(wp.pose.x, wp.pose.y, 0.05, at)) {
-      const cv::Size size = text_size(text, waypoint_style);
-      draw_text(image, text, at + cv::Point(-size.width / 2, int(-12 * scale)), waypoint_style);
-    }
+    if (!to_pixel(wp.pose.x, wp.pose.y, 0.05, at)) continue;
+    // A room's own label names it; its waypoint then needs only its name.
+    const bool in_room = std::any_of(scene_.rooms.begin(), scene_.rooms.end(), [&](const Room& r) { return r.waypoint == wp.name; });
+    const bool same = std::equal(wp.label.begin(), wp.label.end(), wp.name.begin(), wp.name.end(),
+                                 [](char a, char b) { return std::tolower(a) == std::tolower(b); });
+    const std::string text = in_room || same ? (same ? wp.label : wp.name) : wp.name + " " + wp.label;
+    place(text, at, waypoint_style, int(-12 * scale), int(26 * scale));
+  }
+  const TextStyle room_style{0.40 * scale, cv::Scalar(70, 60, 50), 1, false};
+  for (const auto& room : scene_.rooms) {
+    cv::Point at;
+    // Along the room's south wall, clear of the waypoint near its middle.
+    if (to_pixel((room.min.x + room.max.x) / 2, room.min.y + 0.5, 0.02, at))
+      place(room.label, at, room_style, 0, int(-14 * scale));
   }
   const TextStyle robot_style{0.45 * scale, cv::Scalar(40, 220, 255), 1, true};
   cv::Point at;
