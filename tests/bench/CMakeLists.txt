@@ -23,3 +23,12 @@ if(PLANSIM_TESTS)
   target_link_libraries(child_run_test PRIVATE GTest::gtest_main)
   gtest_discover_tests(child_run_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endif()
+
+# The render bench (issue 5): `cmake --build BUILD --target bench-render`.
+if(NOT PLANSIM_PLANNING_ONLY)
+  add_executable(plansim-bench-render render_bench.cpp)
+  target_link_libraries(plansim-bench-render PRIVATE plansim_render CLI11::CLI11)
+  target_compile_definitions(plansim-bench-render PRIVATE PLANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_custom_target(bench-render COMMAND plansim-bench-render USES_TERMINAL COMMENT "Running the render bench")
+  add_dependencies(bench bench-render)
+endif()
