@@ -261,7 +261,11 @@ cv::Mat SceneRenderer::render(const FrameState& frame, const Camera& camera) {
   glClearColor(palette::background.r, palette::background.g, palette::background.b, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glUseProgram(g.program);
-  glUniformMatrix4fv(g.view_projection, 1, GL_FALSE, glm::value_ptr(view_projection));
+  // Drawn upside down, so that GL's bottom-up rows read back as the image's
+  // top-down ones with no flip pass; the mirror turns the winding round.
+  const glm::mat4 mirrored = glm::scale(glm::mat4(1), glm::vec3(1, -1, 1)) * view_projection;
+  glFrontFace(GL_CW);
+  glUniformMatrix4fv(g.view_projection, 1, GL_FALSE, glm::value_ptr(mirrored));
   glUniform1i(g.grid, 1);
   g.floor.draw();
   glUniform1i(g.grid, 0);
@@ -272,15 +276,13 @@ cv::Mat SceneRenderer::render(const FrameState& frame, const Camera& camera) {
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g.resolve_fbo);
   glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, g.resolve_fbo);
-  cv::Mat upside_down(h, w, CV_8UC3);
+  cv::Mat image(h, w, CV_8UC3);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_BGR, GL_UNSIGNED_BYTE, upside_down.data);
+  glReadPixels(0, 0, w, h, GL_BGR, GL_UNSIGNED_BYTE, image.data);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (const GLenum error = glGetError(); error != GL_NO_ERROR)
     throw std::runtime_error("OpenGL error " + std::to_string(error) + " while rendering a frame");
 
-  cv::Mat image;
-  cv::flip(upside_down, image, 0);
   draw_labels(image, frame, view_projection);
   return image;
 }

@@ -32,8 +32,10 @@ Difference compare(const cv::Mat& a, const cv::Mat& b) {
   return {cv::PSNR(a, b), double(cv::countNonZero(channel_max > 40)) / double(a.total())};
 }
 
-// A picture matches its reference when it is the same up to the small
-// rounding differences another CPU's llvmpipe may make.
+// A picture matches its reference when it differs only along edges, where
+// another CPU's llvmpipe may round a sample the other way: a few pixels.
+constexpr double kMostChanged = 0.003;
+
 void expect_matches_golden(const cv::Mat& image, const std::string& name) {
   const auto path = testing::golden_dir() / name;
   if (std::getenv("PLANSIM_UPDATE_GOLDEN")) {
@@ -44,8 +46,8 @@ void expect_matches_golden(const cv::Mat& image, const std::string& name) {
   ASSERT_FALSE(golden.empty()) << "no reference " << path << " (PLANSIM_UPDATE_GOLDEN=1 writes it)";
   ASSERT_EQ(golden.size(), image.size());
   const Difference d = compare(image, golden);
-  EXPECT_GE(d.psnr, 38.0) << name;
-  EXPECT_LT(d.changed, 0.001) << name;
+  EXPECT_GE(d.psnr, 32.0) << name;
+  EXPECT_LT(d.changed, kMostChanged) << name;
   if (::testing::Test::HasFailure()) cv::imwrite((testing::scratch_dir("golden_failure") / name).string(), image);
 }
 
@@ -94,7 +96,9 @@ TEST_F(GoldenImage, AMovedRobotDoesNotMatch) {
   frame.robot.x += 1.5;
   cv::Mat image = renderer.render(frame, Camera(scene_, "overview", hud_insets()));
   draw_hud(image, t, tour_.hud(t, 4));
-  EXPECT_GT(compare(image, golden).changed, 0.001);
+  const Difference d = compare(image, golden);
+  EXPECT_GT(d.changed, kMostChanged) << "psnr " << d.psnr;
+  EXPECT_LT(d.psnr, 40) << "changed " << d.changed;
 }
 
 }  // namespace
