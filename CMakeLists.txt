@@ -104,6 +104,7 @@ if(NOT PLANSIM_PLANNING_ONLY)
   add_subdirectory(assets/generator)
   add_subdirectory(sim)
   add_subdirectory(sim/speech)
+  add_subdirectory(render)
   add_subdirectory(server)
 endif()
 
