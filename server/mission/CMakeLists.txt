@@ -6,6 +6,7 @@ add_library(plansim_mission STATIC
   events.cpp
   ground_action.cpp
   knowledge_writer.cpp
+  mission_recording.cpp
   mission_run.cpp
   mission_spec.cpp
   physical_controllers.cpp
@@ -15,4 +16,4 @@ add_library(plansim_mission STATIC
   simulated_world.cpp
   symbolic_controller.cpp
   world.cpp)
-target_link_libraries(plansim_mission PUBLIC plansim_planning plansim_sim plansim_speech nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(plansim_mission PUBLIC plansim_planning plansim_sim plansim_speech plansim_render nlohmann_json::nlohmann_json Threads::Threads)

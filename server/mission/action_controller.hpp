@@ -8,6 +8,8 @@
 #include <memory>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "planning/state/state.hpp"
 #include "server/mission/ground_action.hpp"
 
@@ -27,11 +29,16 @@ struct Progress {
     // What the controller found out about the world (a corridor that is
     // blocked: the waypoints are not connected), applied to the knowledge base.
     state::Changes learned;
+    // What the controller observed, for the achieved/failed event ("said", "heard", ...).
+    nlohmann::json details = nlohmann::json::object();
 
     static Progress running() { return {}; }
-    static Progress succeeded() { return {State::succeeded, "", {}}; }
-    static Progress failed(std::string why, state::Changes learned = {}) {
-        return {State::failed, std::move(why), std::move(learned)};
+    static Progress succeeded(nlohmann::json details = nlohmann::json::object()) {
+        return {State::succeeded, "", {}, std::move(details)};
+    }
+    static Progress failed(std::string why, state::Changes learned = {},
+                           nlohmann::json details = nlohmann::json::object()) {
+        return {State::failed, std::move(why), std::move(learned), std::move(details)};
     }
 };
 

@@ -83,6 +83,7 @@ ActionInterface::Outcome ActionInterface::step(double now) {
         knowledge_.apply(learned, source() + " learned");
         applied_.append(learned);
     }
+    details_ = p.details;
     if (p.state == Progress::State::failed) return fail(now, p.reason);
     if (p.state == Progress::State::succeeded) return finish(now);
     return outcome_;
@@ -102,6 +103,7 @@ ActionInterface::Outcome ActionInterface::finish(double now) {
     nlohmann::json data = describe();
     data["applied"] = to_json(applied_);
     data["duration"] = now - start_time_;
+    if (!details_.empty()) data["details"] = details_;
     log_.record(now, "action_achieved", data);
     return outcome_ = Outcome::achieved;
 }
@@ -111,6 +113,7 @@ ActionInterface::Outcome ActionInterface::fail(double now, std::string reason) {
     nlohmann::json data = describe();
     data["reason"] = reason_;
     data["applied"] = to_json(applied_);
+    if (!details_.empty()) data["details"] = details_;
     log_.record(now, "action_failed", data);
     return outcome_ = Outcome::failed;
 }

@@ -135,6 +135,21 @@ std::vector<plan::PlanStep> Dispatcher::remaining_steps() const {
     return out;
 }
 
+std::vector<Dispatcher::StepView> Dispatcher::steps() const {
+    std::vector<StepView> out;
+    for (std::size_t i = 0; i < slots_.size(); ++i) {
+        const plan::PlanStep& s = plan_.steps[i];
+        StepView v{plan::to_text(s.action), planned_time(i), planned_time(i) + s.duration.value_or(0), std::nullopt};
+        if (const auto& a = slots_[i].action) {
+            v.outcome = a->outcome();
+            v.start = a->start_time();
+            v.end = std::max(v.end - planned_time(i) + v.start, v.start);
+        }
+        out.push_back(std::move(v));
+    }
+    return out;
+}
+
 std::vector<PendingEnd> Dispatcher::pending_ends() const {
     std::vector<PendingEnd> out;
     for (const Slot& slot : slots_)

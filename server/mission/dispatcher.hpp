@@ -65,6 +65,14 @@ public:
     std::vector<plan::PlanStep> remaining_steps() const;
     std::vector<PendingEnd> pending_ends() const;
 
+    // Every step as the HUD shows it: planned times, and what became of it.
+    struct StepView {
+        std::string action;
+        double start = 0, end = 0;  // absolute sim time
+        std::optional<ActionInterface::Outcome> outcome;  // none: not dispatched
+    };
+    std::vector<StepView> steps() const;
+
 private:
     struct Slot {
         std::unique_ptr<ActionInterface> action;  // once dispatched

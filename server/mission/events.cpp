@@ -56,7 +56,13 @@ void EventLog::record(double sim_time, std::string type, nlohmann::json data) {
     event.type = std::move(type);
     event.data = std::move(data);
     events_.push_back(event);
+    if (tap_) tap_(event);
     sink_.on_event(event);  // a copy: a re-entrant record may grow events_
+}
+
+void EventLog::set_tap(std::function<void(const MissionEvent&)> tap) {
+    std::lock_guard lock(mutex_);
+    tap_ = std::move(tap);
 }
 
 std::vector<MissionEvent> EventLog::events() const {

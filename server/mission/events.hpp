@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <string_view>
@@ -48,10 +49,13 @@ public:
     explicit EventLog(EventSink& sink) : sink_(sink) {}
 
     void record(double sim_time, std::string type, nlohmann::json data = nlohmann::json::object());
+    // Also told of every event, before the sink (the mission's own HUD).
+    void set_tap(std::function<void(const MissionEvent&)> tap);
     std::vector<MissionEvent> events() const;
 
 private:
     EventSink& sink_;
+    std::function<void(const MissionEvent&)> tap_;
     mutable std::recursive_mutex mutex_;
     std::vector<MissionEvent> events_;
 };

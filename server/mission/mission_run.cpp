@@ -14,6 +14,7 @@
 #include "server/mission/dispatcher.hpp"
 #include "server/mission/knowledge_writer.hpp"
 #include "server/mission/physical_controllers.hpp"
+#include "server/mission/mission_recording.hpp"
 #include "server/mission/plan_monitor.hpp"
 #include "server/mission/pose_sensing.hpp"
 #include "server/mission/simulated_world.hpp"
@@ -85,6 +86,12 @@ MissionRun::MissionRun(MissionSpec spec, std::filesystem::path world_dir, std::f
             simulated_->inject(spec_.faults[i], "faults[" + std::to_string(i) + "]");
         if (!world_.sensing.empty())
             sensing_ = std::make_unique<PoseSensing>(world_.sensing, kb_->domain(), simulated_->spec().robot_name);
+        if (spec_.render.video || spec_.render.snapshot_every_s > 0) {
+            recording_ = std::make_unique<MissionRecording>(spec_.render, world_dir / "world.json", artifact_dir_);
+            log_.set_tap([recording = recording_.get()](const MissionEvent& e) { recording->on_event(e); });
+        }
+    } else if (spec_.render.video || spec_.render.snapshot_every_s > 0) {
+        throw SpecError("render", "world " + world_.name + " has no physical geometry to render");
     } else if (!spec_.faults.empty()) {
         throw SpecError("faults[0].type", spec_.faults[0].type + " needs a simulated world; " + world_.name +
                                               " has no physical geometry");
@@ -132,6 +139,7 @@ void MissionRun::set_status(MissionStatus status) {
 
 MissionOutcome MissionRun::finish(MissionStatus status, std::string reason, int replans) {
     set_status(status);
+    finish_recording();
     std::size_t plan_count;
     {
         std::lock_guard lock(records_mutex_);
@@ -282,6 +290,7 @@ MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeW
             if (dispatcher.failure()) break;
             dispatcher.dispatch(step, now);
         }
+        record_frame(dispatcher);
         if (dispatcher.finished()) {
             if (const auto& f = dispatcher.failure()) return {Execution::End::failed, describe(*f)};
             return {Execution::End::plan_done, ""};
@@ -403,7 +412,68 @@ double MissionRun::next_world_change() const {
 }
 
 std::filesystem::path MissionRun::render_snapshot_now() {
-    throw std::runtime_error("rendering is not part of this build of the loop yet");
+    if (!recording_)
+        throw std::runtime_error("this mission renders nothing: its spec asks for no video and no snapshots");
+    std::future<std::filesystem::path> done;
+    {
+        std::lock_guard lock(snapshot_mutex_);
+        if (is_final(status())) throw std::runtime_error("the mission has ended");
+        done = snapshot_requests_.emplace_back().get_future();
+    }
+    return done.get();
+}
+
+void MissionRun::record_frame(const Dispatcher& dispatcher) {
+    if (!recording_) return;
+    std::vector<render::TimelineItem> timeline;
+    std::string action;
+    double progress = 0;
+    const double now = clock_.now();
+    for (const Dispatcher::StepView& s : dispatcher.steps()) {
+        render::TimelineItem item{s.action, s.start, s.end, render::ActionState::pending};
+        if (s.outcome == ActionInterface::Outcome::running) {
+            item.state = render::ActionState::running;
+            action = s.action;
+            progress = s.end > s.start ? std::clamp((now - s.start) / (s.end - s.start), 0.0, 1.0) : 1.0;
+        } else if (s.outcome == ActionInterface::Outcome::achieved) {
+            item.state = render::ActionState::done;
+        } else if (s.outcome) {
+            item.state = render::ActionState::failed;
+        }
+        timeline.push_back(std::move(item));
+    }
+    recording_->set_timeline(std::move(timeline), action, progress);
+    const sim::WorldSnapshot world = simulated_->simulation().snapshot();
+    recording_->observe(world);
+    std::vector<std::promise<std::filesystem::path>> requests;
+    {
+        std::lock_guard lock(snapshot_mutex_);
+        requests.swap(snapshot_requests_);
+    }
+    for (auto& request : requests) {
+        const render::SnapshotRecord shot = recording_->snapshot(world);
+        {
+            std::lock_guard lock(records_mutex_);
+            artifacts_.push_back({"snapshot", shot.path, shot.sim_time});
+        }
+        request.set_value(shot.path);
+    }
+}
+
+void MissionRun::finish_recording() {
+    if (!recording_) return;
+    {
+        std::lock_guard lock(snapshot_mutex_);
+        for (auto& request : snapshot_requests_)
+            request.set_exception(std::make_exception_ptr(std::runtime_error("the mission has ended")));
+        snapshot_requests_.clear();
+    }
+    const render::RecordingSummary summary = recording_->finish();
+    std::lock_guard lock(records_mutex_);
+    for (const render::SnapshotRecord& s : summary.snapshots)
+        if (std::none_of(artifacts_.begin(), artifacts_.end(), [&](const Artifact& a) { return a.path == s.path; }))
+            artifacts_.push_back({"snapshot", s.path, s.sim_time});
+    if (!summary.video.empty()) artifacts_.push_back({"video", summary.video, clock_.now()});
 }
 
 void MissionRun::add_artifact(std::string kind, const std::string& name, const std::string& content) {

@@ -13,6 +13,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <future>
 #include <optional>
 #include <stop_token>
 #include <string>
@@ -48,6 +49,7 @@ class KnowledgeWriter;
 class Dispatcher;
 class SimulatedWorld;
 class PoseSensing;
+class MissionRecording;
 
 class MissionRun {
 public:
@@ -86,7 +88,9 @@ public:
     // plan_text, makespan, statistics, graph}.
     std::vector<nlohmann::json> plans() const;
     std::vector<MissionEvent> events() const { return log_.events(); }
-    // Throws std::runtime_error: rendering is not part of this build yet.
+    // A PNG of the state at the loop's next step, written before it returns.
+    // Throws std::runtime_error when the mission renders nothing (its spec asks
+    // for no video and no snapshots) or is not running.
     std::filesystem::path render_snapshot_now();
 
 private:
@@ -106,6 +110,8 @@ private:
     void sync_world(KnowledgeWriter& writer);
     double next_world_change() const;
     void measure_distances(KnowledgeWriter& writer);
+    void record_frame(const Dispatcher& dispatcher);
+    void finish_recording();
     double next_timed_literal() const;
     void wait_while_paused(std::stop_token stop);
     void set_status(MissionStatus status);
@@ -120,6 +126,9 @@ private:
     std::unique_ptr<knowledge::KnowledgeBase> kb_;
     std::unique_ptr<SimulatedWorld> simulated_;  // none for a symbolic world
     std::unique_ptr<PoseSensing> sensing_;
+    std::unique_ptr<MissionRecording> recording_;  // when the spec asks for video or snapshots
+    std::mutex snapshot_mutex_;
+    std::vector<std::promise<std::filesystem::path>> snapshot_requests_;
     std::map<std::string, std::unique_ptr<ActionController>> controllers_;  // by operator
     std::atomic<MissionStatus> status_{MissionStatus::queued};
     std::atomic<bool> ran_{false};

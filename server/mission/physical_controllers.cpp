@@ -207,11 +207,17 @@ std::unique_ptr<ActionExecution> SpeakController::execute(const ActionRequest& r
     add_artifact_("audio", artifact_dir_ / (stem + ".spoken.wav"));
     add_artifact_("audio", artifact_dir_ / (stem + ".heard.wav"));
     add_artifact_("transcript", artifact_dir_ / (stem + ".txt"));
-    if (u.check.matched) return std::make_unique<SpeakExecution>(end, Progress::succeeded());
+    const nlohmann::json details = {{"said", u.text},
+                                    {"heard", u.transcript.text},
+                                    {"snr_db", world_.snr_db_at(waypoint)},
+                                    {"word_error_rate", u.check.word_error_rate},
+                                    {"transcript", (artifact_dir_ / (stem + ".txt")).string()}};
+    if (u.check.matched) return std::make_unique<SpeakExecution>(end, Progress::succeeded(details));
     return std::make_unique<SpeakExecution>(
         end, Progress::failed("the room did not hear the message: " + u.check.reason + " (heard \"" +
-                              u.transcript.text + "\" at " + pddl::format_number(world_.snr_db_at(waypoint)) +
-                              " dB SNR)"));
+                                  u.transcript.text + "\" at " + pddl::format_number(world_.snr_db_at(waypoint)) +
+                                  " dB SNR)",
+                              {}, details));
 }
 
 }  // namespace plansim::mission

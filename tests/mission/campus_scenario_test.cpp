@@ -102,6 +102,28 @@ TEST(CampusScenario, SameSeedSameEventLog) {
     EXPECT_EQ(first, log_of(body));
 }
 
+// The render hook: a short mission with video and periodic snapshots.
+TEST(CampusScenario, VideoAndSnapshotsAreArtifacts) {
+    CampusRun r;
+    run_campus(nlohmann::json::parse(R"json({"goals": ["(notified wp1)"],
+                   "render": {"video": true, "width": 160, "height": 120, "fps": 2, "playback_speed": 20,
+                              "snapshot_every_s": 30}})json"),
+               "campus_render", r);
+    ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason;
+    std::size_t videos = 0, snapshots = 0;
+    for (const Artifact& a : r.artifacts) {
+        if (a.kind == "video") ++videos;
+        if (a.kind == "snapshot") ++snapshots;
+        if (a.kind == "video" || a.kind == "snapshot") {
+            EXPECT_TRUE(std::filesystem::is_regular_file(a.path)) << a.path;
+            EXPECT_GT(std::filesystem::file_size(a.path), 100u) << a.path;
+        }
+    }
+    EXPECT_EQ(videos, 1u);
+    // One every 30 s of a mission of about 90 s.
+    EXPECT_GE(snapshots, 2u);
+}
+
 bool removed_by_controller(const CampusRun& r, const std::string& fact) {
     for (const MissionEvent& e : r.sink.of_type("fact_removed"))
         if (e.data["fact"] == fact && e.data["source"].get<std::string>().find("learned") != std::string::npos)
