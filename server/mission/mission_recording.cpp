@@ -45,23 +45,27 @@ MissionRecording::MissionRecording(const RenderSpec& spec, const std::filesystem
 }
 
 void MissionRecording::on_event(const MissionEvent& e) {
+    std::lock_guard lock(mutex_);
     if (e.type == "status_changed") status_ = e.data.value("to", status_);
     if (e.type == "replan") replans_.push_back(e.sim_time);
     if (e.type == "fact_added" || e.type == "fact_removed") {
         kb_changes_.push_back((e.type == "fact_added" ? "+ " : "- ") + e.data.value("fact", std::string()));
         if (kb_changes_.size() > kShownChanges) kb_changes_.pop_front();
     }
-    if (e.data.contains("said")) caption_ = {e.data.value("said", ""), e.data.value("heard", "")};
+    if (e.data.contains("details") && e.data["details"].contains("said"))
+        caption_ = {e.data["details"].value("said", ""), e.data["details"].value("heard", "")};
 }
 
 void MissionRecording::set_timeline(std::vector<render::TimelineItem> timeline, std::string current_action,
                                     double progress) {
+    std::lock_guard lock(mutex_);
     timeline_ = std::move(timeline);
     action_ = std::move(current_action);
     progress_ = progress;
 }
 
 render::HudState MissionRecording::hud() const {
+    std::lock_guard lock(mutex_);
     render::HudState h;
     h.playback_speed = playback_speed_;
     h.status = status_;

@@ -7,6 +7,7 @@
 #include <deque>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,8 @@ private:
 
     double playback_speed_;
     std::unique_ptr<render::MissionRecorder> recorder_;
+    // Guards the HUD's state: events also come from HTTP threads (exogenous updates).
+    mutable std::mutex mutex_;
     std::string status_ = "queued";
     std::deque<std::string> kb_changes_;
     std::vector<double> replans_;

@@ -13,7 +13,6 @@ public:
     [[noreturn]] void fail(const std::string& field, const std::string& message) const {
         throw WorldError(file_.string() + ": " + field + ": " + message);
     }
-    const std::filesystem::path& file() const { return file_; }
 
 private:
     std::filesystem::path file_;

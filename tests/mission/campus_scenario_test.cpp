@@ -10,7 +10,6 @@
 #include "planning/plan/plan.hpp"
 #include "planning/validation/validator.hpp"
 #include "server/mission/mission_run.hpp"
-#include "sim/world/world_spec.hpp"
 #include "tests/mission/mission_test_support.hpp"
 
 namespace plansim::mission {
@@ -68,8 +67,25 @@ TEST(CampusScenario, FiveRoomsVisitedAndEveryNotificationRecognised) {
     EXPECT_EQ(r.outcome.replans, 0) << r.trouble();
     EXPECT_EQ(r.count("action_achieved", "(notify_waypoint"), 5u);
     EXPECT_EQ(r.count("action_failed", ""), 0u);
-    // The robot was in each room when it spoke: the sensor put it at the waypoint.
-    const sim::WorldSpec world = sim::load_world_spec(kCampus / "world.json");
+    // The speak controller refuses to speak outside the room; each message was heard back.
+    for (const MissionEvent& e : r.sink.of_type("action_achieved"))
+        if (e.data["action"].get<std::string>().rfind("(notify_waypoint", 0) == 0) {
+            EXPECT_FALSE(e.data["details"]["heard"].get<std::string>().empty());
+            EXPECT_LE(e.data["details"]["word_error_rate"].get<double>(), 0.2);
+        }
+    // And the sensed pose put kenny at each room's waypoint while it spoke.
+    for (int i = 1; i <= 5; ++i) {
+        const std::string wp = "wp" + std::to_string(i);
+        double spoke = -1;
+        for (const MissionEvent& e : r.sink.of_type("action_enabled"))
+            if (e.data["action"] == "(notify_waypoint kenny " + wp + ")") spoke = e.sim_time;
+        double arrived = -1;
+        for (const MissionEvent& e : r.sink.of_type("fact_added"))
+            if (e.data["fact"] == "(robot_at kenny " + wp + ")" && e.data["source"] == "sensor robot_pose" &&
+                e.sim_time <= spoke)
+                arrived = e.sim_time;
+        EXPECT_GE(arrived, 0) << wp;
+    }
     std::size_t transcripts = 0;
     for (const Artifact& a : r.artifacts)
         if (a.kind == "transcript") {
