@@ -275,7 +275,6 @@ MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeW
             dispatcher.cancel_all(clock_.now(), "mission cancelled");
             return {Execution::End::cancelled, "cancelled"};
         }
-        wait_while_paused(stop);
         const double now = clock_.now();
         apply_timed_literals(writer);
         sync_world(writer);
@@ -297,6 +296,8 @@ MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeW
         }
         const double next = std::min({dispatcher.next_time(now), next_timed_literal(), next_world_change()});
         if (next == kNever) return {Execution::End::failed, "the plan is stuck: nothing left can happen"};
+        // A pause holds the clock where it is: the step in progress ends, no time passes.
+        wait_while_paused(stop);
         clock_.advance_to(std::max(next, now));
     }
 }
