@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <atomic>
 #include <functional>
+#include <thread>
 
 #include "planning/pddl/parser.hpp"
 #include "planning/plan/plan.hpp"
@@ -138,6 +140,28 @@ TEST(CampusScenario, VideoAndSnapshotsAreArtifacts) {
     EXPECT_EQ(videos, 1u);
     // One every 30 s of a mission of about 90 s.
     EXPECT_GE(snapshots, 2u);
+}
+
+// A snapshot asked for from another thread (the HTTP server's) while the mission runs.
+TEST(CampusScenario, SnapshotOnRequestWhileRunning) {
+    RecordingSink sink;
+    MissionRun run(parse_mission_spec(nlohmann::json::parse(R"json({"goals": ["(notified wp1)"],
+                       "render": {"width": 160, "height": 120, "snapshot_every_s": 1000}})json")),
+                   kCampus, testing::artifact_dir("campus_snapshot"), sink);
+    std::atomic<bool> driving{false};
+    sink.on_each = [&](const MissionEvent& e) {
+        if (e.type == "action_enabled") driving = true;
+    };
+    MissionOutcome outcome;
+    std::jthread worker([&] { outcome = run.run({}); });
+    while (!driving) std::this_thread::yield();
+    std::filesystem::path png;
+    std::jthread asker([&] { png = run.render_snapshot_now(); });
+    asker.join();
+    worker.join();
+    EXPECT_EQ(outcome.status, MissionStatus::succeeded);
+    EXPECT_TRUE(std::filesystem::is_regular_file(png)) << png;
+    EXPECT_THROW(run.render_snapshot_now(), std::runtime_error);  // the mission has ended
 }
 
 bool removed_by_controller(const CampusRun& r, const std::string& fact) {
