@@ -32,9 +32,14 @@ validation::ValidationResult validate_rest(KnowledgeWriter& knowledge, double no
             it->value = one.fluents[u.fluent];
         }
     }
+    // The Dispatcher starts a step late when what it waits for ran long, and
+    // its successors as late: the rest keeps its spacing, shifted by that delay.
+    double earliest = now;
+    for (const plan::PlanStep& step : remaining) earliest = std::min(earliest, step.time);
+    const double delay = now - earliest;
     plan::Plan rest;
     for (plan::PlanStep step : remaining) {
-        step.time = std::max(step.time - now, 0.0);
+        step.time = std::max(step.time + delay - now, 0.0);
         rest.steps.push_back(std::move(step));
     }
     return validation::validate(domain, problem, rest);

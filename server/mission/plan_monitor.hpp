@@ -14,7 +14,8 @@
 
 namespace plansim::mission {
 
-// `remaining` carries absolute planned times; they are made relative to `now`.
+// `remaining` carries absolute planned times; they are made relative to `now`,
+// shifted by how late the earliest of them is.
 validation::ValidationResult validate_rest(KnowledgeWriter& knowledge, double now,
                                            const std::vector<plan::PlanStep>& remaining,
                                            const std::vector<PendingEnd>& pending);

@@ -120,6 +120,19 @@ TEST(CampusScenario, SameSeedSameEventLog) {
     EXPECT_EQ(first, log_of(body));
 }
 
+// Algorithm 2 on the physical mission: the sensed facts never make the rest
+// of a good plan look invalid, and a corridor blocked ahead is still handled.
+TEST(CampusScenario, ValidateStrategyOnTheCampus) {
+    CampusRun r;
+    run_campus(nlohmann::json::parse(R"json({"replan": {"strategy": "validate"},
+                   "faults": [{"at": 0, "type": "block_path", "from": "wp2", "to": "wp3"}]})json"),
+               "campus_validate", r);
+    ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason << "\n" << r.trouble();
+    EXPECT_EQ(r.count("action_achieved", "(notify_waypoint"), 5u);
+    // The block is only known once kenny meets it: one failure, no false alarm before.
+    EXPECT_TRUE(r.sink.of_type("plan_invalid").empty()) << r.trouble();
+}
+
 // The render hook: a short mission with video and periodic snapshots.
 TEST(CampusScenario, VideoAndSnapshotsAreArtifacts) {
     CampusRun r;
