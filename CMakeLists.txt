@@ -101,7 +101,11 @@ if(NOT PLANSIM_PLANNING_ONLY)
   target_compile_options(plansim_sphinx INTERFACE ${SPHINX_CFLAGS_OTHER})
   add_library(plansim::sphinx ALIAS plansim_sphinx)
 
+  add_subdirectory(assets/generator)
+  add_subdirectory(sim)
   add_subdirectory(sim/speech)
+  add_subdirectory(render)
+  add_subdirectory(server)
 endif()
 
 if(PLANSIM_TESTS)
