@@ -18,3 +18,8 @@ function(plansim_add_tests dir lib)
 endfunction()
 
 plansim_add_tests(planning plansim_planning)
+
+if(NOT PLANSIM_PLANNING_ONLY)
+  plansim_add_tests(sim plansim_sim)
+  add_dependencies(determinism_test plansim-sim)  # it runs the CLI in two processes
+endif()

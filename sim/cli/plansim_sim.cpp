@@ -116,7 +116,12 @@ int main(int argc, char** argv) {
   auto* dist_cmd = app.add_subcommand("distances", "Shortest collision-free path lengths between all waypoints");
   for (auto* cmd : {drive_cmd, map_cmd, dist_cmd}) {
     cmd->add_option("--world", world_file, "World file");
-    cmd->add_option("--fault", faults, "A fault as JSON, e.g. {\"type\":\"block_path\",\"from\":\"wp2\",\"to\":\"wp3\"}");
+    // One value per --fault, so the waypoints after it stay positional.
+    cmd->add_option_function<std::string>(
+           "--fault", [&faults](const std::string& f) { faults.push_back(f); },
+           "A fault as JSON, e.g. {\"type\":\"block_path\",\"from\":\"wp2\",\"to\":\"wp3\"}; repeatable")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+        ->trigger_on_parse();
   }
   CLI11_PARSE(app, argc, argv);
   options.pose_sensor.sigma_xy = noise;

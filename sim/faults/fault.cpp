@@ -89,6 +89,63 @@ FaultSpec parse_fault(const json& v, const std::string& where) {
   return f;
 }
 
+namespace faults {
+
+namespace {
+FaultSpec of(FaultType type) {
+  FaultSpec f;
+  f.type = type;
+  return f;
+}
+}  // namespace
+
+FaultSpec obstacle(Pose2 pose, double length, double width, double height) {
+  FaultSpec f = of(FaultType::obstacle);
+  f.pose = pose;
+  f.length = length;
+  f.width = width;
+  f.height = height;
+  return f;
+}
+FaultSpec close_door(std::string door) {
+  FaultSpec f = of(FaultType::close_door);
+  f.door = std::move(door);
+  return f;
+}
+FaultSpec block_path(std::string from, std::string to) {
+  FaultSpec f = of(FaultType::block_path);
+  f.from = std::move(from);
+  f.to = std::move(to);
+  return f;
+}
+FaultSpec clear(std::string fault_id) {
+  FaultSpec f = of(FaultType::clear);
+  f.target = std::move(fault_id);
+  return f;
+}
+FaultSpec kidnap(std::string waypoint) {
+  FaultSpec f = of(FaultType::kidnap);
+  f.waypoint = std::move(waypoint);
+  return f;
+}
+FaultSpec kidnap(Pose2 to) {
+  FaultSpec f = of(FaultType::kidnap);
+  f.pose = to;
+  return f;
+}
+FaultSpec motor(std::string wheel, double factor) {
+  FaultSpec f = of(FaultType::motor);
+  f.wheel = std::move(wheel);
+  f.factor = factor;
+  return f;
+}
+FaultSpec scheduled_at(double time, FaultSpec fault) {
+  fault.at = time;
+  return fault;
+}
+
+}  // namespace faults
+
 std::string_view to_string(FaultType type) {
   switch (type) {
     case FaultType::obstacle: return "obstacle";

@@ -37,6 +37,18 @@ class FaultError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+// Builders for code that injects faults (the fields above stay readable).
+namespace faults {
+FaultSpec obstacle(Pose2 pose, double length, double width, double height = 0.8);
+FaultSpec close_door(std::string door);
+FaultSpec block_path(std::string from, std::string to);
+FaultSpec clear(std::string fault_id);
+FaultSpec kidnap(std::string waypoint);
+FaultSpec kidnap(Pose2 to);
+FaultSpec motor(std::string wheel, double factor);
+FaultSpec scheduled_at(double time, FaultSpec fault);
+}  // namespace faults
+
 // Throws FaultError naming the field under `where` ("faults[2].door: ...").
 // `noise` is the speech simulation's, not a world fault: it is refused here.
 FaultSpec parse_fault(const nlohmann::json& value, const std::string& where = "fault");

@@ -39,6 +39,26 @@ DistanceField::DistanceField(const OccupancyGrid& grid, Vec2 source)
   }
 }
 
+bool connected(const OccupancyGrid& grid, Vec2 a, Vec2 b) {
+  const Cell start = grid.cell(a), goal = grid.cell(b);
+  if (grid.occupied(start) || grid.occupied(goal)) return false;
+  const int w = grid.width();
+  std::vector<std::uint8_t> visited(std::size_t(w) * std::size_t(grid.height()), 0);
+  std::vector<Cell> open{start};
+  visited[std::size_t(start.y * w + start.x)] = 1;
+  while (!open.empty()) {
+    const Cell c = open.back();
+    open.pop_back();
+    if (c == goal) return true;
+    for (const Cell n : {Cell{c.x + 1, c.y}, Cell{c.x - 1, c.y}, Cell{c.x, c.y + 1}, Cell{c.x, c.y - 1}}) {
+      if (grid.occupied(n) || visited[std::size_t(n.y * w + n.x)]) continue;
+      visited[std::size_t(n.y * w + n.x)] = 1;
+      open.push_back(n);
+    }
+  }
+  return false;
+}
+
 std::optional<double> DistanceField::to(Vec2 target) const {
   const Cell c = grid_->cell(target);
   if (!grid_->inside(c)) return std::nullopt;

@@ -23,4 +23,8 @@ class DistanceField {
   std::vector<float> distance_;  // +inf where unreachable
 };
 
+// Whether a free path joins `a` and `b` (a flood fill, stopping at `b`):
+// exact on the grid, where a sampling planner can only fail to find one.
+bool connected(const OccupancyGrid& inflated, Vec2 a, Vec2 b);
+
 }  // namespace plansim::sim

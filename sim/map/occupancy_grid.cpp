@@ -3,7 +3,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace plansim::sim {
@@ -29,6 +31,40 @@ std::vector<Point3> clip(const std::vector<Point3>& polygon, double h, bool keep
 }
 
 constexpr int subpixel_bits = 4;  // cv::fillPoly's fixed-point shift
+
+// Where the line {y, z} (running along x) crosses the triangle, and +1 when
+// it enters the solid there (the face looks towards -x), -1 when it leaves.
+std::optional<std::pair<double, int>> crossing(const Point3& a, const Point3& b, const Point3& c, double y, double z) {
+  const double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double nx = e1[1] * e2[2] - e1[2] * e2[1];
+  if (std::abs(nx) < 1e-12) return std::nullopt;  // the face runs along the line
+  // Barycentric coordinates of (y, z) in the triangle projected onto the yz plane.
+  const double py = y - a[1], pz = z - a[2];
+  const double u = (py * e2[2] - pz * e2[1]) / nx, v = (e1[1] * pz - e1[2] * py) / nx;
+  if (u < 0 || v < 0 || u + v > 1) return std::nullopt;
+  return std::pair{a[0] + u * e1[0] + v * e2[0], nx < 0 ? 1 : -1};
+}
+
+// Fills the inside of closed meshes at height z, row by row: the winding
+// number along each row says which cells lie within a solid (outlines alone
+// leave a wall's inside free).
+void fill_solids(const TriangleSoup& soup, double z, Vec2 min, double resolution, cv::Mat& image) {
+  for (int row = 0; row < image.rows; ++row) {
+    const double y = min.y + (row + 0.5) * resolution;
+    std::vector<std::pair<double, int>> crossings;
+    for (const auto& t : soup.triangles)
+      if (auto x = crossing(soup.vertices[t[0]], soup.vertices[t[1]], soup.vertices[t[2]], y, z)) crossings.push_back(*x);
+    std::sort(crossings.begin(), crossings.end());
+    int winding = 0;
+    for (std::size_t i = 0; i + 1 < crossings.size(); ++i) {
+      winding += crossings[i].second;
+      if (winding == 0) continue;
+      const int from = std::max(0, int(std::ceil((crossings[i].first - min.x) / resolution - 0.5)));
+      const int to = std::min(image.cols - 1, int(std::floor((crossings[i + 1].first - min.x) / resolution - 0.5)));
+      for (int col = from; col <= to; ++col) image.at<std::uint8_t>(row, col) = 255;
+    }
+  }
+}
 
 cv::Mat view(std::vector<std::uint8_t>& cells, int width, int height) {
   return cv::Mat(height, width, CV_8UC1, cells.data());
@@ -59,6 +95,8 @@ OccupancyGrid OccupancyGrid::slice(const TriangleSoup& soup, Vec2 min, Vec2 max,
     cv::fillPoly(image, std::vector<std::vector<cv::Point>>{pixels}, 255, cv::LINE_8, subpixel_bits);
     cv::polylines(image, pixels, true, 255, 1, cv::LINE_8, subpixel_bits);
   }
+  // Off the round numbers a mesh's edges sit on, so no row runs along an edge.
+  fill_solids(soup, 0.5 * (z_low + z_high) + 1.234567e-4, min, resolution, image);
   return grid;
 }
 

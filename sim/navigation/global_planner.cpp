@@ -1,5 +1,7 @@
 #include "sim/navigation/global_planner.hpp"
 
+#include "sim/map/geodesic.hpp"
+
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -59,8 +61,40 @@ const std::vector<std::string>& GlobalPlanner::algorithms() {
   return names;
 }
 
+std::optional<Vec2> GlobalPlanner::nearest_free(Vec2 p, double radius) const {
+  if (!map_.occupied(p)) return p;
+  const Cell c = map_.cell(p);
+  const int r = int(std::ceil(radius / map_.resolution()));
+  std::optional<Vec2> best;
+  double best_d = radius;
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) {
+      const Cell n{c.x + dx, c.y + dy};
+      if (map_.occupied(n)) continue;
+      const Vec2 q = map_.centre(n);
+      const double d = std::hypot(q.x - p.x, q.y - p.y);
+      if (d < best_d) {
+        best_d = d;
+        best = q;
+      }
+    }
+  return best;
+}
+
 std::optional<Path> GlobalPlanner::plan(Pose2 from, Pose2 to, std::uint32_t seed) const {
-  if (map_.occupied(Vec2{from.x, from.y}) || map_.occupied(Vec2{to.x, to.y})) return std::nullopt;
+  if (map_.occupied(Vec2{to.x, to.y})) return std::nullopt;
+  // A robot pushed into an obstacle's margin (it may touch a wall) starts
+  // from the nearest free cell, as move_base's recovery would clear it.
+  const auto free_start = nearest_free({from.x, from.y}, options_.escape_radius);
+  if (!free_start) return std::nullopt;
+  // No path on the grid: say so at once instead of sampling until the time limit.
+  if (!connected(map_, *free_start, {to.x, to.y})) return std::nullopt;
+  Path out;
+  if (free_start->x != from.x || free_start->y != from.y) {
+    out.push_back({from.x, from.y});
+    from.x = free_start->x;
+    from.y = free_start->y;
+  }
   std::lock_guard lock(ompl_seed_lock());
   // Re-seeding after the first plan makes OMPL log that sampling may not be
   // deterministic; it is, as every plan builds its samplers after the seed.
@@ -99,7 +133,6 @@ std::optional<Path> GlobalPlanner::plan(Pose2 from, Pose2 to, std::uint32_t seed
     simplifier.shortcutPath(path);
     simplifier.reduceVertices(path);
   }
-  Path out;
   for (const ob::State* s : path.getStates()) {
     const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
     out.push_back({se2->getX(), se2->getY()});

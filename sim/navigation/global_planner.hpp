@@ -23,6 +23,7 @@ struct GlobalPlannerOptions {
   // wall, so it is set from the map's cell size.
   double check_step = 0.025;             // m
   bool simplify = true;
+  double escape_radius = 0.3;            // m: how far a start in an obstacle's margin may move out
 };
 
 using Path = std::vector<Vec2>;
@@ -32,14 +33,16 @@ class GlobalPlanner {
   // `map` must outlive the planner; it is read at every plan.
   GlobalPlanner(const OccupancyGrid& map, GlobalPlannerOptions options = {});
 
-  // nullopt when no path was found within the time limit (or the start or
-  // goal cell is occupied).
+  // nullopt when no path was found within the time limit, when the goal's
+  // cell is occupied or no free cell lies within escape_radius of the start.
   std::optional<Path> plan(Pose2 from, Pose2 to, std::uint32_t seed) const;
 
   // The names `algorithm` accepts.
   static const std::vector<std::string>& algorithms();
 
  private:
+  std::optional<Vec2> nearest_free(Vec2 p, double radius) const;
+
   const OccupancyGrid& map_;
   GlobalPlannerOptions options_;
 };

@@ -38,7 +38,6 @@ void Navigator::start(Pose2 goal, std::string goal_name, double now, Pose2 pose,
   seed_ = seed;
   const std::string name = status_.goal_name.empty() ? where(goal) : status_.goal_name;
   if (map.occupied(Vec2{goal.x, goal.y})) return finish(NavigationState::unreachable, now, "the goal " + name + " " + where(goal) + " lies in an obstacle or too close to one");
-  if (map.occupied(Vec2{pose.x, pose.y})) return finish(NavigationState::unreachable, now, "the robot at " + where(pose) + " stands inside an obstacle's margin");
   const GlobalPlanner planner(map, options_.planner);
   const auto path = planner.plan(pose, goal, seed_);
   if (!path)

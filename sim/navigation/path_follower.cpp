@@ -79,7 +79,21 @@ bool PathFollower::arrived(Pose2 pose) const {
          std::abs(wrap(goal_.yaw - pose.yaw)) <= options_.yaw_tolerance;
 }
 
-Twist PathFollower::command(Pose2 pose, double dt) {
+Twist PathFollower::corrected(Twist command, Pose2 pose, double dt) {
+  if (last_pose_ && dt > 0) {
+    const double measured = wrap(pose.yaw - last_pose_->yaw) / dt;
+    const double limit = robot_.max_turn_rate / 2;
+    turn_bias_ = std::clamp(turn_bias_ + options_.turn_rate_gain * (desired_.angular - measured) * dt, -limit, limit);
+  }
+  last_pose_ = pose;
+  desired_ = command;
+  if (command.linear == 0 && command.angular == 0) return command;  // standing still is standing still
+  return {command.linear, std::clamp(command.angular + turn_bias_, -robot_.max_turn_rate, robot_.max_turn_rate)};
+}
+
+Twist PathFollower::command(Pose2 pose, double dt) { return corrected(steer(pose, dt), pose, dt); }
+
+Twist PathFollower::steer(Pose2 pose, double dt) {
   const Vec2 here{pose.x, pose.y};
   const double to_goal = distance(here, {goal_.x, goal_.y});
   // Once in position, stay there and turn; leave it only if pushed well off.

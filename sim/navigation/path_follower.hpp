@@ -6,6 +6,8 @@
 #include "sim/navigation/global_planner.hpp"
 #include "sim/physics/robot_spec.hpp"
 
+#include <optional>
+
 namespace plansim::sim {
 
 struct Twist {
@@ -17,6 +19,9 @@ struct FollowerOptions {
   double position_tolerance = 0.1; // m
   double yaw_tolerance = 0.15;     // rad
   double turn_in_place_above = 1.0;// rad of heading error
+  // Gain of the correction that learns how far the measured turn rate falls
+  // short of the commanded one (a weak wheel motor turns the robot aside).
+  double turn_rate_gain = 1.5;     // 1/s
 };
 
 class PathFollower {
@@ -39,7 +44,10 @@ class PathFollower {
   // point on it.
   std::pair<std::size_t, Vec2> nearest(Vec2 p) const;
   Vec2 lookahead_point(std::size_t segment, Vec2 from) const;
+  Twist steer(Pose2 pose, double dt);
   Twist limit(Twist wanted, double dt);
+  // The command plus the learnt turn-rate correction.
+  Twist corrected(Twist command, Pose2 pose, double dt);
 
   RobotSpec robot_;
   FollowerOptions options_;
@@ -48,6 +56,9 @@ class PathFollower {
   std::size_t segment_ = 0;
   bool turning_to_goal_ = false;
   Twist last_;
+  std::optional<Pose2> last_pose_;
+  Twist desired_;         // the last command before the correction
+  double turn_bias_ = 0;  // rad/s added to the commanded turn rate
 };
 
 }  // namespace plansim::sim
