@@ -116,7 +116,9 @@ std::optional<Path> GlobalPlanner::plan(Pose2 from, Pose2 to, std::uint32_t seed
     return !map.occupied(Vec2{se2->getX(), se2->getY()});
   });
   setup.getSpaceInformation()->setStateValidityCheckingResolution(options_.check_step / space->getMaximumExtent());
-  setup.setPlanner(make_planner(options_.algorithm, setup.getSpaceInformation()));
+  auto planner = make_planner(options_.algorithm, setup.getSpaceInformation());
+  if (options_.range > 0 && planner->params().hasParam("range")) planner->params().setParam("range", std::to_string(options_.range));
+  setup.setPlanner(planner);
   ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
   set_pose(start, from);
   set_pose(goal, to);

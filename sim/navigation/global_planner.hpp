@@ -22,6 +22,9 @@ struct GlobalPlannerOptions {
   // of the space's extent, here about 0.5 m) steps straight through a 0.2 m
   // wall, so it is set from the map's cell size.
   double check_step = 0.025;             // m
+  // Longest motion the tree grows in one go (OMPL's "range"): OMPL's default,
+  // a fifth of the space, mostly tries motions through walls in a building.
+  double range = 5.0;                    // m; 0: OMPL's default (median plan time on the campus 15 ms → 7 ms)
   bool simplify = true;
   double escape_radius = 0.3;            // m: how far a start in an obstacle's margin may move out
 };

@@ -23,3 +23,13 @@ if(PLANSIM_TESTS)
   target_link_libraries(child_run_test PRIVATE GTest::gtest_main)
   gtest_discover_tests(child_run_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endif()
+
+# The simulation bench (issue 4): `cmake --build BUILD --target bench-sim`.
+if(NOT PLANSIM_PLANNING_ONLY)
+  add_executable(plansim-bench-sim sim_bench.cpp)
+  target_link_libraries(plansim-bench-sim PRIVATE plansim_sim CLI11::CLI11)
+  target_compile_definitions(plansim-bench-sim PRIVATE PLANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_custom_target(bench-sim COMMAND plansim-bench-sim WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} USES_TERMINAL
+    COMMENT "Running the simulation bench")
+  add_dependencies(bench bench-sim)
+endif()

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <thread>
 
 namespace plansim::sim {
 namespace {
@@ -30,6 +31,17 @@ bool identical(Pose2 a, Pose2 b) { return std::memcmp(&a, &b, sizeof(Pose2)) == 
 TEST(SimDeterminism, SameSeedSameFinalPoseBitForBit) {
   EXPECT_TRUE(identical(drive(7, 0.0), drive(7, 0.0)));
   EXPECT_TRUE(identical(drive(7, 0.02), drive(7, 0.02)));
+}
+
+TEST(SimDeterminism, ParallelMissionsDoNotDisturbEachOther) {
+  const Pose2 alone = drive(11, 0.02);
+  Pose2 first{}, second{};
+  std::thread a([&] { first = drive(11, 0.02); });
+  std::thread b([&] { second = drive(12, 0.02); });
+  a.join();
+  b.join();
+  EXPECT_TRUE(identical(first, alone));
+  EXPECT_FALSE(identical(second, alone));
 }
 
 TEST(SimDeterminism, AnotherSeedAnotherRun) {
