@@ -133,6 +133,10 @@ std::string Simulation::inject(FaultSpec fault) {
   } catch (const std::out_of_range& e) {
     throw FaultError(std::string(to_string(fault.type)) + ": " + e.what());
   }
+  // A robot put inside a wall would be thrown out of it by the physics.
+  if (fault.type == FaultType::kidnap && fault.waypoint.empty() &&
+      world_->static_map().inflated(options_.robot.footprint_radius).occupied(Vec2{fault.pose.x, fault.pose.y}))
+    throw FaultError("kidnap.to: " + where(fault.pose) + " lies in or against an obstacle");
   const std::string id = fault.id.empty() ? fresh_id() : fault.id;
   if (fault.at && *fault.at > time()) {
     scheduled_.emplace_back(std::move(fault), id);

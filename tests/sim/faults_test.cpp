@@ -42,6 +42,7 @@ TEST(SimFaults, UnknownNamesAreRefusedWhenInjected) {
   EXPECT_THROW(sim.inject(faults::close_door("door9")), FaultError);
   EXPECT_THROW(sim.inject(faults::block_path("wp2", "wp5")), FaultError);
   EXPECT_THROW(sim.inject(faults::clear("f42")), FaultError);
+  EXPECT_THROW(sim.inject(faults::kidnap(Pose2{6.0, 3.0, 0})), FaultError);  // into room 1's wall
 }
 
 TEST(SimFaults, AreWorldStateAndCanBeCleared) {
