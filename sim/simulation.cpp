@@ -1,7 +1,5 @@
 #include "sim/simulation.hpp"
 
-#include "sim/map/geodesic.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -244,6 +242,7 @@ void Simulation::rebuild_maps() {
     }
   true_map_ = truth.inflated(inflation_);
   robot_map_ = known.inflated(inflation_);
+  fields_.clear();
   map_changed_ = true;
 }
 
@@ -267,10 +266,16 @@ void Simulation::emit(std::string type, std::string detail) { events_.push_back(
 
 std::vector<SimEvent> Simulation::take_events() { return std::exchange(events_, {}); }
 
+const DistanceField& Simulation::field_from(const std::string& waypoint) const {
+  const auto it = fields_.find(waypoint);
+  if (it != fields_.end()) return it->second;
+  const Pose2 p = world_->spec().waypoint(waypoint).pose;
+  return fields_.emplace(waypoint, DistanceField(true_map_, {p.x, p.y})).first->second;
+}
+
 std::optional<double> Simulation::distance(const std::string& from, const std::string& to) const {
-  const WorldSpec& spec = world_->spec();
-  const Pose2 a = spec.waypoint(from).pose, b = spec.waypoint(to).pose;
-  return DistanceField(true_map_, {a.x, a.y}).to({b.x, b.y});
+  const Pose2 b = world_->spec().waypoint(to).pose;
+  return field_from(from).to({b.x, b.y});
 }
 
 DistanceTable Simulation::distances() const {
@@ -278,7 +283,7 @@ DistanceTable Simulation::distances() const {
   const auto& waypoints = world_->spec().waypoints;
   for (const auto& w : waypoints) table.waypoints.push_back(w.name);
   for (const auto& from : waypoints) {
-    const DistanceField field(true_map_, {from.pose.x, from.pose.y});
+    const DistanceField& field = field_from(from.name);
     auto& row = table.metres.emplace_back();
     for (const auto& to : waypoints) row.push_back(field.to({to.pose.x, to.pose.y}));
   }

@@ -2,16 +2,19 @@
 // navigation, and the faults injected so far, stepped on the simulation
 // clock in fixed steps by whoever owns the clock (never on the wall clock).
 // Everything follows from the seed: the same seed and the same calls give
-// bit-identical poses, in any process.
+// bit-identical poses, in any process. One thread uses a Simulation at a
+// time (even its const members cache); several may run side by side.
 #pragma once
 
 #include "sim/faults/fault.hpp"
+#include "sim/map/geodesic.hpp"
 #include "sim/navigation/navigator.hpp"
 #include "sim/physics/physics_world.hpp"
 #include "sim/sensors/pose_sensor.hpp"
 #include "sim/world/world.hpp"
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -148,6 +151,9 @@ class Simulation {
   Path trail_;
   std::set<std::string> touching_;
   std::vector<SimEvent> events_;
+  // Distance fields on true_map_ by source waypoint, until the map changes.
+  const DistanceField& field_from(const std::string& waypoint) const;
+  mutable std::map<std::string, DistanceField> fields_;
   NavigationState reported_state_ = NavigationState::idle;
   int reported_replans_ = 0;
 };
