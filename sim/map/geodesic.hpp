@@ -6,6 +6,7 @@
 
 #include "sim/map/occupancy_grid.hpp"
 
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -26,5 +27,12 @@ class DistanceField {
 // Whether a free path joins `a` and `b` (a flood fill, stopping at `b`):
 // exact on the grid, where a sampling planner can only fail to find one.
 bool connected(const OccupancyGrid& inflated, Vec2 a, Vec2 b);
+
+// The length of the shortest 8-connected grid path from `a` to `b` (A*), the
+// same measure as DistanceField but searching towards one target; nullopt
+// when there is none of at most `limit` metres (the search stops there, so
+// a tight limit answers quickly).
+std::optional<double> shortest_length(const OccupancyGrid& inflated, Vec2 a, Vec2 b,
+                                      double limit = std::numeric_limits<double>::infinity());
 
 }  // namespace plansim::sim

@@ -89,12 +89,26 @@ std::optional<Path> GlobalPlanner::plan(Pose2 from, Pose2 to, std::uint32_t seed
   if (!free_start) return std::nullopt;
   // No path on the grid: say so at once instead of sampling until the time limit.
   if (!connected(map_, *free_start, {to.x, to.y})) return std::nullopt;
-  Path out;
+  Path prefix;
   if (free_start->x != from.x || free_start->y != from.y) {
-    out.push_back({from.x, from.y});
+    prefix.push_back({from.x, from.y});
     from.x = free_start->x;
     from.y = free_start->y;
   }
+  std::optional<Path> best;
+  for (int attempt = 0; attempt < std::max(1, options_.attempts); ++attempt) {
+    auto path = plan_once(from, to, seed + std::uint32_t(attempt) * 7919u);
+    if (path && (!best || path_length(*path) < path_length(*best))) best = std::move(path);
+    // Good enough unless the grid has a path shorter by accept_ratio; the
+    // search gives up past that length, so a good path costs little to check.
+    if (best && !shortest_length(map_, *free_start, {to.x, to.y}, path_length(*best) / options_.accept_ratio)) break;
+  }
+  if (!best) return std::nullopt;
+  prefix.insert(prefix.end(), best->begin(), best->end());
+  return prefix;
+}
+
+std::optional<Path> GlobalPlanner::plan_once(Pose2 from, Pose2 to, std::uint32_t seed) const {
   std::lock_guard lock(ompl_seed_lock());
   // Re-seeding after the first plan makes OMPL log that sampling may not be
   // deterministic; it is, as every plan builds its samplers after the seed.
@@ -126,6 +140,7 @@ std::optional<Path> GlobalPlanner::plan(Pose2 from, Pose2 to, std::uint32_t seed
   if (setup.solve(options_.time_limit) != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
 
   og::PathGeometric& path = setup.getSolutionPath();
+  Path out;
   if (options_.simplify) {
     // The steps of simplifyMax, without its wall-clock limit, so the result
     // depends on the seed alone.

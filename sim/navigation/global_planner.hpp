@@ -26,6 +26,11 @@ struct GlobalPlannerOptions {
   // a fifth of the space, mostly tries motions through walls in a building.
   double range = 5.0;                    // m; 0: OMPL's default (median plan time on the campus 15 ms → 7 ms)
   bool simplify = true;
+  // RRTConnect may take the long way round a ring of corridors; a path
+  // longer than accept_ratio × the grid's shortest is planned again with
+  // the next seed, up to `attempts` times, and the shortest kept.
+  int attempts = 4;
+  double accept_ratio = 1.25;
   double escape_radius = 0.3;            // m: how far a start in an obstacle's margin may move out
 };
 
@@ -45,6 +50,7 @@ class GlobalPlanner {
 
  private:
   std::optional<Vec2> nearest_free(Vec2 p, double radius) const;
+  std::optional<Path> plan_once(Pose2 from, Pose2 to, std::uint32_t seed) const;
 
   const OccupancyGrid& map_;
   GlobalPlannerOptions options_;
