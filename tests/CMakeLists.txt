@@ -21,5 +21,6 @@ plansim_add_tests(planning plansim_planning)
 
 if(NOT PLANSIM_PLANNING_ONLY)
   plansim_add_tests(sim plansim_sim)
-  add_dependencies(determinism_test plansim-sim)  # it runs the CLI in two processes
+  add_dependencies(determinism_test plansim-sim)  # they run the CLI
+  add_dependencies(sim_cli_test plansim-sim)
 endif()
