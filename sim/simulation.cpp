@@ -1,7 +1,5 @@
 #include "sim/simulation.hpp"
 
-#include "sim/map/geodesic.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -133,6 +131,10 @@ std::string Simulation::inject(FaultSpec fault) {
   } catch (const std::out_of_range& e) {
     throw FaultError(std::string(to_string(fault.type)) + ": " + e.what());
   }
+  // A robot put inside a wall would be thrown out of it by the physics.
+  if (fault.type == FaultType::kidnap && fault.waypoint.empty() &&
+      world_->static_map().inflated(options_.robot.footprint_radius).occupied(Vec2{fault.pose.x, fault.pose.y}))
+    throw FaultError("kidnap.to: " + where(fault.pose) + " lies in or against an obstacle");
   const std::string id = fault.id.empty() ? fresh_id() : fault.id;
   if (fault.at && *fault.at > time()) {
     scheduled_.emplace_back(std::move(fault), id);
@@ -240,6 +242,7 @@ void Simulation::rebuild_maps() {
     }
   true_map_ = truth.inflated(inflation_);
   robot_map_ = known.inflated(inflation_);
+  fields_.clear();
   map_changed_ = true;
 }
 
@@ -263,10 +266,16 @@ void Simulation::emit(std::string type, std::string detail) { events_.push_back(
 
 std::vector<SimEvent> Simulation::take_events() { return std::exchange(events_, {}); }
 
+const DistanceField& Simulation::field_from(const std::string& waypoint) const {
+  const auto it = fields_.find(waypoint);
+  if (it != fields_.end()) return it->second;
+  const Pose2 p = world_->spec().waypoint(waypoint).pose;
+  return fields_.emplace(waypoint, DistanceField(true_map_, {p.x, p.y})).first->second;
+}
+
 std::optional<double> Simulation::distance(const std::string& from, const std::string& to) const {
-  const WorldSpec& spec = world_->spec();
-  const Pose2 a = spec.waypoint(from).pose, b = spec.waypoint(to).pose;
-  return DistanceField(true_map_, {a.x, a.y}).to({b.x, b.y});
+  const Pose2 b = world_->spec().waypoint(to).pose;
+  return field_from(from).to({b.x, b.y});
 }
 
 DistanceTable Simulation::distances() const {
@@ -274,7 +283,7 @@ DistanceTable Simulation::distances() const {
   const auto& waypoints = world_->spec().waypoints;
   for (const auto& w : waypoints) table.waypoints.push_back(w.name);
   for (const auto& from : waypoints) {
-    const DistanceField field(true_map_, {from.pose.x, from.pose.y});
+    const DistanceField& field = field_from(from.name);
     auto& row = table.metres.emplace_back();
     for (const auto& to : waypoints) row.push_back(field.to({to.pose.x, to.pose.y}));
   }

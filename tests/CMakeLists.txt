@@ -19,8 +19,11 @@ endfunction()
 
 plansim_add_tests(planning plansim_planning)
 if(NOT PLANSIM_PLANNING_ONLY)
+  plansim_add_tests(sim plansim_sim)
+  add_dependencies(determinism_test plansim-sim)  # they run the CLI
+  add_dependencies(sim_cli_test plansim-sim)
   plansim_add_tests(speech plansim_speech)
-  plansim_add_tests(mission plansim_mission)
   plansim_add_tests(render plansim_render)
   add_dependencies(plansim_render_cli_test plansim-render)
+  plansim_add_tests(mission plansim_mission)
 endif()

@@ -1,5 +1,7 @@
 #include "sim/navigation/global_planner.hpp"
 
+#include "sim/map/geodesic.hpp"
+
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -59,8 +61,54 @@ const std::vector<std::string>& GlobalPlanner::algorithms() {
   return names;
 }
 
+std::optional<Vec2> GlobalPlanner::nearest_free(Vec2 p, double radius) const {
+  if (!map_.occupied(p)) return p;
+  const Cell c = map_.cell(p);
+  const int r = int(std::ceil(radius / map_.resolution()));
+  std::optional<Vec2> best;
+  double best_d = radius;
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) {
+      const Cell n{c.x + dx, c.y + dy};
+      if (map_.occupied(n)) continue;
+      const Vec2 q = map_.centre(n);
+      const double d = std::hypot(q.x - p.x, q.y - p.y);
+      if (d < best_d) {
+        best_d = d;
+        best = q;
+      }
+    }
+  return best;
+}
+
 std::optional<Path> GlobalPlanner::plan(Pose2 from, Pose2 to, std::uint32_t seed) const {
-  if (map_.occupied(Vec2{from.x, from.y}) || map_.occupied(Vec2{to.x, to.y})) return std::nullopt;
+  if (map_.occupied(Vec2{to.x, to.y})) return std::nullopt;
+  // A robot pushed into an obstacle's margin (it may touch a wall) starts
+  // from the nearest free cell, as move_base's recovery would clear it.
+  const auto free_start = nearest_free({from.x, from.y}, options_.escape_radius);
+  if (!free_start) return std::nullopt;
+  // No path on the grid: say so at once instead of sampling until the time limit.
+  if (!connected(map_, *free_start, {to.x, to.y})) return std::nullopt;
+  Path prefix;
+  if (free_start->x != from.x || free_start->y != from.y) {
+    prefix.push_back({from.x, from.y});
+    from.x = free_start->x;
+    from.y = free_start->y;
+  }
+  std::optional<Path> best;
+  for (int attempt = 0; attempt < std::max(1, options_.attempts); ++attempt) {
+    auto path = plan_once(from, to, seed + std::uint32_t(attempt) * 7919u);
+    if (path && (!best || path_length(*path) < path_length(*best))) best = std::move(path);
+    // Good enough unless the grid has a path shorter by accept_ratio; the
+    // search gives up past that length, so a good path costs little to check.
+    if (best && !shortest_length(map_, *free_start, {to.x, to.y}, path_length(*best) / options_.accept_ratio)) break;
+  }
+  if (!best) return std::nullopt;
+  prefix.insert(prefix.end(), best->begin(), best->end());
+  return prefix;
+}
+
+std::optional<Path> GlobalPlanner::plan_once(Pose2 from, Pose2 to, std::uint32_t seed) const {
   std::lock_guard lock(ompl_seed_lock());
   // Re-seeding after the first plan makes OMPL log that sampling may not be
   // deterministic; it is, as every plan builds its samplers after the seed.
@@ -82,7 +130,9 @@ std::optional<Path> GlobalPlanner::plan(Pose2 from, Pose2 to, std::uint32_t seed
     return !map.occupied(Vec2{se2->getX(), se2->getY()});
   });
   setup.getSpaceInformation()->setStateValidityCheckingResolution(options_.check_step / space->getMaximumExtent());
-  setup.setPlanner(make_planner(options_.algorithm, setup.getSpaceInformation()));
+  auto planner = make_planner(options_.algorithm, setup.getSpaceInformation());
+  if (options_.range > 0 && planner->params().hasParam("range")) planner->params().setParam("range", std::to_string(options_.range));
+  setup.setPlanner(planner);
   ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
   set_pose(start, from);
   set_pose(goal, to);
@@ -90,6 +140,7 @@ std::optional<Path> GlobalPlanner::plan(Pose2 from, Pose2 to, std::uint32_t seed
   if (setup.solve(options_.time_limit) != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
 
   og::PathGeometric& path = setup.getSolutionPath();
+  Path out;
   if (options_.simplify) {
     // The steps of simplifyMax, without its wall-clock limit, so the result
     // depends on the seed alone.
@@ -99,7 +150,6 @@ std::optional<Path> GlobalPlanner::plan(Pose2 from, Pose2 to, std::uint32_t seed
     simplifier.shortcutPath(path);
     simplifier.reduceVertices(path);
   }
-  Path out;
   for (const ob::State* s : path.getStates()) {
     const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
     out.push_back({se2->getX(), se2->getY()});
