@@ -266,11 +266,13 @@ cv::Mat SceneRenderer::render(const FrameState& frame, const Camera& camera) {
   const glm::mat4 mirrored = glm::scale(glm::mat4(1), glm::vec3(1, -1, 1)) * view_projection;
   glFrontFace(GL_CW);
   glUniformMatrix4fv(g.view_projection, 1, GL_FALSE, glm::value_ptr(mirrored));
+  // Near to far, so the depth test rejects what is hidden before it is shaded:
+  // the campus's own floor hides most of the grid floor beneath it.
+  glUniform1i(g.grid, 0);
+  g.dynamics.draw();
+  g.statics.draw();
   glUniform1i(g.grid, 1);
   g.floor.draw();
-  glUniform1i(g.grid, 0);
-  g.statics.draw();
-  g.dynamics.draw();
 
   glBindFramebuffer(GL_READ_FRAMEBUFFER, g.draw_fbo);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g.resolve_fbo);
