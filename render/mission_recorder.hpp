@@ -32,7 +32,7 @@ struct RecorderOptions {
   std::filesystem::path video;      // empty: no video; the extension follows the codec
   VideoCodec codec = VideoCodec::h264_mp4;
   std::filesystem::path snapshot_dir;  // where snapshot_NNNN.png files go
-  double snapshot_every_s = 0;      // sim seconds between periodic snapshots; 0: on request only
+  double snapshot_every_s = 0;      // sim seconds between periodic snapshots (on disk once finish() returns); 0: on request only
   std::size_t queue_frames = 8;     // frames in flight between the threads
 };
 

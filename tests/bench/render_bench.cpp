@@ -5,12 +5,20 @@
 //   serial   render then encode, one frame after the other, one thread
 //   pipeline MissionRecorder: render thread -> bounded queue -> encoder thread,
 //            one frame per observe(), finish() included
-// Each figure is the median of --runs runs. Run: cmake --build BUILD --target bench-render
+// Each figure is the median of --runs runs: frames/s by the wall clock, and
+// the process's CPU milliseconds per frame (all threads, llvmpipe's included),
+// which a shared machine's load changes far less. On C idle cores a stage
+// can go no faster than C * 1000 / (CPU ms per frame) frames/s.
+// Run: cmake --build BUILD --target bench-render
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <string>
 #include <filesystem>
 #include <functional>
+#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -32,20 +40,40 @@ double median(std::vector<double> values) {
   return values[values.size() / 2];
 }
 
-// Frames per second of `frames` frames done by `run`, median over `runs`.
-double fps_of(int runs, int frames, const std::function<void()>& run) {
-  std::vector<double> rates;
+double cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) / 1e6;
+}
+
+struct Rate {
+  double fps = 0;
+  double cpu_ms_per_frame = 0;
+};
+
+// `frames` frames done by `run`, medians over `runs`.
+Rate rate_of(int runs, int frames, const std::function<void()>& run) {
+  std::vector<double> rates, cpu;
   for (int i = 0; i < runs; ++i) {
     const auto start = Clock::now();
+    const double cpu_start = cpu_ms();
     run();
     rates.push_back(frames / std::chrono::duration<double>(Clock::now() - start).count());
+    cpu.push_back((cpu_ms() - cpu_start) / frames);
   }
-  return median(rates);
+  return {median(rates), median(cpu)};
 }
 
 struct Figures {
-  double render, encode_h264, encode_vp8, serial, pipeline;
+  Rate render, encode_h264, encode_vp8, serial, pipeline;
 };
+
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string one;
+  in >> one;
+  return one.empty() ? "?" : one;
+}
 
 Figures measure(const SceneDescription& scene, int width, int height, int frames, int runs,
                 const std::filesystem::path& dir) {
@@ -64,26 +92,26 @@ Figures measure(const SceneDescription& scene, int width, int height, int frames
       return image;
     };
     render_one(0);  // warm-up: shader compilation, first allocations
-    f.render = fps_of(runs, frames, [&] {
+    f.render = rate_of(runs, frames, [&] {
       rendered.clear();
       for (int i = 0; i < frames; ++i) rendered.push_back(render_one(i));
     });
     VideoOptions video{width, height, 30, VideoCodec::h264_mp4, false};
-    f.serial = fps_of(runs, frames, [&] {
+    f.serial = rate_of(runs, frames, [&] {
       VideoWriter writer(dir / "serial.mp4", video);
       for (int i = 0; i < frames; ++i) writer.write(render_one(i));
       writer.close();
     });
   }
   for (auto codec : {VideoCodec::h264_mp4, VideoCodec::vp8_webm}) {
-    const double rate = fps_of(runs, frames, [&] {
+    const Rate rate = rate_of(runs, frames, [&] {
       VideoWriter writer(dir / "encode.video", {width, height, 30, codec, false});
       for (const auto& image : rendered) writer.write(image);
       writer.close();
     });
     (codec == VideoCodec::h264_mp4 ? f.encode_h264 : f.encode_vp8) = rate;
   }
-  f.pipeline = fps_of(runs, frames, [&] {
+  f.pipeline = rate_of(runs, frames, [&] {
     RecorderOptions options;
     options.render = {width, height, 4};
     options.fps = 30;
@@ -101,7 +129,7 @@ Figures measure(const SceneDescription& scene, int width, int height, int frames
 int main(int argc, char** argv) {
   CLI::App app{"Frames per second of rendering, encoding and both"};
   std::string world = std::string(PLANSIM_SOURCE_DIR) + "/assets/worlds/campus/world.json";
-  int frames = 150, runs = 3;
+  int frames = 120, runs = 3;
   app.add_option("--world", world, "the world file to render");
   app.add_option("--frames", frames, "frames per run");
   app.add_option("--runs", runs, "runs per figure (the median is printed)");
@@ -112,17 +140,26 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(dir);
     {
       GlContext context;
-      std::printf("# %s, %s; %s, %d frames, median of %d runs, frames/s\n", context.renderer().c_str(),
-                  context.version().c_str(), world.c_str(), frames, runs);
+      std::printf("# %s, %s; %s; %d frames, median of %d runs; %u hardware threads, load average %s at start\n",
+                  context.renderer().c_str(), context.version().c_str(), world.c_str(), frames, runs,
+                  std::thread::hardware_concurrency(), load_average().c_str());
     }
-    std::printf("%-10s %8s %12s %11s %8s %9s %16s\n", "size", "render", "encode_h264", "encode_vp8", "serial",
-                "pipeline", "pipeline/serial");
+    std::printf("# frames/s by the wall clock (CPU ms per frame)\n");
+    std::printf("%-9s %15s %15s %15s %15s %15s %9s\n", "size", "render+hud", "encode_h264", "encode_vp8", "serial",
+                "pipeline", "pipe/ser");
+    auto cell = [](const Rate& r) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%6.1f (%5.1f)", r.fps, r.cpu_ms_per_frame);
+      return std::string(text);
+    };
     for (auto [w, h] : {std::pair{640, 480}, std::pair{1280, 720}}) {
       const Figures f = measure(scene, w, h, frames, runs, dir);
-      std::printf("%4dx%-5d %8.1f %12.1f %11.1f %8.1f %9.1f %16.2f\n", w, h, f.render, f.encode_h264, f.encode_vp8,
-                  f.serial, f.pipeline, f.pipeline / f.serial);
+      std::printf("%4dx%-4d %15s %15s %15s %15s %15s %9.2f\n", w, h, cell(f.render).c_str(), cell(f.encode_h264).c_str(),
+                  cell(f.encode_vp8).c_str(), cell(f.serial).c_str(), cell(f.pipeline).c_str(),
+                  f.pipeline.fps / f.serial.fps);
       std::fflush(stdout);
     }
+    std::printf("# load average %s at the end\n", load_average().c_str());
     std::filesystem::remove_all(dir);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "plansim-bench-render: %s\n", e.what());
