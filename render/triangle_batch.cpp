@@ -92,7 +92,15 @@ void TriangleBatch::add_ribbon(const std::vector<glm::vec2>& points, float width
     const glm::vec2 side = glm::vec2(-d.y, d.x) / length * half;
     add_quad({a - side, z}, {b - side, z}, {b + side, z}, {a + side, z}, kUp, color);
   }
-  for (const auto& p : points) add_disk(p, half, z, color, 8);
+  // Round joints only where the line turns: a trail is thousands of points
+  // 0.1 m apart, mostly straight, and a disk is four times a segment's triangles.
+  for (std::size_t i = 1; i + 1 < points.size(); ++i) {
+    const glm::vec2 in = points[i] - points[i - 1], out = points[i + 1] - points[i];
+    const float lengths = glm::length(in) * glm::length(out);
+    if (lengths < 1e-12f || glm::dot(in, out) < 0.995f * lengths) add_disk(points[i], half, z, color, 8);
+  }
+  if (!points.empty()) add_disk(points.front(), half, z, color, 8);
+  if (points.size() > 1) add_disk(points.back(), half, z, color, 8);
 }
 
 GpuMesh::GpuMesh() {
