@@ -18,7 +18,7 @@ struct Obstacle {
 };
 
 struct FrameState {
-  double sim_time = 0;
+  double sim_time = 0;  // for the caller's records; MissionRecorder::observe takes the time it uses
   Pose2 robot;
   double left_wheel_angle = 0;   // radians, for the spoke that shows the wheels turn
   double right_wheel_angle = 0;

@@ -34,7 +34,6 @@ class SceneRenderer {
   // The frame as BGR 8-bit, top row first, labels drawn.
   cv::Mat render(const FrameState& frame, const Camera& camera);
 
-  const RenderOptions& options() const { return options_; }
 
  private:
   struct Gpu;

@@ -13,11 +13,9 @@ void draw_text(cv::Mat& image, const std::string& text, cv::Point origin, const 
   cv::putText(image, text, origin, kFont, style.scale, style.color, style.thickness, cv::LINE_AA);
 }
 
-cv::Size text_size(const std::string& text, const TextStyle& style, int* baseline) {
-  int base = 0;
-  auto size = cv::getTextSize(text, kFont, style.scale, style.thickness + (style.outline ? 2 : 0), &base);
-  if (baseline) *baseline = base;
-  return size;
+cv::Size text_size(const std::string& text, const TextStyle& style) {
+  int baseline = 0;
+  return cv::getTextSize(text, kFont, style.scale, style.thickness + (style.outline ? 2 : 0), &baseline);
 }
 
 }  // namespace plansim::render

@@ -17,6 +17,6 @@ struct TextStyle {
 
 // `origin` is the baseline's left end, as in cv::putText.
 void draw_text(cv::Mat& image, const std::string& text, cv::Point origin, const TextStyle& style);
-cv::Size text_size(const std::string& text, const TextStyle& style, int* baseline = nullptr);
+cv::Size text_size(const std::string& text, const TextStyle& style);
 
 }  // namespace plansim::render

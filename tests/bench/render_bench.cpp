@@ -4,7 +4,7 @@
 //   encode   VideoWriter::write of rendered frames (H.264 MP4, VP8 WebM)
 //   serial   render then encode, one frame after the other, one thread
 //   pipeline MissionRecorder: render thread -> bounded queue -> encoder thread,
-//            one frame per observe(), finish() included
+//            one frame per observe(), first observe() to finish()
 // Each figure is the median of --runs runs: frames/s by the wall clock, and
 // the process's CPU milliseconds per frame (all threads, llvmpipe's included),
 // which a shared machine's load changes far less. On C idle cores a stage
@@ -75,7 +75,7 @@ std::string load_average() {
   return one.empty() ? "?" : one;
 }
 
-Figures measure(const SceneDescription& scene, int width, int height, int frames, int runs,
+Figures measure(const SceneDescription& scene, int width, int height, int msaa, int frames, int runs,
                 const std::filesystem::path& dir) {
   const DemoTour tour(scene);
   const double speed = tour.duration() / (frames / 30.0);  // the whole tour in `frames` frames at 30 fps
@@ -84,7 +84,7 @@ Figures measure(const SceneDescription& scene, int width, int height, int frames
   std::vector<cv::Mat> rendered;
   {
     GlContext context;
-    SceneRenderer renderer(scene, {width, height, 4});
+    SceneRenderer renderer(scene, {width, height, msaa});
     const Camera camera(scene, "overview", hud_insets());
     auto render_one = [&](int i) {
       cv::Mat image = renderer.render(tour.frame(time_of(i)), camera);
@@ -111,16 +111,24 @@ Figures measure(const SceneDescription& scene, int width, int height, int frames
     });
     (codec == VideoCodec::h264_mp4 ? f.encode_h264 : f.encode_vp8) = rate;
   }
-  f.pipeline = rate_of(runs, frames, [&] {
+  // Timed from the first observe() to finish(): the recorder's start-up
+  // (context, meshes, shaders, codec) happens once per mission, not per frame.
+  std::vector<double> rates, cpu;
+  for (int run = 0; run < runs; ++run) {
     RecorderOptions options;
-    options.render = {width, height, 4};
+    options.render = {width, height, msaa};
     options.fps = 30;
     options.playback_speed = speed;
     options.video = dir / "pipeline.mp4";
     MissionRecorder recorder(scene, options);
+    const auto start = Clock::now();
+    const double cpu_start = cpu_ms();
     for (int i = 0; i < frames; ++i) recorder.observe(time_of(i), tour.frame(time_of(i)), tour.hud(time_of(i), speed));
     recorder.finish();
-  });
+    rates.push_back(frames / std::chrono::duration<double>(Clock::now() - start).count());
+    cpu.push_back((cpu_ms() - cpu_start) / frames);
+  }
+  f.pipeline = {median(rates), median(cpu)};
   return f;
 }
 
@@ -145,16 +153,19 @@ int main(int argc, char** argv) {
                   std::thread::hardware_concurrency(), load_average().c_str());
     }
     std::printf("# frames/s by the wall clock (CPU ms per frame)\n");
-    std::printf("%-9s %15s %15s %15s %15s %15s %9s\n", "size", "render+hud", "encode_h264", "encode_vp8", "serial",
+    std::printf("%-9s %4s %15s %15s %15s %15s %15s %9s\n", "size", "msaa", "render+hud", "encode_h264", "encode_vp8", "serial",
                 "pipeline", "pipe/ser");
     auto cell = [](const Rate& r) {
       char text[32];
       std::snprintf(text, sizeof text, "%6.1f (%5.1f)", r.fps, r.cpu_ms_per_frame);
       return std::string(text);
     };
-    for (auto [w, h] : {std::pair{640, 480}, std::pair{1280, 720}}) {
-      const Figures f = measure(scene, w, h, frames, runs, dir);
-      std::printf("%4dx%-4d %15s %15s %15s %15s %15s %9.2f\n", w, h, cell(f.render).c_str(), cell(f.encode_h264).c_str(),
+    struct Size {
+      int width, height, msaa;
+    };
+    for (auto [w, h, msaa] : {Size{640, 480, 4}, Size{1280, 720, 4}, Size{640, 480, 0}}) {
+      const Figures f = measure(scene, w, h, msaa, frames, runs, dir);
+      std::printf("%4dx%-4d %4s %15s %15s %15s %15s %15s %9.2f\n", w, h, msaa ? "4x" : "none", cell(f.render).c_str(), cell(f.encode_h264).c_str(),
                   cell(f.encode_vp8).c_str(), cell(f.serial).c_str(), cell(f.pipeline).c_str(),
                   f.pipeline.fps / f.serial.fps);
       std::fflush(stdout);
