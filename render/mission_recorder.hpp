@@ -4,6 +4,7 @@
 // the states that become video frames (fps and playback speed) and periodic
 // snapshots, renders them on its own thread (one GL context) and encodes them
 // on another, connected by a bounded queue. finish() closes the video.
+// One mission thread calls it; the recorder owns its two threads.
 
 #include <exception>
 #include <filesystem>

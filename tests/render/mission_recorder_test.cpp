@@ -102,6 +102,24 @@ TEST_F(MissionRecorderTest, IsDeterministic) {
     EXPECT_EQ(bytes_of(a.snapshots[i].path), bytes_of(b.snapshots[i].path)) << i;
 }
 
+// Frames reach the file while the mission runs. FFmpeg's MP4 muxer writes in
+// 256 KiB chunks, so the follow camera (every frame changes) at 640x480 makes
+// enough data; after 300 observed frames, at most two queues of 8 in flight,
+// chunks are on disk before finish().
+TEST_F(MissionRecorderTest, WritesTheVideoWhileTheMissionRuns) {
+  const auto dir = testing::scratch_dir("recorder_streaming");
+  auto options = small_options(dir);
+  options.render = {640, 480, 0};
+  options.camera = "follow";
+  options.playback_speed = 1;  // a frame every 0.1 s
+  options.snapshot_every_s = 0;
+  const DemoTour tour(scene_);
+  MissionRecorder recorder(scene_, options);
+  for (int i = 0; i < 300; ++i) recorder.observe(i * 0.1, tour.frame(i * 0.1), tour.hud(i * 0.1, 1));
+  EXPECT_GE(std::filesystem::file_size(dir / "mission.mp4"), 256u * 1024);
+  EXPECT_EQ(recorder.finish().frames, 300);
+}
+
 TEST_F(MissionRecorderTest, WebmFallbackWhenAskedFor) {
   const auto dir = testing::scratch_dir("recorder_webm");
   auto options = small_options(dir);
