@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace plansim::render {
@@ -38,7 +39,11 @@ Camera::Camera(const SceneDescription& scene, const std::string& name, Insets in
 View Camera::view(const FrameState& frame, double aspect) const {
   if (fixed_) {
     View v;
-    v.view = glm::lookAt(to_glm(fixed_->eye), to_glm(fixed_->target), glm::vec3(0, 0, 1));
+    const glm::vec3 eye = to_glm(fixed_->eye), target = to_glm(fixed_->target);
+    // Looking straight down, z cannot be "up" on the screen: north is.
+    const glm::vec3 direction = glm::normalize(target - eye);
+    const glm::vec3 up = std::abs(direction.z) > 0.999f ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1);
+    v.view = glm::lookAt(eye, target, up);
     v.projection = glm::perspective(glm::radians(float(fixed_->fov_deg)), float(aspect), 0.1f, 500.0f);
     return v;
   }

@@ -25,7 +25,11 @@
 namespace plansim::render {
 
 struct RecorderOptions {
-  RenderOptions render;             // frame size, antialiasing
+  // Frame size and antialiasing. No MSAA by default: on llvmpipe 4x MSAA more
+  // than doubles a frame's CPU time (its resolve alone is ~2.7 ms at 640x480)
+  // and keeps a 2-core machine under 60 frames/s; the grid is antialiased in
+  // the shader and labels and HUD by OpenCV either way. Set 4 for nicer edges.
+  RenderOptions render{640, 480, 0};
   std::string camera = "overview";  // overview, follow, or a camera of the world
   bool hud = true;
   double fps = 10;                  // video frames per second

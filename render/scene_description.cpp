@@ -153,6 +153,9 @@ SceneDescription load_scene_description(const std::filesystem::path& world_file)
     camera.eye = r.vec3(r.field(j, at, "eye"), at + ".eye");
     camera.target = r.vec3(r.field(j, at, "target"), at + ".target");
     if (const json* fov = r.optional(j, "fov_deg")) camera.fov_deg = r.number(*fov, at + ".fov_deg");
+    if (!(camera.fov_deg > 1 && camera.fov_deg < 179)) r.fail(at + ".fov_deg", "must be between 1 and 179 degrees");
+    if (camera.eye.x == camera.target.x && camera.eye.y == camera.target.y && camera.eye.z == camera.target.z)
+      r.fail(at, "eye and target are the same point");
     return camera;
   });
   return scene;

@@ -51,6 +51,10 @@ TEST(SceneDescription, ErrorsNameTheField) {
       R"({"name": "x", "bounds": {"min": [0, 0], "max": [1, 1]}, "waypoints": [], "meshes": [{"file": "none.glb"}]})");
   EXPECT_NE(no_mesh.find("meshes[0].file: no such file"), std::string::npos) << no_mesh;
   EXPECT_NE(error_of("{not json").find("not valid JSON"), std::string::npos);
+  const std::string camera = error_of(
+      R"({"name": "x", "bounds": {"min": [0, 0], "max": [1, 1]}, "waypoints": [],
+          "cameras": [{"name": "c", "eye": [1, 1, 1], "target": [1, 1, 1]}]})");
+  EXPECT_NE(camera.find("cameras[0]: eye and target are the same point"), std::string::npos) << camera;
   EXPECT_NE(error_of(R"({"name": "x", "bounds": {"min": [2, 0], "max": [1, 1]}, "waypoints": []})").find("bounds: min"),
             std::string::npos);
 }
