@@ -12,6 +12,7 @@
 #include "render/demo_tour.hpp"
 #include "render/gl_context.hpp"
 #include "render/hud.hpp"
+#include "render/mission_recorder.hpp"
 #include "render/scene_renderer.hpp"
 #include "render_test_support.hpp"
 
@@ -58,8 +59,9 @@ class GoldenImage : public ::testing::Test {
   DemoTour tour_{scene_};
 };
 
+// The recorder's default: 640x480, no MSAA, overview with the HUD.
 TEST_F(GoldenImage, OverviewWithHud) {
-  SceneRenderer renderer(scene_, {640, 480, 4});
+  SceneRenderer renderer(scene_, RecorderOptions().render);
   const double t = 14;
   cv::Mat image = renderer.render(tour_.frame(t), Camera(scene_, "overview", hud_insets()));
   draw_hud(image, t, tour_.hud(t, 4));
@@ -88,7 +90,7 @@ TEST_F(GoldenImage, FaultsInTheOverview) {
 // The comparison can fail: the robot 1.5 m away from where the reference has
 // it is a different picture.
 TEST_F(GoldenImage, AMovedRobotDoesNotMatch) {
-  SceneRenderer renderer(scene_, {640, 480, 4});
+  SceneRenderer renderer(scene_, RecorderOptions().render);
   const cv::Mat golden = cv::imread((testing::golden_dir() / "overview_hud_t14.png").string(), cv::IMREAD_COLOR);
   ASSERT_FALSE(golden.empty());
   const double t = 14;
