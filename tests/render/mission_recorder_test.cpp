@@ -88,14 +88,15 @@ TEST_F(MissionRecorderTest, SnapshotsEveryKSimSecondsAndOnRequest) {
   }
 }
 
-// Same observations, same pictures: byte for byte.
+// Same observations, same pictures and the same MP4: byte for byte. (A WebM
+// differs in the 16 random bytes of its Matroska segment UID, not its frames.)
 TEST_F(MissionRecorderTest, IsDeterministic) {
-  auto options_a = small_options(testing::scratch_dir("recorder_det_a"));
-  auto options_b = small_options(testing::scratch_dir("recorder_det_b"));
-  options_a.video.clear();
-  options_b.video.clear();
+  const auto options_a = small_options(testing::scratch_dir("recorder_det_a"));
+  const auto options_b = small_options(testing::scratch_dir("recorder_det_b"));
   const auto a = record(scene_, options_a, 0.1, 8.0);
   const auto b = record(scene_, options_b, 0.1, 8.0);
+  EXPECT_EQ(bytes_of(a.video), bytes_of(b.video));
+  EXPECT_GT(bytes_of(a.video).size(), 1000u);
   ASSERT_EQ(a.snapshots.size(), 3u);
   ASSERT_EQ(b.snapshots.size(), 3u);
   for (std::size_t i = 0; i < a.snapshots.size(); ++i)
