@@ -4,6 +4,7 @@
 // the states that become video frames (fps and playback speed) and periodic
 // snapshots, renders them on its own thread (one GL context) and encodes them
 // on another, connected by a bounded queue. finish() closes the video.
+// One mission thread calls it; the recorder owns its two threads.
 
 #include <exception>
 #include <filesystem>
@@ -24,7 +25,11 @@
 namespace plansim::render {
 
 struct RecorderOptions {
-  RenderOptions render;             // frame size, antialiasing
+  // Frame size and antialiasing. No MSAA by default: on llvmpipe 4x MSAA more
+  // than doubles a frame's CPU time (its resolve alone is ~2.7 ms at 640x480)
+  // and keeps a 2-core machine under 60 frames/s; the grid is antialiased in
+  // the shader and labels and HUD by OpenCV either way. Set 4 for nicer edges.
+  RenderOptions render{640, 480, 0};
   std::string camera = "overview";  // overview, follow, or a camera of the world
   bool hud = true;
   double fps = 10;                  // video frames per second
@@ -32,7 +37,7 @@ struct RecorderOptions {
   std::filesystem::path video;      // empty: no video; the extension follows the codec
   VideoCodec codec = VideoCodec::h264_mp4;
   std::filesystem::path snapshot_dir;  // where snapshot_NNNN.png files go
-  double snapshot_every_s = 0;      // sim seconds between periodic snapshots; 0: on request only
+  double snapshot_every_s = 0;      // sim seconds between periodic snapshots (on disk once finish() returns); 0: on request only
   std::size_t queue_frames = 8;     // frames in flight between the threads
 };
 

@@ -88,18 +88,37 @@ TEST_F(MissionRecorderTest, SnapshotsEveryKSimSecondsAndOnRequest) {
   }
 }
 
-// Same observations, same pictures: byte for byte.
+// Same observations, same pictures and the same MP4: byte for byte. (A WebM
+// differs in the 16 random bytes of its Matroska segment UID, not its frames.)
 TEST_F(MissionRecorderTest, IsDeterministic) {
-  auto options_a = small_options(testing::scratch_dir("recorder_det_a"));
-  auto options_b = small_options(testing::scratch_dir("recorder_det_b"));
-  options_a.video.clear();
-  options_b.video.clear();
+  const auto options_a = small_options(testing::scratch_dir("recorder_det_a"));
+  const auto options_b = small_options(testing::scratch_dir("recorder_det_b"));
   const auto a = record(scene_, options_a, 0.1, 8.0);
   const auto b = record(scene_, options_b, 0.1, 8.0);
+  EXPECT_EQ(bytes_of(a.video), bytes_of(b.video));
+  EXPECT_GT(bytes_of(a.video).size(), 1000u);
   ASSERT_EQ(a.snapshots.size(), 3u);
   ASSERT_EQ(b.snapshots.size(), 3u);
   for (std::size_t i = 0; i < a.snapshots.size(); ++i)
     EXPECT_EQ(bytes_of(a.snapshots[i].path), bytes_of(b.snapshots[i].path)) << i;
+}
+
+// Frames reach the file while the mission runs. FFmpeg's MP4 muxer writes in
+// 256 KiB chunks, so the follow camera (every frame changes) at 640x480 makes
+// enough data; after 300 observed frames, at most two queues of 8 in flight,
+// chunks are on disk before finish().
+TEST_F(MissionRecorderTest, WritesTheVideoWhileTheMissionRuns) {
+  const auto dir = testing::scratch_dir("recorder_streaming");
+  auto options = small_options(dir);
+  options.render = {640, 480, 0};
+  options.camera = "follow";
+  options.playback_speed = 1;  // a frame every 0.1 s
+  options.snapshot_every_s = 0;
+  const DemoTour tour(scene_);
+  MissionRecorder recorder(scene_, options);
+  for (int i = 0; i < 300; ++i) recorder.observe(i * 0.1, tour.frame(i * 0.1), tour.hud(i * 0.1, 1));
+  EXPECT_GE(std::filesystem::file_size(dir / "mission.mp4"), 256u * 1024);
+  EXPECT_EQ(recorder.finish().frames, 300);
 }
 
 TEST_F(MissionRecorderTest, WebmFallbackWhenAskedFor) {
