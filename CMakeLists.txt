@@ -100,6 +100,10 @@ if(NOT PLANSIM_PLANNING_ONLY)
   target_link_libraries(plansim_sphinx INTERFACE ${SPHINX_LIBRARIES})
   target_compile_options(plansim_sphinx INTERFACE ${SPHINX_CFLAGS_OTHER})
   add_library(plansim::sphinx ALIAS plansim_sphinx)
+
+  find_package(spdlog REQUIRED)
+  add_subdirectory(server)
+  add_subdirectory(web_api)
 endif()
 
 if(PLANSIM_TESTS)

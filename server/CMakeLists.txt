@@ -1,0 +1,12 @@
+# server/: plansim-server. plansim_server_core holds what the routes call
+# (world catalog, mission store, MissionManager); the executable adds main().
+add_library(plansim_server_core STATIC
+  world_catalog.cpp
+  store/mission_store.cpp)
+target_link_libraries(plansim_server_core PUBLIC plansim_planning nlohmann_json::nlohmann_json
+  PRIVATE plansim::sqlite3)
+
+add_executable(plansim-server main.cpp config.cpp)
+target_compile_definitions(plansim-server PRIVATE PLANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(plansim-server PRIVATE plansim_web_api plansim_server_core CLI11::CLI11
+  spdlog::spdlog)

@@ -1,0 +1,59 @@
+#include "server/config.hpp"
+
+#include <thread>
+
+#include <CLI/CLI.hpp>
+
+namespace plansim::server {
+namespace {
+
+std::filesystem::path default_worlds_dir() {
+    if (std::filesystem::is_directory("assets/worlds")) return "assets/worlds";
+    return std::filesystem::path(PLANSIM_SOURCE_DIR) / "assets" / "worlds";
+}
+
+}  // namespace
+
+ServerConfig parse_config(int argc, char** argv) {
+    ServerConfig c;
+    c.worlds_dir = default_worlds_dir();
+    CLI::App app{"plansim-server: plan, simulate and record robot missions over HTTP"};
+    auto& a = c.api;
+    app.add_option("--host", a.host, "address to bind (a non-loopback one needs --token)")
+        ->envname("PLANSIM_HOST")->capture_default_str();
+    app.add_option("--port", a.port, "port to bind; 0 picks a free one")
+        ->envname("PLANSIM_PORT")->check(CLI::Range(0, 65535))->capture_default_str();
+    app.add_option("--data", c.data_dir, "folder of the database and the mission artifacts")
+        ->envname("PLANSIM_DATA")->capture_default_str();
+    app.add_option("--workers", c.workers, "missions run at once (0: one per core)")
+        ->envname("PLANSIM_WORKERS")->capture_default_str();
+    app.add_option("--token", a.token, "bearer token every request but /health must carry")
+        ->envname("PLANSIM_TOKEN");
+    app.add_option("--worlds", c.worlds_dir, "folder of the worlds (<name>/world.json)")
+        ->envname("PLANSIM_WORLDS")->capture_default_str();
+    app.add_option("--queue", c.queue_capacity, "missions that may wait; beyond, 503")
+        ->envname("PLANSIM_QUEUE")->check(CLI::Range(1, 100000))->capture_default_str();
+    app.add_option("--cors-origin", a.cors_origin, "allow this origin (CORS); off by default")
+        ->envname("PLANSIM_CORS_ORIGIN");
+    app.add_option("--max-body", a.max_body_bytes, "largest request body in bytes (413 beyond)")
+        ->envname("PLANSIM_MAX_BODY")->capture_default_str();
+    app.add_option("--http-threads", a.http_threads, "connections served at once")
+        ->envname("PLANSIM_HTTP_THREADS")->check(CLI::Range(1, 4096))->capture_default_str();
+    app.add_option("--max-streams", a.max_streams, "live event streams at once")
+        ->envname("PLANSIM_MAX_STREAMS")->check(CLI::Range(1, 4096))->capture_default_str();
+    app.add_option("--max-planner-time", a.planning.max_time_limit_s,
+                   "largest planner time limit (s) a request may ask for")
+        ->envname("PLANSIM_MAX_PLANNER_TIME")->check(CLI::Range(0.1, 3600.0))->capture_default_str();
+    app.add_option("--log-level", c.log_level, "trace, debug, info, warn, error")
+        ->envname("PLANSIM_LOG_LEVEL")->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}))
+        ->capture_default_str();
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        std::exit(app.exit(e));
+    }
+    if (c.workers == 0) c.workers = std::max(1u, std::thread::hardware_concurrency());
+    return c;
+}
+
+}  // namespace plansim::server

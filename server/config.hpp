@@ -1,0 +1,25 @@
+// plansim-server's configuration: flags, each with an environment variable
+// (PLANSIM_HOST, PLANSIM_PORT, ...) for containers and scripts.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+
+#include "web_api/api_server.hpp"
+
+namespace plansim::server {
+
+struct ServerConfig {
+    web_api::ApiOptions api;
+    std::filesystem::path data_dir = "plansim-data";
+    std::filesystem::path worlds_dir;  // default: assets/worlds here, else in the source tree
+    std::size_t workers = 0;           // 0: the number of cores
+    std::size_t queue_capacity = 64;   // missions waiting beyond the running ones
+    std::string log_level = "info";
+};
+
+// Parses argv (CLI11); exits the process for --help and on a bad flag, as CLI11 does.
+ServerConfig parse_config(int argc, char** argv);
+
+}  // namespace plansim::server

@@ -1,0 +1,83 @@
+// plansim-server: binds, serves the API, and on SIGINT/SIGTERM stops taking
+// requests, stops the running missions (recorded as interrupted) and exits.
+#include <csignal>
+#include <pthread.h>
+
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "server/config.hpp"
+#include "server/store/mission_store.hpp"
+#include "server/world_catalog.hpp"
+#include "web_api/api_server.hpp"
+#ifdef PLANSIM_WITH_MISSIONS
+#include "server/mission_manager.hpp"
+#endif
+
+namespace {
+
+// Signals are blocked in every thread and taken by this one, so the shutdown
+// runs as ordinary code and not inside a signal handler.
+sigset_t shutdown_signals() {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGTERM);
+    return set;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace plansim;
+    server::ServerConfig config = server::parse_config(argc, argv);
+    spdlog::set_level(spdlog::level::from_str(config.log_level));
+    spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%eZ %^%l%$ %v", spdlog::pattern_time_type::utc);
+
+    sigset_t signals = shutdown_signals();
+    pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+    // A client closing its connection mid-response must not kill the server.
+    std::signal(SIGPIPE, SIG_IGN);
+
+    try {
+        server::WorldCatalog worlds(config.worlds_dir);
+        server::MissionStore store(config.data_dir);
+        int interrupted = store.mark_unfinished_interrupted();
+        spdlog::info("data in {}; {} mission(s) left running by the last process marked interrupted",
+                     config.data_dir.string(), interrupted);
+        spdlog::info("worlds from {}: {}", config.worlds_dir.string(), worlds.all().size());
+#ifdef PLANSIM_WITH_MISSIONS
+        server::MissionManager missions(store, worlds,
+                                        {config.workers, config.queue_capacity,
+                                         config.api.planning.max_time_limit_s});
+        server::MissionManager* mission_host = &missions;
+#else
+        server::MissionManager* mission_host = nullptr;
+#endif
+        web_api::ApiServer api(config.api, worlds, mission_host);
+        int port = api.bind();
+        spdlog::info("plansim-server listening on http://{}:{} ({} worker(s), token {})",
+                     config.api.host, port, config.workers,
+                     config.api.token.empty() ? "off" : "required");
+
+        std::thread waiter([&] {
+            int sig = 0;
+            sigwait(&signals, &sig);
+            spdlog::info("{}: stopping", sig == SIGINT ? "SIGINT" : "SIGTERM");
+            api.stop();
+        });
+        api.listen();
+        // listen() also returns when the socket fails: wake the waiter then.
+        pthread_kill(waiter.native_handle(), SIGTERM);
+        waiter.join();
+#ifdef PLANSIM_WITH_MISSIONS
+        missions.shutdown();
+#endif
+        spdlog::info("stopped");
+    } catch (const std::exception& e) {
+        spdlog::critical("{}", e.what());
+        return 1;
+    }
+    return 0;
+}

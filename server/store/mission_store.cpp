@@ -1,0 +1,275 @@
+#include "server/store/mission_store.hpp"
+
+#include <sqlite3.h>
+
+#include <chrono>
+#include <ctime>
+#include <stdexcept>
+
+namespace plansim::server {
+
+std::string wall_time_now() {
+    auto now = std::chrono::system_clock::now();
+    auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()) % 1000;
+    std::time_t t = std::chrono::system_clock::to_time_t(now);
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char buf[40];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
+    char out[48];
+    std::snprintf(out, sizeof out, "%s.%03dZ", buf, static_cast<int>(ms.count()));
+    return out;
+}
+
+bool is_final_status(const std::string& s) {
+    return s == "succeeded" || s == "failed" || s == "cancelled" || s == "interrupted";
+}
+
+// A prepared statement, finalized on scope exit; bind() takes 1-based positions.
+class MissionStore::Statement {
+public:
+    Statement(sqlite3* db, const char* sql) : db_(db) {
+        if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) fail("prepare");
+    }
+    ~Statement() { sqlite3_finalize(stmt_); }
+    Statement(const Statement&) = delete;
+    Statement& operator=(const Statement&) = delete;
+
+    Statement& bind(int i, const std::string& s) {
+        sqlite3_bind_text(stmt_, i, s.data(), static_cast<int>(s.size()), SQLITE_TRANSIENT);
+        return *this;
+    }
+    Statement& bind(int i, double d) { sqlite3_bind_double(stmt_, i, d); return *this; }
+    Statement& bind(int i, std::int64_t v) { sqlite3_bind_int64(stmt_, i, v); return *this; }
+    Statement& bind(int i, int v) { return bind(i, static_cast<std::int64_t>(v)); }
+
+    bool step() {
+        int rc = sqlite3_step(stmt_);
+        if (rc == SQLITE_ROW) return true;
+        if (rc != SQLITE_DONE) fail("step");
+        return false;
+    }
+    void run() { step(); }
+
+    std::string text(int col) const {
+        const unsigned char* s = sqlite3_column_text(stmt_, col);
+        return s ? reinterpret_cast<const char*>(s) : "";
+    }
+    double real(int col) const { return sqlite3_column_double(stmt_, col); }
+    std::int64_t integer(int col) const { return sqlite3_column_int64(stmt_, col); }
+
+private:
+    [[noreturn]] void fail(const char* what) const {
+        throw std::runtime_error(std::string("sqlite ") + what + ": " + sqlite3_errmsg(db_));
+    }
+    sqlite3* db_;
+    sqlite3_stmt* stmt_ = nullptr;
+};
+
+MissionStore::MissionStore(const std::filesystem::path& data_dir) : data_dir_(data_dir) {
+    std::filesystem::create_directories(data_dir_ / "missions");
+    std::filesystem::path file = data_dir_ / "plansim.db";
+    if (sqlite3_open(file.c_str(), &db_) != SQLITE_OK) {
+        std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
+        sqlite3_close(db_);
+        throw std::runtime_error(file.string() + ": " + msg);
+    }
+    sqlite3_busy_timeout(db_, 5000);
+    exec("PRAGMA journal_mode=WAL");
+    exec("PRAGMA synchronous=NORMAL");
+    exec("PRAGMA foreign_keys=ON");
+    exec(R"(CREATE TABLE IF NOT EXISTS missions (
+              num INTEGER PRIMARY KEY AUTOINCREMENT,
+              id TEXT UNIQUE NOT NULL,
+              status TEXT NOT NULL, reason TEXT NOT NULL DEFAULT '',
+              world TEXT NOT NULL, spec TEXT NOT NULL,
+              created_at TEXT NOT NULL, started_at TEXT NOT NULL DEFAULT '',
+              finished_at TEXT NOT NULL DEFAULT '',
+              sim_duration REAL NOT NULL DEFAULT 0, replans INTEGER NOT NULL DEFAULT 0);
+            CREATE INDEX IF NOT EXISTS missions_status ON missions(status);
+            CREATE TABLE IF NOT EXISTS events (
+              mission TEXT NOT NULL REFERENCES missions(id), seq INTEGER NOT NULL,
+              sim_time REAL NOT NULL, wall_time TEXT NOT NULL, type TEXT NOT NULL,
+              data TEXT NOT NULL, PRIMARY KEY (mission, seq));
+            CREATE TABLE IF NOT EXISTS plans (
+              mission TEXT NOT NULL REFERENCES missions(id), idx INTEGER NOT NULL,
+              data TEXT NOT NULL, PRIMARY KEY (mission, idx));
+            CREATE TABLE IF NOT EXISTS artifacts (
+              mission TEXT NOT NULL REFERENCES missions(id), num INTEGER NOT NULL,
+              kind TEXT NOT NULL, path TEXT NOT NULL, sim_time REAL NOT NULL,
+              PRIMARY KEY (mission, num));)");
+}
+
+MissionStore::~MissionStore() { sqlite3_close(db_); }
+
+void MissionStore::exec(const char* sql) const {
+    char* err = nullptr;
+    if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+        std::string msg = err ? err : "unknown error";
+        sqlite3_free(err);
+        throw std::runtime_error((data_dir_ / "plansim.db").string() + ": " + msg);
+    }
+}
+
+MissionRecord MissionStore::create(const std::string& world, const nlohmann::json& spec) {
+    std::lock_guard lock(mutex_);
+    MissionRecord r;
+    r.status = "queued";
+    r.world = world;
+    r.spec = spec;
+    r.created_at = wall_time_now();
+    exec("BEGIN IMMEDIATE");
+    try {
+        Statement next(db_, "SELECT COALESCE(MAX(num), 0) + 1 FROM missions");
+        next.step();
+        char id[32];
+        std::snprintf(id, sizeof id, "m%06lld", static_cast<long long>(next.integer(0)));
+        r.id = id;
+        Statement(db_, "INSERT INTO missions(num, id, status, world, spec, created_at) "
+                       "VALUES (?, ?, 'queued', ?, ?, ?)")
+            .bind(1, next.integer(0)).bind(2, r.id).bind(3, world).bind(4, spec.dump())
+            .bind(5, r.created_at).run();
+        exec("COMMIT");
+    } catch (...) {
+        exec("ROLLBACK");
+        throw;
+    }
+    return r;
+}
+
+void MissionStore::set_status(const std::string& id, const std::string& status,
+                              const std::string& reason) {
+    std::lock_guard lock(mutex_);
+    // The first status past queued stamps the start.
+    Statement(db_, "UPDATE missions SET status = ?, reason = ?, started_at = CASE "
+                   "WHEN started_at = '' AND ? <> 'queued' THEN ? ELSE started_at END WHERE id = ?")
+        .bind(1, status).bind(2, reason).bind(3, status).bind(4, wall_time_now()).bind(5, id).run();
+}
+
+void MissionStore::finish(const std::string& id, const std::string& status,
+                          const std::string& reason, double sim_duration, int replans) {
+    std::lock_guard lock(mutex_);
+    Statement(db_, "UPDATE missions SET status = ?, reason = ?, finished_at = ?, "
+                   "sim_duration = ?, replans = ? WHERE id = ?")
+        .bind(1, status).bind(2, reason).bind(3, wall_time_now()).bind(4, sim_duration)
+        .bind(5, replans).bind(6, id).run();
+}
+
+void MissionStore::append_event(const std::string& id, const StoredEvent& e) {
+    std::lock_guard lock(mutex_);
+    Statement(db_, "INSERT OR REPLACE INTO events(mission, seq, sim_time, wall_time, type, data) "
+                   "VALUES (?, ?, ?, ?, ?, ?)")
+        .bind(1, id).bind(2, e.seq).bind(3, e.sim_time).bind(4, e.wall_time).bind(5, e.type)
+        .bind(6, e.data.dump()).run();
+}
+
+void MissionStore::add_plan(const std::string& id, const nlohmann::json& plan) {
+    std::lock_guard lock(mutex_);
+    Statement(db_, "INSERT INTO plans(mission, idx, data) VALUES "
+                   "(?, (SELECT COUNT(*) FROM plans WHERE mission = ?), ?)")
+        .bind(1, id).bind(2, id).bind(3, plan.dump()).run();
+}
+
+void MissionStore::add_artifact(const std::string& id, const ArtifactRecord& a) {
+    std::lock_guard lock(mutex_);
+    Statement(db_, "INSERT INTO artifacts(mission, num, kind, path, sim_time) VALUES "
+                   "(?, (SELECT COUNT(*) FROM artifacts WHERE mission = ?), ?, ?, ?)")
+        .bind(1, id).bind(2, id).bind(3, a.kind).bind(4, a.path.generic_string())
+        .bind(5, a.sim_time).run();
+}
+
+namespace {
+
+constexpr const char* kMissionColumns =
+    "id, status, reason, world, spec, created_at, started_at, finished_at, sim_duration, replans";
+
+}  // namespace
+
+std::optional<MissionRecord> MissionStore::get(const std::string& id) const {
+    std::lock_guard lock(mutex_);
+    Statement q(db_, (std::string("SELECT ") + kMissionColumns + " FROM missions WHERE id = ?").c_str());
+    q.bind(1, id);
+    if (!q.step()) return std::nullopt;
+    return MissionRecord{q.text(0), q.text(1), q.text(2), q.text(3),
+                         nlohmann::json::parse(q.text(4)), q.text(5), q.text(6), q.text(7),
+                         q.real(8), static_cast<int>(q.integer(9))};
+}
+
+std::vector<MissionRecord> MissionStore::list(const MissionFilter& f, std::int64_t& total) const {
+    std::lock_guard lock(mutex_);
+    // Empty filters match everything: (? = '' OR column = ?).
+    const std::string where = " FROM missions WHERE (? = '' OR status = ?) AND (? = '' OR world = ?)";
+    auto bind_filters = [&](Statement& s) {
+        s.bind(1, f.status.value_or("")).bind(2, f.status.value_or(""));
+        s.bind(3, f.world.value_or("")).bind(4, f.world.value_or(""));
+    };
+    Statement count(db_, ("SELECT COUNT(*)" + where).c_str());
+    bind_filters(count);
+    count.step();
+    total = count.integer(0);
+    Statement q(db_, (std::string("SELECT ") + kMissionColumns + where +
+                      " ORDER BY num DESC LIMIT ? OFFSET ?").c_str());
+    bind_filters(q);
+    q.bind(5, f.limit).bind(6, f.offset);
+    std::vector<MissionRecord> out;
+    while (q.step())
+        out.push_back({q.text(0), q.text(1), q.text(2), q.text(3), nlohmann::json::parse(q.text(4)),
+                       q.text(5), q.text(6), q.text(7), q.real(8), static_cast<int>(q.integer(9))});
+    return out;
+}
+
+std::vector<StoredEvent> MissionStore::events(const std::string& id, std::int64_t after_seq,
+                                              std::int64_t limit) const {
+    std::lock_guard lock(mutex_);
+    Statement q(db_, "SELECT seq, sim_time, wall_time, type, data FROM events "
+                     "WHERE mission = ? AND seq > ? ORDER BY seq LIMIT ?");
+    q.bind(1, id).bind(2, after_seq).bind(3, limit);
+    std::vector<StoredEvent> out;
+    while (q.step())
+        out.push_back({q.integer(0), q.real(1), q.text(2), q.text(3), nlohmann::json::parse(q.text(4))});
+    return out;
+}
+
+std::vector<nlohmann::json> MissionStore::plans(const std::string& id) const {
+    std::lock_guard lock(mutex_);
+    Statement q(db_, "SELECT data FROM plans WHERE mission = ? ORDER BY idx");
+    q.bind(1, id);
+    std::vector<nlohmann::json> out;
+    while (q.step()) out.push_back(nlohmann::json::parse(q.text(0)));
+    return out;
+}
+
+std::vector<ArtifactRecord> MissionStore::artifacts(const std::string& id) const {
+    std::lock_guard lock(mutex_);
+    Statement q(db_, "SELECT kind, path, sim_time FROM artifacts WHERE mission = ? ORDER BY num");
+    q.bind(1, id);
+    std::vector<ArtifactRecord> out;
+    while (q.step()) out.push_back({q.text(0), q.text(1), q.real(2)});
+    return out;
+}
+
+int MissionStore::mark_unfinished_interrupted() {
+    std::lock_guard lock(mutex_);
+    Statement(db_, "UPDATE missions SET status = 'interrupted', "
+                   "reason = 'the server stopped before the mission finished', finished_at = ? "
+                   "WHERE status IN ('planning', 'executing', 'replanning')")
+        .bind(1, wall_time_now()).run();
+    return sqlite3_changes(db_);
+}
+
+std::vector<MissionRecord> MissionStore::queued() const {
+    std::lock_guard lock(mutex_);
+    Statement q(db_, (std::string("SELECT ") + kMissionColumns +
+                      " FROM missions WHERE status = 'queued' ORDER BY num").c_str());
+    std::vector<MissionRecord> out;
+    while (q.step())
+        out.push_back({q.text(0), q.text(1), q.text(2), q.text(3), nlohmann::json::parse(q.text(4)),
+                       q.text(5), q.text(6), q.text(7), q.real(8), static_cast<int>(q.integer(9))});
+    return out;
+}
+
+std::filesystem::path MissionStore::artifact_dir(const std::string& id) const {
+    return data_dir_ / "missions" / id;
+}
+
+}  // namespace plansim::server

@@ -1,0 +1,102 @@
+// The durable record of every mission: SQLite in WAL mode at
+// <data>/plansim.db (missions, their events, plans and artifacts), with the
+// artifact files themselves under <data>/missions/<id>/. Each write is its own
+// committed transaction before the call returns, so what the server has
+// answered survives a SIGKILL (WAL with synchronous=NORMAL loses nothing on a
+// process crash, only possibly on power loss).
+//
+// Thread-safe: one connection behind a mutex.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+struct sqlite3;
+
+namespace plansim::server {
+
+struct MissionRecord {
+    std::string id;
+    std::string status;  // queued, planning, executing, replanning, succeeded, failed, cancelled, interrupted
+    std::string reason;
+    std::string world;
+    nlohmann::json spec;
+    std::string created_at, started_at, finished_at;  // ISO-8601 UTC; empty until then
+    double sim_duration = 0;
+    int replans = 0;
+};
+
+struct StoredEvent {
+    std::int64_t seq = 0;
+    double sim_time = 0;
+    std::string wall_time;
+    std::string type;
+    nlohmann::json data;
+};
+
+struct ArtifactRecord {
+    std::string kind;                 // video, snapshot, audio, problem, plan, transcript
+    std::filesystem::path path;       // relative to the mission's artifact folder
+    double sim_time = 0;
+};
+
+struct MissionFilter {
+    std::optional<std::string> status, world;
+    std::int64_t limit = 50, offset = 0;
+};
+
+class MissionStore {
+public:
+    // Creates the folder and the schema when they are missing; throws
+    // std::runtime_error naming the file when the database cannot be opened.
+    explicit MissionStore(const std::filesystem::path& data_dir);
+    ~MissionStore();
+    MissionStore(const MissionStore&) = delete;
+    MissionStore& operator=(const MissionStore&) = delete;
+
+    // A new mission, queued; returns its id ("m" and a number).
+    MissionRecord create(const std::string& world, const nlohmann::json& spec);
+    void set_status(const std::string& id, const std::string& status, const std::string& reason = "");
+    void finish(const std::string& id, const std::string& status, const std::string& reason,
+                double sim_duration, int replans);
+    void append_event(const std::string& id, const StoredEvent& event);
+    void add_plan(const std::string& id, const nlohmann::json& plan);
+    void add_artifact(const std::string& id, const ArtifactRecord& artifact);
+
+    std::optional<MissionRecord> get(const std::string& id) const;
+    // Newest first; `total` is the count before limit/offset.
+    std::vector<MissionRecord> list(const MissionFilter& filter, std::int64_t& total) const;
+    std::vector<StoredEvent> events(const std::string& id, std::int64_t after_seq,
+                                    std::int64_t limit) const;
+    std::vector<nlohmann::json> plans(const std::string& id) const;
+    std::vector<ArtifactRecord> artifacts(const std::string& id) const;
+
+    // At start: every mission a previous process left running becomes
+    // interrupted; returns how many. Queued ones stay queued (queued()), to run now.
+    int mark_unfinished_interrupted();
+    std::vector<MissionRecord> queued() const;  // oldest first
+
+    std::filesystem::path artifact_dir(const std::string& id) const;
+    const std::filesystem::path& data_dir() const { return data_dir_; }
+
+private:
+    class Statement;
+    void exec(const char* sql) const;
+
+    std::filesystem::path data_dir_;
+    sqlite3* db_ = nullptr;
+    mutable std::mutex mutex_;
+};
+
+// Now, as ISO-8601 UTC with milliseconds: "2026-12-12T15:04:05.123Z".
+std::string wall_time_now();
+
+bool is_final_status(const std::string& status);
+
+}  // namespace plansim::server

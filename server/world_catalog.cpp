@@ -1,0 +1,56 @@
+#include "server/world_catalog.hpp"
+
+#include <fstream>
+#include <stdexcept>
+
+namespace plansim::server {
+
+WorldCatalog::WorldCatalog(const std::filesystem::path& root) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(root, ec)) return;
+    for (const auto& dir : std::filesystem::directory_iterator(root)) {
+        std::filesystem::path file = dir.path() / "world.json";
+        if (!dir.is_directory() || !std::filesystem::is_regular_file(file)) continue;
+        std::ifstream in(file);
+        nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
+        if (doc.is_discarded() || !doc.is_object())
+            throw std::runtime_error(file.string() + ": not a JSON object");
+        if (!doc.contains("name") || !doc["name"].is_string())
+            throw std::runtime_error(file.string() + ": name: missing or not a string");
+        std::string name = doc["name"];
+        worlds_[name] = WorldEntry{name, dir.path(), std::move(doc)};
+    }
+}
+
+const WorldEntry* WorldCatalog::find(const std::string& name) const {
+    auto it = worlds_.find(name);
+    return it == worlds_.end() ? nullptr : &it->second;
+}
+
+std::vector<const WorldEntry*> WorldCatalog::all() const {
+    std::vector<const WorldEntry*> out;
+    for (const auto& [name, w] : worlds_) out.push_back(&w);
+    return out;
+}
+
+nlohmann::json WorldCatalog::summary(const WorldEntry& world) {
+    const auto& d = world.document;
+    return {{"name", world.name},
+            {"description", d.value("description", "")},
+            {"url", "/worlds/" + world.name},
+            {"waypoints", d.contains("waypoints") ? d["waypoints"].size() : 0},
+            {"rooms", d.contains("rooms") ? d["rooms"].size() : 0}};
+}
+
+nlohmann::json WorldCatalog::details(const WorldEntry& world) {
+    const auto& d = world.document;
+    nlohmann::json out = {{"name", world.name}, {"description", d.value("description", "")}};
+    for (const char* key : {"bounds", "robot"})
+        if (d.contains(key)) out[key] = d[key];
+    for (const char* key : {"waypoints", "rooms", "doors", "corridors", "cameras"})
+        out[key] = d.value(key, nlohmann::json::array());
+    out["map_url"] = "/worlds/" + world.name + "/map.png";
+    return out;
+}
+
+}  // namespace plansim::server

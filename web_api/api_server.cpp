@@ -1,0 +1,160 @@
+#include "web_api/api_server.hpp"
+
+#include <arpa/inet.h>
+
+#include <stdexcept>
+
+#include <spdlog/spdlog.h>
+
+#include "web_api/error.hpp"
+#include "web_api/router.hpp"
+#include "web_api/routes.hpp"
+
+namespace plansim::web_api {
+
+bool is_loopback(const std::string& host) {
+    if (host == "localhost" || host == "::1") return true;
+    in_addr addr{};
+    return inet_pton(AF_INET, host.c_str(), &addr) == 1 &&
+           (ntohl(addr.s_addr) >> 24) == 127;
+}
+
+namespace {
+
+// Equal-time comparison, so the token cannot be guessed byte by byte from timings.
+bool same_secret(const std::string& a, const std::string& b) {
+    unsigned char diff = a.size() == b.size() ? 0 : 1;
+    for (std::size_t i = 0; i < a.size(); ++i) diff |= a[i] ^ b[i % (b.empty() ? 1 : b.size())];
+    return diff == 0 && !b.empty();
+}
+
+}  // namespace
+
+struct ApiServer::Impl {
+    ApiOptions options;
+    httplib::Server http;
+    std::atomic<bool> stopping{false};
+    RouteContext ctx;
+    Router router{http};
+
+    Impl(ApiOptions opts, const server::WorldCatalog& worlds, server::MissionManager* missions)
+        : options(std::move(opts)), ctx{options, worlds, missions, stopping} {
+        tune();
+        guard();
+        add_service_routes(router, ctx);
+        add_planning_routes(router, ctx);
+        add_mission_routes(router, ctx);
+    }
+
+    void tune() {
+        // Without TCP_NODELAY a small response waits for the client's delayed
+        // ACK: ~40 ms stalls and a few hundred requests per second.
+        http.set_tcp_nodelay(true);
+        // Debian's library has its thread count compiled in; each open
+        // keep-alive connection (and each event stream) holds a thread.
+        std::size_t threads = options.http_threads + options.max_streams;
+        http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+        http.set_keep_alive_max_count(1000);
+        http.set_keep_alive_timeout(5);
+        http.set_read_timeout(10);
+        http.set_write_timeout(10);
+        http.set_payload_max_length(options.max_body_bytes);
+    }
+
+    void guard() {
+        http.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+            // `curl -X POST URL` sends no Content-Length, which cpp-httplib
+            // answers with 400 before any route: an absent body is an empty one.
+            if ((req.method == "POST" || req.method == "DELETE") && !req.has_header("Content-Length") &&
+                !req.has_header("Transfer-Encoding"))
+                const_cast<httplib::Request&>(req).set_header("Content-Length", "0");
+            if (!options.cors_origin.empty()) add_cors(res);
+            if (req.method == "OPTIONS" && !options.cors_origin.empty()) {
+                res.status = 204;
+                return httplib::Server::HandlerResponse::Handled;
+            }
+            if (options.token.empty() || req.path == "/health")
+                return httplib::Server::HandlerResponse::Unhandled;
+            std::string auth = req.get_header_value("Authorization");
+            const std::string prefix = "Bearer ";
+            if (auth.rfind(prefix, 0) == 0 && same_secret(auth.substr(prefix.size()), options.token))
+                return httplib::Server::HandlerResponse::Unhandled;
+            res.set_header("WWW-Authenticate", "Bearer");
+            send_json(res, 401, error_body("unauthorized", "a valid bearer token is required"));
+            return httplib::Server::HandlerResponse::Handled;
+        });
+        // Statuses cpp-httplib sets itself (404 without a route, 413, 400 on a
+        // bad request line) arrive here with no body: give them ours.
+        http.set_error_handler(httplib::Server::HandlerWithResponse(
+            [this](const httplib::Request& req, httplib::Response& res) {
+            if (!res.body.empty() || res.status == 204)
+                return httplib::Server::HandlerResponse::Unhandled;
+            if (res.status == 404) {
+                std::string allowed = router.allowed_methods(req.path);
+                if (!allowed.empty()) {
+                    res.set_header("Allow", allowed);
+                    send_json(res, 405, error_body("method_not_allowed",
+                                                   req.method + " is not allowed on " + req.path +
+                                                       " (allowed: " + allowed + ")"));
+                } else {
+                    send_json(res, 404, error_body("not_found", "no resource at " + req.path));
+                }
+            } else if (res.status == 413) {
+                send_json(res, 413, error_body("too_large",
+                                               "the body is over the limit of " +
+                                                   std::to_string(options.max_body_bytes) + " bytes",
+                                               {{"limit", options.max_body_bytes}}));
+            } else {
+                send_json(res, res.status, error_body("http_" + std::to_string(res.status),
+                                                      "the request could not be served"));
+            }
+            return httplib::Server::HandlerResponse::Handled;
+        }));
+        http.set_exception_handler(
+            [](const httplib::Request&, httplib::Response& res, std::exception_ptr e) {
+                send_exception(res, e);
+            });
+        http.set_logger([](const httplib::Request& req, const httplib::Response& res) {
+            if (res.status >= 500)
+                spdlog::warn("{} {} -> {}", req.method, req.path, res.status);
+            else
+                spdlog::debug("{} {} -> {}", req.method, req.path, res.status);
+        });
+    }
+
+    void add_cors(httplib::Response& res) const {
+        res.set_header("Access-Control-Allow-Origin", options.cors_origin);
+        res.set_header("Access-Control-Allow-Methods", "GET, POST, DELETE, OPTIONS");
+        res.set_header("Access-Control-Allow-Headers", "Authorization, Content-Type, Range");
+        res.set_header("Access-Control-Expose-Headers", "Content-Range, Retry-After, Location");
+    }
+};
+
+ApiServer::ApiServer(ApiOptions options, const server::WorldCatalog& worlds,
+                     server::MissionManager* missions) {
+    if (!is_loopback(options.host) && options.token.empty())
+        throw std::invalid_argument("binding " + options.host +
+                                    " (not loopback) needs a token (--token or PLANSIM_TOKEN)");
+    impl_ = std::make_unique<Impl>(std::move(options), worlds, missions);
+}
+
+ApiServer::~ApiServer() = default;
+
+int ApiServer::bind() {
+    const auto& o = impl_->options;
+    int port = o.port;
+    if (port == 0) port = impl_->http.bind_to_any_port(o.host);
+    else if (!impl_->http.bind_to_port(o.host, port)) port = -1;
+    if (port < 0)
+        throw std::runtime_error("cannot bind " + o.host + ":" + std::to_string(o.port));
+    return port;
+}
+
+void ApiServer::listen() { impl_->http.listen_after_bind(); }
+
+void ApiServer::stop() {
+    impl_->stopping = true;
+    impl_->http.stop();
+}
+
+}  // namespace plansim::web_api

@@ -1,0 +1,116 @@
+#include "web_api/planning_endpoints.hpp"
+
+#include "planning/pddl/error.hpp"
+#include "planning/pddl/parser.hpp"
+#include "planning/plan/plan.hpp"
+#include "planning/planner/planner.hpp"
+#include "planning/validation/validator.hpp"
+#include "web_api/error.hpp"
+#include "web_api/request_json.hpp"
+
+namespace plansim::web_api {
+namespace {
+
+ApiError pddl_error(const std::string& item, const pddl::PddlError& e) {
+    return ApiError(422, "pddl_error",
+                    item + ":" + std::to_string(e.where().line) + ":" +
+                        std::to_string(e.where().column) + ": " + e.message(),
+                    {{"item", item}, {"line", e.where().line}, {"column", e.where().column}});
+}
+
+struct Model {
+    pddl::Domain domain;
+    pddl::Problem problem;
+};
+
+Model read_model(const JsonFields& fields, const PlanningLimits& limits) {
+    std::string domain_text = fields.required_string("domain", limits.max_pddl_bytes);
+    std::string problem_text = fields.required_string("problem", limits.max_pddl_bytes);
+    Model m;
+    try {
+        m.domain = pddl::parse_domain(domain_text, "domain");
+    } catch (const pddl::PddlError& e) {
+        throw pddl_error("domain", e);
+    }
+    try {
+        m.problem = pddl::parse_problem(problem_text, "problem", m.domain);
+    } catch (const pddl::PddlError& e) {
+        throw pddl_error("problem", e);
+    }
+    std::size_t objects = m.problem.objects.size() + m.domain.constants.size();
+    if (objects > limits.max_objects)
+        throw ApiError(422, "too_many_objects",
+                       "problem: " + std::to_string(objects) + " objects, over the limit of " +
+                           std::to_string(limits.max_objects),
+                       {{"item", "problem"}, {"limit", limits.max_objects}});
+    return m;
+}
+
+nlohmann::json step_json(const plan::PlanStep& step) {
+    nlohmann::json j = {{"time", step.time}, {"action", plan::to_text(step.action)}};
+    j["duration"] = step.duration ? nlohmann::json(*step.duration) : nlohmann::json(nullptr);
+    return j;
+}
+
+nlohmann::json stats_json(const planner::PlannerStatistics& s) {
+    return {{"grounding_s", s.grounding_seconds}, {"search_s", s.search_seconds},
+            {"facts", s.facts},     {"actions", s.actions},
+            {"evaluated", s.evaluated}, {"expanded", s.expanded},
+            {"generated", s.generated}, {"plans_found", s.plan_makespans.size()}};
+}
+
+}  // namespace
+
+nlohmann::json plan_endpoint(const nlohmann::json& body, const PlanningLimits& limits,
+                             const std::atomic<bool>* cancel) {
+    JsonFields fields(body, "");
+    fields.refuse_unknown({"domain", "problem", "time_limit_s", "seed", "anytime"});
+    Model m = read_model(fields, limits);
+    planner::PlannerOptions options;
+    options.time_limit_s = fields.number("time_limit_s", 0.001, limits.max_time_limit_s)
+                               .value_or(std::min(10.0, limits.max_time_limit_s));
+    options.seed = static_cast<std::uint64_t>(
+        fields.integer("seed", 0, std::numeric_limits<std::int64_t>::max()).value_or(1));
+    options.anytime = fields.boolean("anytime").value_or(true);
+    options.cancel = cancel;
+
+    planner::PlanResult r = planner::solve(m.domain, m.problem, options);
+    nlohmann::json out = {{"status", planner::to_string(r.status)},
+                          {"solved", planner::is_solved(r.status)},
+                          {"message", r.message},
+                          {"stats", stats_json(r.stats)}};
+    out["plan"] = r.plan ? nlohmann::json(plan::to_text(*r.plan)) : nlohmann::json(nullptr);
+    out["steps"] = nlohmann::json::array();
+    if (r.plan)
+        for (const auto& step : r.plan->steps) out["steps"].push_back(step_json(step));
+    out["makespan"] = r.plan ? nlohmann::json(r.makespan) : nlohmann::json(nullptr);
+    out["metric"] = r.metric ? nlohmann::json(*r.metric) : nlohmann::json(nullptr);
+    return out;
+}
+
+nlohmann::json validate_endpoint(const nlohmann::json& body, const PlanningLimits& limits) {
+    JsonFields fields(body, "");
+    fields.refuse_unknown({"domain", "problem", "plan"});
+    Model m = read_model(fields, limits);
+    std::string plan_text = fields.required_string("plan", limits.max_pddl_bytes);
+    plan::Plan plan;
+    try {
+        plan = plan::parse_plan(plan_text, "plan", {.planner_output = true});
+    } catch (const pddl::PddlError& e) {
+        throw pddl_error("plan", e);
+    }
+    validation::ValidationResult r = validation::validate(m.domain, m.problem, plan);
+    auto or_null = [](const auto& opt) {
+        return opt ? nlohmann::json(*opt) : nlohmann::json(nullptr);
+    };
+    return {{"valid", r.valid},
+            {"makespan", r.makespan},
+            {"metric", or_null(r.metric)},
+            {"reason", r.reason},
+            {"step", or_null(r.step)},
+            {"time", or_null(r.time)},
+            {"action", r.action},
+            {"condition", r.condition}};
+}
+
+}  // namespace plansim::web_api

@@ -1,0 +1,73 @@
+#include <chrono>
+
+#include "server/world_catalog.hpp"
+#include "web_api/openapi.hpp"
+#include "web_api/planning_endpoints.hpp"
+#include "web_api/request_json.hpp"
+#include "web_api/error.hpp"
+#include "web_api/routes.hpp"
+
+namespace plansim::web_api {
+
+nlohmann::json json_body(const httplib::Request& req) {
+    return parse_json_body(req.get_header_value("Content-Type"), req.body);
+}
+
+void add_service_routes(Router& router, RouteContext& ctx) {
+    auto started = std::chrono::steady_clock::now();
+    router.get("/health", [&ctx, started](const httplib::Request&, httplib::Response& res) {
+        double uptime = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        send_json(res, 200, {{"status", ctx.stopping ? "stopping" : "ok"},
+                             {"version", "0.1.0"},
+                             {"uptime_s", uptime},
+                             {"missions", ctx.missions != nullptr}});
+    });
+    router.get("/openapi.json", [](const httplib::Request&, httplib::Response& res) {
+        res.set_content(std::string(openapi_document()), "application/json");
+    });
+}
+
+namespace {
+
+// A slot of the POST /plan searches: each one holds a CPU for its time limit,
+// so beyond the limit a request is told to come back.
+class PlanSlot {
+public:
+    PlanSlot(std::atomic<int>& running, int limit) : running_(running) {
+        if (running_.fetch_add(1) >= limit) {
+            running_.fetch_sub(1);
+            throw ApiError::busy(503, "the planner is busy with other /plan requests", 2);
+        }
+    }
+    ~PlanSlot() { running_.fetch_sub(1); }
+    PlanSlot(const PlanSlot&) = delete;
+    PlanSlot& operator=(const PlanSlot&) = delete;
+
+private:
+    std::atomic<int>& running_;
+};
+
+}  // namespace
+
+void add_planning_routes(Router& router, RouteContext& ctx) {
+    router.post("/plan", [&ctx](const httplib::Request& req, httplib::Response& res) {
+        nlohmann::json body = json_body(req);
+        PlanSlot slot(ctx.plans_running, static_cast<int>(ctx.options.max_concurrent_plans));
+        send_json(res, 200, plan_endpoint(body, ctx.options.planning, &ctx.stopping));
+    });
+    router.post("/validate", [&ctx](const httplib::Request& req, httplib::Response& res) {
+        send_json(res, 200, validate_endpoint(json_body(req), ctx.options.planning));
+    });
+    router.get("/worlds", [&ctx](const httplib::Request&, httplib::Response& res) {
+        nlohmann::json list = nlohmann::json::array();
+        for (const auto* w : ctx.worlds.all()) list.push_back(server::WorldCatalog::summary(*w));
+        send_json(res, 200, {{"worlds", list}});
+    });
+    router.get(R"(/worlds/([^/]+))", [&ctx](const httplib::Request& req, httplib::Response& res) {
+        const auto* w = ctx.worlds.find(req.matches[1]);
+        if (!w) throw ApiError::not_found("world '" + std::string(req.matches[1]) + "'");
+        send_json(res, 200, server::WorldCatalog::details(*w));
+    });
+}
+
+}  // namespace plansim::web_api
