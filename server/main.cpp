@@ -11,9 +11,7 @@
 #include "server/store/mission_store.hpp"
 #include "server/world_catalog.hpp"
 #include "web_api/api_server.hpp"
-#ifdef PLANSIM_WITH_MISSIONS
 #include "server/mission_manager.hpp"
-#endif
 
 namespace {
 
@@ -43,19 +41,12 @@ int main(int argc, char** argv) {
     try {
         server::WorldCatalog worlds(config.worlds_dir);
         server::MissionStore store(config.data_dir);
-        int interrupted = store.mark_unfinished_interrupted();
-        spdlog::info("data in {}; {} mission(s) left running by the last process marked interrupted",
-                     config.data_dir.string(), interrupted);
+        spdlog::info("data in {}", config.data_dir.string());
         spdlog::info("worlds from {}: {}", config.worlds_dir.string(), worlds.all().size());
-#ifdef PLANSIM_WITH_MISSIONS
         server::MissionManager missions(store, worlds,
                                         {config.workers, config.queue_capacity,
                                          config.api.planning.max_time_limit_s});
-        server::MissionManager* mission_host = &missions;
-#else
-        server::MissionManager* mission_host = nullptr;
-#endif
-        web_api::ApiServer api(config.api, worlds, mission_host);
+        web_api::ApiServer api(config.api, worlds, missions);
         int port = api.bind();
         spdlog::info("plansim-server listening on http://{}:{} ({} worker(s), token {})",
                      config.api.host, port, config.workers,
@@ -71,9 +62,7 @@ int main(int argc, char** argv) {
         // listen() also returns when the socket fails: wake the waiter then.
         pthread_kill(waiter.native_handle(), SIGTERM);
         waiter.join();
-#ifdef PLANSIM_WITH_MISSIONS
         missions.shutdown();
-#endif
         spdlog::info("stopped");
     } catch (const std::exception& e) {
         spdlog::critical("{}", e.what());

@@ -13,6 +13,7 @@ add_library(plansim_web_api STATIC
   router.cpp
   routes_missions.cpp
   routes_service.cpp
+  kb_resources.cpp
   schema_check.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp)
 target_link_libraries(plansim_web_api PUBLIC plansim_server_core plansim_planning

@@ -37,7 +37,7 @@ struct ApiServer::Impl {
     RouteContext ctx;
     Router router{http};
 
-    Impl(ApiOptions opts, const server::WorldCatalog& worlds, server::MissionManager* missions)
+    Impl(ApiOptions opts, const server::WorldCatalog& worlds, server::MissionManager& missions)
         : options(std::move(opts)), ctx{options, worlds, missions, stopping} {
         tune();
         guard();
@@ -131,7 +131,7 @@ struct ApiServer::Impl {
 };
 
 ApiServer::ApiServer(ApiOptions options, const server::WorldCatalog& worlds,
-                     server::MissionManager* missions) {
+                     server::MissionManager& missions) {
     if (!is_loopback(options.host) && options.token.empty())
         throw std::invalid_argument("binding " + options.host +
                                     " (not loopback) needs a token (--token or PLANSIM_TOKEN)");

@@ -36,10 +36,9 @@ bool is_loopback(const std::string& host);
 
 class ApiServer {
 public:
-    // `missions` may be null: the mission routes then answer 503.
     // Throws std::invalid_argument when a non-loopback host has no token.
     ApiServer(ApiOptions options, const server::WorldCatalog& worlds,
-              server::MissionManager* missions);
+              server::MissionManager& missions);
     ~ApiServer();
 
     // Binds the socket (throws std::runtime_error when it cannot); returns the port.

@@ -12,7 +12,7 @@ namespace plansim::web_api {
 struct RouteContext {
     const ApiOptions& options;
     const server::WorldCatalog& worlds;
-    server::MissionManager* missions;  // null: mission routes answer 503
+    server::MissionManager& missions;
     std::atomic<bool>& stopping;
     std::atomic<int> plans_running{0};
     std::atomic<int> streams_open{0};

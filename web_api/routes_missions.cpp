@@ -1,15 +1,406 @@
+#include <fstream>
+#include <regex>
+
+#include "server/mission_manager.hpp"
 #include "web_api/error.hpp"
+#include "web_api/kb_resources.hpp"
+#include "web_api/request_json.hpp"
 #include "web_api/routes.hpp"
 
 namespace plansim::web_api {
+namespace {
+
+using nlohmann::json;
+using server::MissionManager;
+using server::MissionRecord;
+
+const char* kId = "(m[0-9]+)";
+
+json or_null(const std::string& s) { return s.empty() ? json(nullptr) : json(s); }
+
+json mission_json(const MissionRecord& r, bool live) {
+    std::string url = "/missions/" + r.id;
+    return {{"id", r.id},
+            {"url", url},
+            {"status", r.status},
+            {"reason", r.reason},
+            {"world", r.world},
+            {"spec", r.spec},
+            {"created_at", r.created_at},
+            {"started_at", or_null(r.started_at)},
+            {"finished_at", or_null(r.finished_at)},
+            {"sim_duration", r.sim_duration},
+            {"replans", r.replans},
+            {"live", live},
+            {"links", {{"self", url},
+                       {"cancel", url + "/cancel"},
+                       {"events", url + "/events"},
+                       {"plans", url + "/plans"},
+                       {"kb", url + "/kb/domain"},
+                       {"faults", url + "/faults"},
+                       {"video", url + "/video"},
+                       {"snapshots", url + "/snapshots"}}}};
+}
+
+// A SpecError whose message carries "FILE:LINE:COL: " is PDDL that does not
+// parse or fit: 422 with the place; any other is a field of the wrong shape.
+ApiError spec_error(const mission::SpecError& e) {
+    static const std::regex place(R"(:(\d+):(\d+): )");
+    std::smatch m;
+    std::string message = e.what();
+    bool pddl_field = e.field() == "domain" || e.field() == "problem" || e.field().rfind("goals", 0) == 0;
+    if (pddl_field && std::regex_search(message, m, place))
+        return ApiError(422, "pddl_error", message,
+                        {{"field", e.field()}, {"item", e.field()},
+                         {"line", std::stoi(m[1])}, {"column", std::stoi(m[2])}});
+    return ApiError(400, "invalid_field", message, {{"field", e.field()}});
+}
+
+class Missions {
+public:
+    explicit Missions(RouteContext& ctx) : ctx_(ctx), m_(ctx.missions) {}
+
+    MissionRecord record(const std::string& id) const {
+        auto r = m_.store().get(id);
+        if (!r) throw ApiError::not_found("mission " + id);
+        return *r;
+    }
+
+    // The run of a mission that is queued or running; 409 once it ended.
+    std::shared_ptr<mission::MissionRun> live(const std::string& id) const {
+        auto run = m_.live(id);
+        if (run) return run;
+        MissionRecord r = record(id);
+        throw ApiError::conflict("mission " + id + " is " + r.status +
+                                 ": its knowledge base and simulation are gone");
+    }
+
+    std::shared_ptr<mission::MissionRun> running(const std::string& id) const {
+        auto run = live(id);
+        if (run->status() == mission::MissionStatus::queued)
+            throw ApiError::conflict("mission " + id + " has not started yet");
+        return run;
+    }
+
+    std::vector<server::ArtifactRecord> artifacts(const std::string& id, const std::string& kind) const {
+        std::vector<server::ArtifactRecord> out;
+        const auto dir = m_.store().artifact_dir(id);
+        if (auto run = m_.live(id)) {
+            for (const auto& a : run->artifacts())
+                if (a.kind == kind) out.push_back({a.kind, a.path.lexically_proximate(dir), a.sim_time});
+        } else {
+            record(id);
+            for (const auto& a : m_.store().artifacts(id))
+                if (a.kind == kind) out.push_back(a);
+        }
+        return out;
+    }
+
+    std::filesystem::path artifact_file(const std::string& id, const server::ArtifactRecord& a) const {
+        return m_.store().artifact_dir(id) / a.path;
+    }
+
+    MissionManager& manager() { return m_; }
+    RouteContext& ctx() { return ctx_; }
+
+private:
+    RouteContext& ctx_;
+    MissionManager& m_;
+};
+
+void serve_file(httplib::Response& res, const std::filesystem::path& file, const std::string& type) {
+    std::error_code ec;
+    auto size = std::filesystem::file_size(file, ec);
+    if (ec) throw ApiError::not_found("artifact file");
+    // cpp-httplib answers Range requests (206, Content-Range, 416) itself
+    // for a provider with a known length: a browser can seek in the video.
+    auto in = std::make_shared<std::ifstream>(file, std::ios::binary);
+    res.set_content_provider(size, type, [in](size_t offset, size_t length, httplib::DataSink& sink) {
+        std::vector<char> buf(std::min<size_t>(length, 1 << 16));
+        in->clear();
+        in->seekg(static_cast<std::streamoff>(offset));
+        in->read(buf.data(), static_cast<std::streamsize>(buf.size()));
+        std::streamsize got = in->gcount();
+        if (got <= 0) return false;
+        sink.write(buf.data(), static_cast<size_t>(got));
+        return true;
+    });
+}
+
+void add_mission_resources(Router& router, std::shared_ptr<Missions> ms);
+void add_event_routes(Router& router, std::shared_ptr<Missions> ms);
+void add_kb_routes(Router& router, std::shared_ptr<Missions> ms);
+void add_artifact_routes(Router& router, std::shared_ptr<Missions> ms);
+
+void add_mission_resources(Router& router, std::shared_ptr<Missions> ms) {
+    router.post("/missions", [ms](const httplib::Request& req, httplib::Response& res) {
+        json body = json_body(req);
+        MissionRecord r;
+        try {
+            r = ms->manager().submit(body);
+        } catch (const mission::SpecError& e) {
+            throw spec_error(e);
+        } catch (const server::QueueFull& e) {
+            throw ApiError::busy(503, std::string(e.what()) + "; retry later", e.retry_after_s());
+        }
+        res.set_header("Location", "/missions/" + r.id);
+        send_json(res, 202, mission_json(r, true));
+    });
+    router.get("/missions", [ms](const httplib::Request& req, httplib::Response& res) {
+        server::MissionFilter f;
+        if (req.has_param("status")) {
+            std::string s = req.get_param_value("status");
+            static const std::vector<std::string> known = {"queued", "planning", "executing", "replanning",
+                                                           "succeeded", "failed", "cancelled", "interrupted"};
+            if (std::find(known.begin(), known.end(), s) == known.end())
+                throw ApiError::invalid_field("status", "unknown status '" + s + "'");
+            f.status = s;
+        }
+        if (req.has_param("world")) f.world = req.get_param_value("world");
+        f.limit = query_integer("limit", req.get_param_value("limit"), req.has_param("limit"), 50, 1, 1000);
+        f.offset = query_integer("offset", req.get_param_value("offset"), req.has_param("offset"), 0, 0,
+                                 std::numeric_limits<std::int64_t>::max() / 2);
+        std::int64_t total = 0;
+        json list = json::array();
+        for (const auto& r : ms->manager().store().list(f, total))
+            list.push_back(mission_json(r, ms->manager().live(r.id) != nullptr));
+        send_json(res, 200, {{"missions", list}, {"total", total}, {"limit", f.limit}, {"offset", f.offset}});
+    });
+    router.get(std::string("/missions/") + kId, [ms](const httplib::Request& req, httplib::Response& res) {
+        std::string id = req.matches[1];
+        bool live = ms->manager().live(id) != nullptr;
+        send_json(res, 200, mission_json(ms->record(id), live));
+    });
+    router.post(std::string("/missions/") + kId + "/cancel",
+                [ms](const httplib::Request& req, httplib::Response& res) {
+                    std::string id = req.matches[1];
+                    switch (ms->manager().cancel(id)) {
+                        case MissionManager::CancelResult::not_found:
+                            throw ApiError::not_found("mission " + id);
+                        case MissionManager::CancelResult::already_finished:
+                            throw ApiError::conflict("mission " + id + " has already finished (" +
+                                                     ms->record(id).status + ")");
+                        default: break;
+                    }
+                    send_json(res, 202, mission_json(ms->record(id), ms->manager().live(id) != nullptr));
+                });
+    router.get(std::string("/missions/") + kId + "/plans",
+               [ms](const httplib::Request& req, httplib::Response& res) {
+                   std::string id = req.matches[1];
+                   auto run = ms->manager().live(id);
+                   std::vector<json> plans;
+                   if (run) plans = run->plans();
+                   else {
+                       ms->record(id);
+                       plans = ms->manager().store().plans(id);
+                   }
+                   send_json(res, 200, {{"plans", plans}});
+               });
+    router.post(std::string("/missions/") + kId + "/faults",
+                [ms](const httplib::Request& req, httplib::Response& res) {
+                    std::string id = req.matches[1];
+                    json body = json_body(req);
+                    auto run = ms->running(id);
+                    mission::FaultSpec fault;
+                    try {
+                        // The spec reader checks a fault as the mission spec's faults are checked.
+                        fault = mission::parse_mission_spec({{"faults", json::array({body})}}).faults.at(0);
+                        run->inject_fault(fault);
+                    } catch (const mission::SpecError& e) {
+                        std::string field = std::regex_replace(e.field(), std::regex(R"(^faults\[0\]\.?)"), "");
+                        throw ApiError(400, "invalid_field",
+                                       (field.empty() ? "fault" : field) + ": " +
+                                           std::string(e.what()).substr(e.field().size() + 2),
+                                       {{"field", field.empty() ? "fault" : field}});
+                    }
+                    send_json(res, 202, {{"fault", {{"id", fault.id}, {"type", fault.type},
+                                                    {"at", fault.at}, {"args", fault.args}}}});
+                });
+}
+
+std::string sse_frame(const server::StoredEvent& e) {
+    json j = {{"seq", e.seq}, {"sim_time", e.sim_time}, {"wall_time", e.wall_time},
+              {"type", e.type}, {"data", e.data}};
+    return "id: " + std::to_string(e.seq) + "\nevent: " + e.type + "\ndata: " + j.dump() + "\n\n";
+}
+
+void add_event_routes(Router& router, std::shared_ptr<Missions> ms) {
+    router.get(std::string("/missions/") + kId + "/events", [ms](const httplib::Request& req,
+                                                                 httplib::Response& res) {
+        std::string id = req.matches[1];
+        ms->record(id);
+        std::int64_t after = query_integer("after", req.get_param_value("after"), req.has_param("after"),
+                                           -1, -1, std::numeric_limits<std::int64_t>::max());
+        bool stream = req.get_header_value("Accept").find("text/event-stream") != std::string::npos ||
+                      req.get_param_value("stream") == "true" || req.get_param_value("stream") == "1";
+        if (!stream) {
+            std::int64_t limit = query_integer("limit", req.get_param_value("limit"), req.has_param("limit"),
+                                               1000, 1, 10000);
+            auto events = ms->manager().store().events(id, after, limit);
+            json list = json::array();
+            for (const auto& e : events)
+                list.push_back({{"seq", e.seq}, {"sim_time", e.sim_time}, {"wall_time", e.wall_time},
+                                {"type", e.type}, {"data", e.data}});
+            bool finished = server::is_final_status(ms->record(id).status) &&
+                            static_cast<std::int64_t>(events.size()) < limit;
+            send_json(res, 200, {{"events", list},
+                                 {"next_after", events.empty() ? after : events.back().seq},
+                                 {"finished", finished}});
+            return;
+        }
+        if (req.has_header("Last-Event-ID"))
+            after = query_integer("Last-Event-ID", req.get_header_value("Last-Event-ID"), true, -1, -1,
+                                  std::numeric_limits<std::int64_t>::max());
+        auto& ctx = ms->ctx();
+        if (ctx.streams_open.fetch_add(1) >= static_cast<int>(ctx.options.max_streams)) {
+            ctx.streams_open.fetch_sub(1);
+            throw ApiError::busy(503, "too many open event streams", 5);
+        }
+        res.set_header("Cache-Control", "no-cache");
+        res.set_header("X-Accel-Buffering", "no");
+        struct Cursor {
+            std::int64_t after;
+            std::uint64_t generation = 0;
+            int idle_waits = 0;
+        };
+        auto cursor = std::make_shared<Cursor>(Cursor{after});
+        res.set_chunked_content_provider(
+            "text/event-stream",
+            [ms, id, cursor](size_t, httplib::DataSink& sink) {
+                auto& m = ms->manager();
+                std::uint64_t generation = m.generation();
+                bool final_before = server::is_final_status(ms->record(id).status);
+                auto events = m.store().events(id, cursor->after, 500);
+                for (const auto& e : events) {
+                    std::string frame = sse_frame(e);
+                    if (!sink.write(frame.data(), frame.size())) return false;
+                    cursor->after = e.seq;
+                }
+                if (!events.empty()) {
+                    cursor->idle_waits = 0;
+                    return true;
+                }
+                if (final_before || ms->ctx().stopping) {
+                    // Every event was stored before the end was: nothing more will come.
+                    std::string end = "event: end\ndata: " +
+                                      json({{"status", ms->record(id).status}}).dump() + "\n\n";
+                    sink.write(end.data(), end.size());
+                    sink.done();
+                    return true;
+                }
+                m.wait_for_change(generation, std::chrono::milliseconds(500));
+                if (++cursor->idle_waits >= 30) {  // a comment every ~15 s keeps proxies from closing it
+                    cursor->idle_waits = 0;
+                    static const std::string ping = ": keep-alive\n\n";
+                    if (!sink.write(ping.data(), ping.size())) return false;
+                }
+                return true;
+            },
+            [&ctx](bool) { ctx.streams_open.fetch_sub(1); });
+    });
+}
+
+void add_kb_routes(Router& router, std::shared_ptr<Missions> ms) {
+    const std::string base = std::string("/missions/") + kId + "/kb/";
+    router.get(base + "(domain|types|predicates|functions|operators|instances|propositions|fluents|goals|metric)",
+               [ms](const httplib::Request& req, httplib::Response& res) {
+                   auto run = ms->live(req.matches[1]);
+                   std::string resource = req.matches[2];
+                   std::string filter;
+                   for (const char* p : {"type", "predicate", "function"})
+                       if (req.has_param(p)) filter = req.get_param_value(p);
+                   send_json(res, 200, run->with_knowledge_base([&](const knowledge::KnowledgeBase& kb) {
+                       return kb_read(kb, resource, filter);
+                   }));
+               });
+    router.get(base + "operators/([^/]+)", [ms](const httplib::Request& req, httplib::Response& res) {
+        auto run = ms->live(req.matches[1]);
+        std::string name = req.matches[2];
+        send_json(res, 200, run->with_knowledge_base([&](const knowledge::KnowledgeBase& kb) {
+            return kb_operator(kb, name);
+        }));
+    });
+    router.post(base + "query", [ms](const httplib::Request& req, httplib::Response& res) {
+        json body = json_body(req);
+        auto run = ms->live(req.matches[1]);
+        send_json(res, 200, run->with_knowledge_base([&](const knowledge::KnowledgeBase& kb) {
+            return kb_query(kb, body);
+        }));
+    });
+    for (auto [path, item, field] : {std::tuple{"facts", KbItem::fact, "fact"},
+                                     std::tuple{"goals", KbItem::goal, "goal"}}) {
+        auto text_of = [field](const httplib::Request& req) {
+            if (req.has_param(field)) return req.get_param_value(field);
+            json body = json_body(req);
+            JsonFields fields(body, "");
+            fields.refuse_unknown({field});
+            return fields.required_string(field, 1 << 16);
+        };
+        router.post(base + path, [ms, item, text_of](const httplib::Request& req, httplib::Response& res) {
+            std::string text = text_of(req);
+            auto run = ms->running(req.matches[1]);
+            send_json(res, 201, run->with_knowledge_base([&](knowledge::KnowledgeBase& kb) {
+                return kb_update(kb, item, true, text);
+            }));
+        });
+        router.del(base + path, [ms, item, text_of](const httplib::Request& req, httplib::Response& res) {
+            std::string text = text_of(req);
+            auto run = ms->running(req.matches[1]);
+            send_json(res, 200, run->with_knowledge_base([&](knowledge::KnowledgeBase& kb) {
+                return kb_update(kb, item, false, text);
+            }));
+        });
+    }
+}
+
+void add_artifact_routes(Router& router, std::shared_ptr<Missions> ms) {
+    const std::string base = std::string("/missions/") + kId;
+    router.get(base + "/video", [ms](const httplib::Request& req, httplib::Response& res) {
+        std::string id = req.matches[1];
+        auto videos = ms->artifacts(id, "video");
+        if (videos.empty()) throw ApiError::not_found("video of mission " + id);
+        serve_file(res, ms->artifact_file(id, videos.back()), "video/mp4");
+    });
+    router.get(base + "/snapshots", [ms](const httplib::Request& req, httplib::Response& res) {
+        std::string id = req.matches[1];
+        json list = json::array();
+        auto shots = ms->artifacts(id, "snapshot");
+        for (std::size_t n = 0; n < shots.size(); ++n)
+            list.push_back({{"n", n}, {"sim_time", shots[n].sim_time},
+                            {"url", "/missions/" + id + "/snapshots/" + std::to_string(n)}});
+        send_json(res, 200, {{"snapshots", list}});
+    });
+    router.get(base + "/snapshots/([0-9]+)", [ms](const httplib::Request& req, httplib::Response& res) {
+        std::string id = req.matches[1];
+        auto shots = ms->artifacts(id, "snapshot");
+        std::size_t n = std::stoul(std::string(req.matches[2]).substr(0, 9));
+        if (n >= shots.size()) throw ApiError::not_found("snapshot " + std::string(req.matches[2]));
+        serve_file(res, ms->artifact_file(id, shots[n]), "image/png");
+    });
+    router.post(base + "/snapshots", [ms](const httplib::Request& req, httplib::Response& res) {
+        std::string id = req.matches[1];
+        auto run = ms->running(id);
+        try {
+            run->render_snapshot_now();
+        } catch (const std::runtime_error& e) {
+            throw ApiError(503, "unavailable", std::string("cannot render: ") + e.what(),
+                           {{"retry_after_s", 60}});
+        }
+        auto shots = ms->artifacts(id, "snapshot");
+        std::size_t n = shots.size() - 1;
+        send_json(res, 201, {{"n", n}, {"sim_time", shots.back().sim_time},
+                             {"url", "/missions/" + id + "/snapshots/" + std::to_string(n)}});
+    });
+}
+
+}  // namespace
 
 void add_mission_routes(Router& router, RouteContext& ctx) {
-    if (ctx.missions != nullptr) return;
-    auto unavailable = [](const httplib::Request&, httplib::Response&) {
-        throw ApiError(503, "unavailable", "this server was built without the mission loop");
-    };
-    router.get("/missions(/.*)?", unavailable);
-    router.post("/missions(/.*)?", unavailable);
+    auto ms = std::make_shared<Missions>(ctx);
+    add_mission_resources(router, ms);
+    add_event_routes(router, ms);
+    add_kb_routes(router, ms);
+    add_artifact_routes(router, ms);
 }
 
 }  // namespace plansim::web_api

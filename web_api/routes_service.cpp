@@ -1,5 +1,6 @@
 #include <chrono>
 
+#include "server/mission_manager.hpp"
 #include "server/world_catalog.hpp"
 #include "web_api/openapi.hpp"
 #include "web_api/planning_endpoints.hpp"
@@ -17,10 +18,13 @@ void add_service_routes(Router& router, RouteContext& ctx) {
     auto started = std::chrono::steady_clock::now();
     router.get("/health", [&ctx, started](const httplib::Request&, httplib::Response& res) {
         double uptime = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        auto load = ctx.missions.load();
         send_json(res, 200, {{"status", ctx.stopping ? "stopping" : "ok"},
                              {"version", "0.1.0"},
                              {"uptime_s", uptime},
-                             {"missions", ctx.missions != nullptr}});
+                             {"queued", load.queued},
+                             {"running", load.running},
+                             {"workers", load.workers}});
     });
     router.get("/openapi.json", [](const httplib::Request&, httplib::Response& res) {
         res.set_content(std::string(openapi_document()), "application/json");

@@ -137,6 +137,13 @@ MissionRecord MissionStore::create(const std::string& world, const nlohmann::jso
     return r;
 }
 
+void MissionStore::discard(const std::string& id) {
+    std::lock_guard lock(mutex_);
+    Statement(db_, "DELETE FROM missions WHERE id = ?").bind(1, id).run();
+    std::error_code ec;
+    std::filesystem::remove_all(data_dir_ / "missions" / id, ec);
+}
+
 void MissionStore::set_status(const std::string& id, const std::string& status,
                               const std::string& reason) {
     std::lock_guard lock(mutex_);

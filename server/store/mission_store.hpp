@@ -62,6 +62,8 @@ public:
 
     // A new mission, queued; returns its id ("m" and a number).
     MissionRecord create(const std::string& world, const nlohmann::json& spec);
+    // Forgets a mission whose submission failed after create() (never answered).
+    void discard(const std::string& id);
     void set_status(const std::string& id, const std::string& status, const std::string& reason = "");
     void finish(const std::string& id, const std::string& status, const std::string& reason,
                 double sim_duration, int replans);
