@@ -33,6 +33,9 @@ ServerConfig parse_config(int argc, char** argv) {
         ->envname("PLANSIM_WORLDS")->capture_default_str();
     app.add_option("--queue", c.queue_capacity, "missions that may wait; beyond, 503")
         ->envname("PLANSIM_QUEUE")->check(CLI::Range(1, 100000))->capture_default_str();
+    app.add_flag("--allow-planner-command", c.allow_planner_command,
+                 "let missions run an external planner command line (a shell command: trusted clients only)")
+        ->envname("PLANSIM_ALLOW_PLANNER_COMMAND");
     app.add_option("--cors-origin", a.cors_origin, "allow this origin (CORS); off by default")
         ->envname("PLANSIM_CORS_ORIGIN");
     app.add_option("--max-body", a.max_body_bytes, "largest request body in bytes (413 beyond)")

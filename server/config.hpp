@@ -16,6 +16,7 @@ struct ServerConfig {
     std::filesystem::path worlds_dir;  // default: assets/worlds here, else in the source tree
     std::size_t workers = 0;           // 0: the number of cores
     std::size_t queue_capacity = 64;   // missions waiting beyond the running ones
+    bool allow_planner_command = false;
     std::string log_level = "info";
 };
 

@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
         spdlog::info("worlds from {}: {}", config.worlds_dir.string(), worlds.all().size());
         server::MissionManager missions(store, worlds,
                                         {config.workers, config.queue_capacity,
-                                         config.api.planning.max_time_limit_s});
+                                         config.api.planning.max_time_limit_s,
+                                         config.allow_planner_command});
         web_api::ApiServer api(config.api, worlds, missions);
         int port = api.bind();
         spdlog::info("plansim-server listening on http://{}:{} ({} worker(s), token {})",

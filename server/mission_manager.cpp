@@ -88,6 +88,10 @@ MissionRecord MissionManager::submit(const nlohmann::json& body) {
     if (spec.planner_time_limit_s > options_.max_planner_time_s)
         throw mission::SpecError("planner.time_limit_s",
                                  "must be at most " + std::to_string(options_.max_planner_time_s));
+    if (spec.planner_command && !options_.allow_planner_command)
+        throw mission::SpecError("planner.command",
+                                 "external planner commands are off on this server "
+                                 "(start it with --allow-planner-command)");
     const WorldEntry& world = world_of(spec);
     {
         std::lock_guard lock(mutex_);

@@ -115,7 +115,7 @@ struct ApiServer::Impl {
                 send_exception(res, e);
             });
         http.set_logger([](const httplib::Request& req, const httplib::Response& res) {
-            if (res.status >= 500)
+            if (res.status >= 500 && res.status != 503)  // 503 is back-pressure, not a fault
                 spdlog::warn("{} {} -> {}", req.method, req.path, res.status);
             else
                 spdlog::debug("{} {} -> {}", req.method, req.path, res.status);
