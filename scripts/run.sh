@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # The README's run command: install what is missing from Debian, configure
-# (Release), build, and run plansim on the exam-reminder scenario.
-#
-# Until the server exists, "run" means the command-line tool: it plans the
-# exam-reminder mission and prints the plan. When the server lands, this
-# script starts it instead.
+# (Release), build, and start plansim-server on http://127.0.0.1:8080 with
+# the campus world (its data in plansim-data/). Ctrl-C stops it; missions
+# still running are recorded as interrupted.
 #
 #   PLANSIM_BUILD_DIR  build folder (default: build)
 #   extra arguments    go to cmake
+#   PLANSIM_HOST, PLANSIM_PORT, PLANSIM_DATA, PLANSIM_WORKERS, PLANSIM_TOKEN, ...
+#                      configure the server (plansim-server --help)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${PLANSIM_BUILD_DIR:-build}"
@@ -18,4 +18,4 @@ scripts/install-deps.sh
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPLANSIM_WERROR=OFF "$@"
 cmake --build "$build" -j"$(nproc)"
 
-exec "$build/planning/plansim" plan pddl/exam_reminder/domain.pddl pddl/exam_reminder/problem.pddl
+exec "$build/server/plansim-server"

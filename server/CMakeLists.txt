@@ -6,9 +6,10 @@ add_subdirectory(mission)
 add_library(plansim_server_core STATIC
   mission_manager.cpp
   world_catalog.cpp
+  world_maps.cpp
   store/mission_store.cpp)
 target_link_libraries(plansim_server_core PUBLIC plansim_mission plansim_planning
-  nlohmann_json::nlohmann_json PRIVATE plansim::sqlite3 spdlog::spdlog)
+  nlohmann_json::nlohmann_json PRIVATE plansim_sim plansim::sqlite3 spdlog::spdlog)
 
 add_executable(plansim-server main.cpp config.cpp)
 target_compile_definitions(plansim-server PRIVATE PLANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -16,7 +16,6 @@ std::filesystem::path default_worlds_dir() {
 
 ServerConfig parse_config(int argc, char** argv) {
     ServerConfig c;
-    c.worlds_dir = default_worlds_dir();
     CLI::App app{"plansim-server: plan, simulate and record robot missions over HTTP"};
     auto& a = c.api;
     app.add_option("--host", a.host, "address to bind (a non-loopback one needs --token)")
@@ -29,8 +28,8 @@ ServerConfig parse_config(int argc, char** argv) {
         ->envname("PLANSIM_WORKERS")->capture_default_str();
     app.add_option("--token", a.token, "bearer token every request but /health must carry")
         ->envname("PLANSIM_TOKEN");
-    app.add_option("--worlds", c.worlds_dir, "folder of the worlds (<name>/world.json)")
-        ->envname("PLANSIM_WORLDS")->capture_default_str();
+    app.add_option("--worlds", c.worlds_dirs, "a folder of worlds (<name>/world.json); repeatable")
+        ->envname("PLANSIM_WORLDS");
     app.add_option("--queue", c.queue_capacity, "missions that may wait; beyond, 503")
         ->envname("PLANSIM_QUEUE")->check(CLI::Range(1, 100000))->capture_default_str();
     app.add_flag("--allow-planner-command", c.allow_planner_command,
@@ -55,6 +54,7 @@ ServerConfig parse_config(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         std::exit(app.exit(e));
     }
+    if (c.worlds_dirs.empty()) c.worlds_dirs.push_back(default_worlds_dir());
     if (c.workers == 0) c.workers = std::max(1u, std::thread::hardware_concurrency());
     return c;
 }

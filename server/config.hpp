@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "web_api/api_server.hpp"
 
@@ -13,7 +14,9 @@ namespace plansim::server {
 struct ServerConfig {
     web_api::ApiOptions api;
     std::filesystem::path data_dir = "plansim-data";
-    std::filesystem::path worlds_dir;  // default: assets/worlds here, else in the source tree
+    // Folders of worlds (<name>/world.json); default: assets/worlds here, else
+    // in the source tree.
+    std::vector<std::filesystem::path> worlds_dirs;
     std::size_t workers = 0;           // 0: the number of cores
     std::size_t queue_capacity = 64;   // missions waiting beyond the running ones
     bool allow_planner_command = false;

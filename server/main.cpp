@@ -39,10 +39,12 @@ int main(int argc, char** argv) {
     std::signal(SIGPIPE, SIG_IGN);
 
     try {
-        server::WorldCatalog worlds(config.worlds_dir);
+        server::WorldCatalog worlds(config.worlds_dirs);
         server::MissionStore store(config.data_dir);
         spdlog::info("data in {}", config.data_dir.string());
-        spdlog::info("worlds from {}: {}", config.worlds_dir.string(), worlds.all().size());
+        std::string names;
+        for (const auto* w : worlds.all()) names += (names.empty() ? "" : ", ") + w->name;
+        spdlog::info("worlds: {}", names.empty() ? "none" : names);
         server::MissionManager missions(store, worlds,
                                         {config.workers, config.queue_capacity,
                                          config.api.planning.max_time_limit_s,

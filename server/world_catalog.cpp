@@ -5,7 +5,11 @@
 
 namespace plansim::server {
 
-WorldCatalog::WorldCatalog(const std::filesystem::path& root) {
+WorldCatalog::WorldCatalog(const std::vector<std::filesystem::path>& roots) {
+    for (const auto& root : roots) add_root(root);
+}
+
+void WorldCatalog::add_root(const std::filesystem::path& root) {
     std::error_code ec;
     if (!std::filesystem::is_directory(root, ec)) return;
     for (const auto& dir : std::filesystem::directory_iterator(root)) {

@@ -22,9 +22,11 @@ struct WorldEntry {
 
 class WorldCatalog {
 public:
-    // Throws std::runtime_error naming the file when a world.json is not JSON
-    // or lacks its name; an absent `root` gives an empty catalog.
-    explicit WorldCatalog(const std::filesystem::path& root);
+    // Reads <root>/*/world.json for each root; a later root's world replaces
+    // an earlier one of the same name. Throws std::runtime_error naming the
+    // file when a world.json is not JSON or lacks its name; an absent root
+    // adds nothing.
+    explicit WorldCatalog(const std::vector<std::filesystem::path>& roots);
 
     const WorldEntry* find(const std::string& name) const;
     std::vector<const WorldEntry*> all() const;
@@ -34,6 +36,8 @@ public:
     static nlohmann::json details(const WorldEntry& world);
 
 private:
+    void add_root(const std::filesystem::path& root);
+
     std::map<std::string, WorldEntry> worlds_;
 };
 

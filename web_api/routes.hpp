@@ -3,6 +3,7 @@
 
 #include <atomic>
 
+#include "server/world_maps.hpp"
 #include "web_api/api_server.hpp"
 #include "web_api/router.hpp"
 
@@ -10,10 +11,15 @@ namespace plansim::web_api {
 
 // What every route group may read: the options and the shutdown flag.
 struct RouteContext {
+    RouteContext(const ApiOptions& o, const server::WorldCatalog& w, server::MissionManager& m,
+                 std::atomic<bool>& s)
+        : options(o), worlds(w), missions(m), stopping(s) {}
+
     const ApiOptions& options;
     const server::WorldCatalog& worlds;
     server::MissionManager& missions;
     std::atomic<bool>& stopping;
+    server::WorldMaps maps;
     std::atomic<int> plans_running{0};
     std::atomic<int> streams_open{0};
 };

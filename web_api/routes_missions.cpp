@@ -140,6 +140,8 @@ void add_mission_resources(Router& router, std::shared_ptr<Missions> ms) {
             r = ms->manager().submit(body);
         } catch (const mission::SpecError& e) {
             throw spec_error(e);
+        } catch (const mission::WorldError& e) {
+            throw ApiError(422, "world_unusable", e.what(), {{"field", "world"}});
         } catch (const server::QueueFull& e) {
             throw ApiError::busy(503, std::string(e.what()) + "; retry later", e.retry_after_s());
         }

@@ -148,6 +148,24 @@ TEST(HttpWorlds, ListAndDetailsAnd404) {
     EXPECT_EQ(w.status, 200);
     EXPECT_EQ(w.json()["name"], "exam_symbolic");
     EXPECT_EQ(get("/worlds/atlantis").status, 404);
+    Response campus = get("/worlds/campus");
+    ASSERT_EQ(campus.status, 200);
+    EXPECT_EQ(campus.json()["rooms"].size(), 5u);
+    const json waypoints = campus.json()["waypoints"];
+    bool wp3 = false;
+    for (const auto& wp : waypoints)
+        wp3 |= wp["name"] == "wp3" && wp["pose"][0] == 28.0 && wp["pose"][1] == -4.0;
+    EXPECT_TRUE(wp3) << campus.body;
+}
+
+TEST(HttpWorlds, TheMapIsAPngOfTheOccupancyGrid) {
+    Response map = get("/worlds/campus/map.png");
+    ASSERT_EQ(map.status, 200);
+    EXPECT_EQ(map.header("content-type"), "image/png");
+    ASSERT_GT(map.body.size(), 1000u);
+    EXPECT_EQ(map.body.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+    EXPECT_EQ(get("/worlds/exam_symbolic/map.png").status, 404);  // no geometry
+    EXPECT_EQ(get("/worlds/atlantis/map.png").status, 404);
 }
 
 TEST(HttpMissions, ASymbolicMissionRunsToSuccessAndIsRecorded) {

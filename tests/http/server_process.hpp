@@ -93,6 +93,7 @@ public:
         port_ = free_port();
         std::vector<std::string> argv = {std::string(PLANSIM_BINARY_DIR) + "/server/plansim-server",
                                          "--port", std::to_string(port_), "--data", (dir_ / "data").string(),
+                                         "--worlds", std::string(PLANSIM_SOURCE_DIR) + "/assets/worlds",
                                          "--worlds", std::string(PLANSIM_SOURCE_DIR) + "/tests/mission/worlds",
                                          "--log-level", "warn"};
         argv.insert(argv.end(), extra_.begin(), extra_.end());
