@@ -7,6 +7,7 @@ add_library(plansim_server_core STATIC
   mission_manager.cpp
   world_catalog.cpp
   world_maps.cpp
+  store/event_batcher.cpp
   store/mission_store.cpp)
 target_link_libraries(plansim_server_core PUBLIC plansim_mission plansim_planning
   nlohmann_json::nlohmann_json PRIVATE plansim_sim plansim::sqlite3 spdlog::spdlog)

@@ -4,24 +4,19 @@
 
 namespace plansim::server {
 
-// Each event goes to the store (committed) before the mission goes on, so the
-// record a client reads is never ahead of what a crash would keep.
+// Each event goes to the store through the batcher; clients read events
+// only from the store, so none is seen before it is committed.
 class MissionManager::StoreSink : public mission::EventSink {
 public:
     StoreSink(MissionManager& manager, std::string id) : manager_(manager), id_(std::move(id)) {}
 
     void on_event(const mission::MissionEvent& e) override {
-        try {
-            manager_.store_.append_event(id_, {e.seq, e.sim_time, e.wall_time, e.type, e.data});
-            if (e.type == "status_changed" && e.data.contains("to")) {
-                std::string to = e.data["to"];
-                // The end is written by the worker, with the outcome's reason.
-                if (!is_final_status(to)) manager_.store_.set_status(id_, to);
-            }
-        } catch (const std::exception& ex) {
-            spdlog::error("mission {}: event {} not stored: {}", id_, e.seq, ex.what());
-        }
-        manager_.ring();
+        EventWrite w{id_, {e.seq, e.sim_time, e.wall_time, e.type, e.data}, std::nullopt};
+        // The end is written by the worker, with the outcome's reason.
+        if (e.type == "status_changed" && e.data.contains("to") && e.data["to"].is_string() &&
+            !is_final_status(e.data["to"]))
+            w.status = e.data["to"].get<std::string>();
+        manager_.events_.add(std::move(w));
     }
 
 private:
@@ -40,7 +35,7 @@ struct MissionManager::Job {
 
 MissionManager::MissionManager(MissionStore& store, const WorldCatalog& worlds,
                                ManagerOptions options)
-    : store_(store), worlds_(worlds), options_(options) {
+    : store_(store), worlds_(worlds), options_(options), events_(store, [this] { ring(); }) {
     int interrupted = store_.mark_unfinished_interrupted();
     if (interrupted > 0)
         spdlog::info("{} mission(s) left running by the last process marked interrupted", interrupted);
@@ -189,6 +184,7 @@ void MissionManager::run_job(Job& job) {
         status = "interrupted";
         outcome.reason = "the server stopped before the mission finished";
     }
+    events_.flush();  // the mission's events before its end
     try {
         for (const auto& plan : job.run->plans()) store_.add_plan(job.id, plan);
         const auto dir = store_.artifact_dir(job.id);

@@ -24,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "server/mission/mission_run.hpp"
+#include "server/store/event_batcher.hpp"
 #include "server/store/mission_store.hpp"
 #include "server/world_catalog.hpp"
 
@@ -110,7 +111,8 @@ private:
     mutable std::condition_variable bell_cv_;
     std::uint64_t generation_ = 0;
 
-    std::vector<std::jthread> workers_;
+    EventBatcher events_;
+    std::vector<std::jthread> workers_;  // last: stopped before what they use
 };
 
 }  // namespace plansim::server

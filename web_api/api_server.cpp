@@ -1,6 +1,7 @@
 #include "web_api/api_server.hpp"
 
 #include <arpa/inet.h>
+#include <sys/socket.h>
 
 #include <stdexcept>
 
@@ -30,9 +31,17 @@ bool same_secret(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+// cpp-httplib 0.11 listens with a backlog of 5: a burst of new connections
+// overflows it and waits for the SYN to be retransmitted, a full second.
+// Listening again on the bound socket widens it.
+class WideBacklogServer : public httplib::Server {
+public:
+    void widen_backlog() { ::listen(svr_sock_, SOMAXCONN); }
+};
+
 struct ApiServer::Impl {
     ApiOptions options;
-    httplib::Server http;
+    WideBacklogServer http;
     std::atomic<bool> stopping{false};
     RouteContext ctx;
     Router router{http};
@@ -147,6 +156,7 @@ int ApiServer::bind() {
     else if (!impl_->http.bind_to_port(o.host, port)) port = -1;
     if (port < 0)
         throw std::runtime_error("cannot bind " + o.host + ":" + std::to_string(o.port));
+    impl_->http.widen_backlog();
     return port;
 }
 

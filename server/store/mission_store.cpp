@@ -50,6 +50,11 @@ public:
         return false;
     }
     void run() { step(); }
+    // For the next run of the same statement.
+    void reset() {
+        sqlite3_reset(stmt_);
+        sqlite3_clear_bindings(stmt_);
+    }
 
     std::string text(int col) const {
         const unsigned char* s = sqlite3_column_text(stmt_, col);
@@ -168,6 +173,31 @@ void MissionStore::append_event(const std::string& id, const StoredEvent& e) {
                    "VALUES (?, ?, ?, ?, ?, ?)")
         .bind(1, id).bind(2, e.seq).bind(3, e.sim_time).bind(4, e.wall_time).bind(5, e.type)
         .bind(6, e.data.dump()).run();
+}
+
+void MissionStore::write_events(const std::vector<EventWrite>& writes) {
+    std::lock_guard lock(mutex_);
+    exec("BEGIN IMMEDIATE");
+    try {
+        Statement insert(db_, "INSERT OR REPLACE INTO events(mission, seq, sim_time, wall_time, type, data) "
+                              "VALUES (?, ?, ?, ?, ?, ?)");
+        Statement status(db_, "UPDATE missions SET status = ?, started_at = CASE "
+                              "WHEN started_at = '' AND ? <> 'queued' THEN ? ELSE started_at END WHERE id = ?");
+        for (const auto& w : writes) {
+            const auto& e = w.event;
+            insert.bind(1, w.mission).bind(2, e.seq).bind(3, e.sim_time).bind(4, e.wall_time)
+                .bind(5, e.type).bind(6, e.data.dump()).run();
+            insert.reset();
+            if (w.status) {
+                status.bind(1, *w.status).bind(2, *w.status).bind(3, e.wall_time).bind(4, w.mission).run();
+                status.reset();
+            }
+        }
+        exec("COMMIT");
+    } catch (...) {
+        exec("ROLLBACK");
+        throw;
+    }
 }
 
 void MissionStore::add_plan(const std::string& id, const nlohmann::json& plan) {

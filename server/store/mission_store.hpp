@@ -40,6 +40,13 @@ struct StoredEvent {
     nlohmann::json data;
 };
 
+// One event of a mission to store, and the status it moves the mission to, if any.
+struct EventWrite {
+    std::string mission;
+    StoredEvent event;
+    std::optional<std::string> status;
+};
+
 struct ArtifactRecord {
     std::string kind;                 // video, snapshot, audio, problem, plan, transcript
     std::filesystem::path path;       // relative to the mission's artifact folder
@@ -68,6 +75,8 @@ public:
     void finish(const std::string& id, const std::string& status, const std::string& reason,
                 double sim_duration, int replans);
     void append_event(const std::string& id, const StoredEvent& event);
+    // Many events (and status changes) in one transaction.
+    void write_events(const std::vector<EventWrite>& writes);
     void add_plan(const std::string& id, const nlohmann::json& plan);
     void add_artifact(const std::string& id, const ArtifactRecord& artifact);
 

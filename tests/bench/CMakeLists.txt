@@ -23,3 +23,16 @@ if(PLANSIM_TESTS)
   target_link_libraries(child_run_test PRIVATE GTest::gtest_main)
   gtest_discover_tests(child_run_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endif()
+
+# The HTTP bench (issue 6): `cmake --build BUILD --target bench-http` runs
+# plansim-bench-http (wrk on /health, 200 concurrent mission submissions).
+if(NOT PLANSIM_PLANNING_ONLY)
+  add_executable(plansim-bench-http http_bench.cpp)
+  target_link_libraries(plansim-bench-http PRIVATE plansim::httplib nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+  target_compile_definitions(plansim-bench-http PRIVATE
+    PLANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PLANSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_dependencies(plansim-bench-http plansim-server)
+  add_custom_target(bench-http COMMAND plansim-bench-http USES_TERMINAL
+    COMMENT "Running the HTTP bench (GET /health with wrk, 200 concurrent mission submissions)")
+  add_dependencies(bench bench-http)
+endif()
