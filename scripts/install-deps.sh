@@ -20,8 +20,8 @@ packages=(
   # server/: speech (espeak-ng synthesis, pocketsphinx recognition), HTTP, SQLite
   libespeak-ng-dev espeak-ng-data libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us
   libcpp-httplib-dev libsqlite3-dev sqlite3 curl
-  # the HTTP benchmark's load generator
-  wrk
+  # the HTTP benchmark's load generator; jq for the README's curl lines
+  wrk jq
 )
 
 missing=()

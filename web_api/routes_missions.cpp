@@ -82,16 +82,18 @@ public:
         return run;
     }
 
+    // The mission's artifacts of `kind` ("" for all), in the order they were made.
     std::vector<server::ArtifactRecord> artifacts(const std::string& id, const std::string& kind) const {
         std::vector<server::ArtifactRecord> out;
         const auto dir = m_.store().artifact_dir(id);
         if (auto run = m_.live(id)) {
             for (const auto& a : run->artifacts())
-                if (a.kind == kind) out.push_back({a.kind, a.path.lexically_proximate(dir), a.sim_time});
+                if (kind.empty() || a.kind == kind)
+                    out.push_back({a.kind, a.path.lexically_proximate(dir), a.sim_time});
         } else {
             record(id);
             for (const auto& a : m_.store().artifacts(id))
-                if (a.kind == kind) out.push_back(a);
+                if (kind.empty() || a.kind == kind) out.push_back(a);
         }
         return out;
     }
@@ -362,6 +364,27 @@ void add_artifact_routes(Router& router, std::shared_ptr<Missions> ms) {
         auto videos = ms->artifacts(id, "video");
         if (videos.empty()) throw ApiError::not_found("video of mission " + id);
         serve_file(res, ms->artifact_file(id, videos.back()), "video/mp4");
+    });
+    router.get(base + "/artifacts", [ms](const httplib::Request& req, httplib::Response& res) {
+        std::string id = req.matches[1];
+        json list = json::array();
+        auto all = ms->artifacts(id, "");
+        for (std::size_t n = 0; n < all.size(); ++n)
+            list.push_back({{"n", n}, {"kind", all[n].kind}, {"name", all[n].path.filename().string()},
+                            {"sim_time", all[n].sim_time},
+                            {"url", "/missions/" + id + "/artifacts/" + std::to_string(n)}});
+        send_json(res, 200, {{"artifacts", list}});
+    });
+    router.get(base + "/artifacts/([0-9]+)", [ms](const httplib::Request& req, httplib::Response& res) {
+        std::string id = req.matches[1];
+        auto all = ms->artifacts(id, "");
+        std::size_t n = std::stoul(std::string(req.matches[2]).substr(0, 9));
+        if (n >= all.size()) throw ApiError::not_found("artifact " + std::string(req.matches[2]));
+        static const std::map<std::string, std::string> types = {
+            {"video", "video/mp4"}, {"snapshot", "image/png"}, {"audio", "audio/wav"}};
+        auto type = types.find(all[n].kind);
+        serve_file(res, ms->artifact_file(id, all[n]),
+                   type == types.end() ? "text/plain" : type->second);
     });
     router.get(base + "/snapshots", [ms](const httplib::Request& req, httplib::Response& res) {
         std::string id = req.matches[1];

@@ -202,6 +202,21 @@ TEST(HttpMissions, ASymbolicMissionRunsToSuccessAndIsRecorded) {
     EXPECT_EQ(get("/missions/" + id + "/snapshots").json()["snapshots"].size(), 0u);
     EXPECT_EQ(get("/missions/" + id + "/video").status, 404);
     EXPECT_EQ(get("/missions/" + id + "/snapshots/0").status, 404);
+
+    // The loop's files (problem, plan...) are artifacts, served with Range.
+    Response artifacts = get("/missions/" + id + "/artifacts");
+    ASSERT_EQ(artifacts.status, 200);
+    const json files = artifacts.json()["artifacts"];
+    ASSERT_FALSE(files.empty());
+    std::string url = files[0]["url"];
+    Response whole = get(url);
+    ASSERT_EQ(whole.status, 200);
+    ASSERT_GT(whole.body.size(), 20u);
+    Response part = checked("GET", url, shared().get(url, {"-r", "5-14"}));
+    EXPECT_EQ(part.status, 206);
+    EXPECT_EQ(part.body, whole.body.substr(5, 10));
+    EXPECT_EQ(part.header("content-range"), "bytes 5-14/" + std::to_string(whole.body.size()));
+    EXPECT_EQ(get("/missions/" + id + "/artifacts/999").status, 404);
 }
 
 TEST(HttpMissions, TheEventStreamDeliversEveryEventThenEnds) {

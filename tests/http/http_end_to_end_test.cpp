@@ -1,0 +1,63 @@
+// The README's story end to end, with curl: submit the exam-reminder mission
+// on the campus with a video, follow its events until it finishes, download
+// the video (whole and by Range) and a snapshot, and check that the video
+// decodes (ffprobe) with the duration the sim time and playback speed give.
+// It needs the loop's physical controllers and render/; until this build has
+// them the server refuses the campus mission (422 world_unusable) and the
+// test says so and skips.
+#include <gtest/gtest.h>
+
+#include "tests/http/server_process.hpp"
+
+namespace plansim::http_test {
+namespace {
+
+using nlohmann::json;
+
+double ffprobe_duration(const fs::path& video) {
+    std::string cmd = "ffprobe -v error -show_entries format=duration -of csv=p=0 '" + video.string() + "'";
+    FILE* out = popen(cmd.c_str(), "r");
+    char buf[128] = {0};
+    if (!out || !fgets(buf, sizeof buf, out)) return -1;
+    pclose(out);
+    return std::atof(buf);
+}
+
+TEST(HttpEndToEnd, TheExamReminderOnTheCampusGivesAVideoAndSnapshots) {
+    ServerProcess s("end_to_end");
+    const double speed = 8;
+    Response created = s.post("/missions", {{"render", {{"video", true}, {"fps", 5}, {"playback_speed", speed},
+                                                        {"width", 320}, {"height", 240}, {"snapshot_every_s", 60}}}});
+    expect_conforms("POST", "/missions", created);
+    if (created.status == 422 && created.json()["error"]["code"] == "world_unusable")
+        GTEST_SKIP() << "this build cannot run the campus mission yet: " << created.json()["error"]["message"];
+    ASSERT_EQ(created.status, 202) << created.body;
+    std::string id = created.json()["id"];
+
+    Response stream = s.get("/missions/" + id + "/events", {"-N", "--max-time", "600", "-H", "Accept: text/event-stream"});
+    ASSERT_NE(stream.body.find("event: mission_finished"), std::string::npos) << stream.body.substr(0, 500);
+    json mission = s.get("/missions/" + id).json();
+    ASSERT_EQ(mission["status"], "succeeded") << mission.dump();
+
+    Response video = s.get("/missions/" + id + "/video");
+    ASSERT_EQ(video.status, 200);
+    fs::path file = s.dir() / "video.mp4";
+    std::ofstream(file, std::ios::binary) << video.body;
+    double expected = mission["sim_duration"].get<double>() / speed;
+    EXPECT_NEAR(ffprobe_duration(file), expected, std::max(1.0, 0.05 * expected));
+
+    Response part = s.get("/missions/" + id + "/video", {"-r", "100-199"});
+    EXPECT_EQ(part.status, 206);
+    EXPECT_EQ(part.body, video.body.substr(100, 100));
+    EXPECT_EQ(part.header("content-range"), "bytes 100-199/" + std::to_string(video.body.size()));
+
+    Response shots = s.get("/missions/" + id + "/snapshots");
+    expect_conforms("GET", "/missions/" + id + "/snapshots", shots);
+    ASSERT_FALSE(shots.json()["snapshots"].empty());
+    Response png = s.get("/missions/" + id + "/snapshots/0");
+    EXPECT_EQ(png.status, 200);
+    EXPECT_EQ(png.body.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+}
+
+}  // namespace
+}  // namespace plansim::http_test
