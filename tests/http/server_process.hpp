@@ -80,14 +80,18 @@ struct Response {
 class ServerProcess {
 public:
     // `extra` flags after the defaults (free port, own data folder, the test worlds).
-    explicit ServerProcess(const std::string& name, std::vector<std::string> extra = {},
-                           bool fresh = true)
-        : dir_(fs::path(PLANSIM_BINARY_DIR) / "test-artifacts/http" / name), extra_(std::move(extra)) {
-        if (fresh) fs::remove_all(dir_);
+    // The folder is per process too: ctest -j runs the cases of one file at once.
+    explicit ServerProcess(const std::string& name, std::vector<std::string> extra = {})
+        : dir_(fs::path(PLANSIM_BINARY_DIR) / "test-artifacts/http" / (name + "-" + std::to_string(getpid()))),
+          extra_(std::move(extra)) {
+        fs::remove_all(dir_);
         fs::create_directories(dir_);
         start();
     }
-    ~ServerProcess() { stop(SIGTERM); }
+    ~ServerProcess() {
+        stop(SIGTERM);
+        if (!::testing::Test::HasFailure()) fs::remove_all(dir_);  // kept for a look when a test failed
+    }
 
     void start() {
         port_ = free_port();
