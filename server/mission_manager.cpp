@@ -1,5 +1,9 @@
 #include "server/mission_manager.hpp"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <spdlog/spdlog.h>
 
 namespace plansim::server {
@@ -144,6 +148,9 @@ std::shared_ptr<mission::MissionRun> MissionManager::live(const std::string& id)
 }
 
 void MissionManager::work(std::stop_token stop) {
+    // Missions run in the background: with every core busy running them, the
+    // HTTP threads still answer at once (Linux nice is per thread).
+    setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
     for (;;) {
         std::shared_ptr<Job> job;
         {
