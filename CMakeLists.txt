@@ -103,6 +103,8 @@ if(NOT PLANSIM_PLANNING_ONLY)
 
   add_subdirectory(assets/generator)
   add_subdirectory(sim)
+  add_subdirectory(sim/speech)
+  add_subdirectory(render)
   find_package(spdlog REQUIRED)
   add_subdirectory(server)
   add_subdirectory(web_api)

@@ -8,6 +8,9 @@
 #include <memory>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "planning/state/state.hpp"
 #include "server/mission/ground_action.hpp"
 
 namespace plansim::mission {
@@ -23,10 +26,20 @@ struct Progress {
     enum class State { running, succeeded, failed };
     State state = State::running;
     std::string reason;  // why it failed
+    // What the controller found out about the world (a corridor that is
+    // blocked: the waypoints are not connected), applied to the knowledge base.
+    state::Changes learned;
+    // What the controller observed, for the achieved/failed event ("said", "heard", ...).
+    nlohmann::json details = nlohmann::json::object();
 
     static Progress running() { return {}; }
-    static Progress succeeded() { return {State::succeeded, ""}; }
-    static Progress failed(std::string why) { return {State::failed, std::move(why)}; }
+    static Progress succeeded(nlohmann::json details = nlohmann::json::object()) {
+        return {State::succeeded, "", {}, std::move(details)};
+    }
+    static Progress failed(std::string why, state::Changes learned = {},
+                           nlohmann::json details = nlohmann::json::object()) {
+        return {State::failed, std::move(why), std::move(learned), std::move(details)};
+    }
 };
 
 // One action being carried out. Stepped on the sim clock; never sleeps.

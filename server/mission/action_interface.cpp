@@ -58,19 +58,32 @@ ActionInterface::Outcome ActionInterface::begin(double now) {
         return fail(now, std::string("its at-start effects cannot be applied: ") + e.what());
     }
     execution_ = controller_.execute({id_, &action_, action_.duration(), now});
+    if (check_invariant(now) != Outcome::running) return outcome_;
     return step(now);
 }
 
-ActionInterface::Outcome ActionInterface::step(double now) {
+ActionInterface::Outcome ActionInterface::check_invariant(double now) {
     if (outcome_ != Outcome::running) return outcome_;
     const std::string broken =
         action_.first_false(knowledge_.evaluator(), knowledge_.kb().state(), TimeSpec::OverAll);
-    if (!broken.empty()) {
-        execution_->cancel(now);
-        return fail(now, "over-all condition " + broken + " became false");
-    }
-    if (now < execution_->next_wake()) return outcome_;
+    if (broken.empty()) return outcome_;
+    execution_->cancel(now);
+    return fail(now, "over-all condition " + broken + " became false");
+}
+
+ActionInterface::Outcome ActionInterface::step(double now) {
+    if (outcome_ != Outcome::running || now < execution_->next_wake()) return outcome_;
     const Progress p = execution_->step(now);
+    if (!p.learned.empty()) {
+        // What it learned about facts the knowledge base does not hold (or
+        // objects it does not have) changes nothing.
+        state::Changes learned = p.learned;
+        const state::State s = knowledge_.kb().state();
+        std::erase_if(learned.deletes, [&](const pddl::Atom& a) { return !s.holds(a); });
+        knowledge_.apply(learned, source() + " learned");
+        applied_.append(learned);
+    }
+    details_ = p.details;
     if (p.state == Progress::State::failed) return fail(now, p.reason);
     if (p.state == Progress::State::succeeded) return finish(now);
     return outcome_;
@@ -90,6 +103,7 @@ ActionInterface::Outcome ActionInterface::finish(double now) {
     nlohmann::json data = describe();
     data["applied"] = to_json(applied_);
     data["duration"] = now - start_time_;
+    if (!details_.empty()) data["details"] = details_;
     log_.record(now, "action_achieved", data);
     return outcome_ = Outcome::achieved;
 }
@@ -99,6 +113,7 @@ ActionInterface::Outcome ActionInterface::fail(double now, std::string reason) {
     nlohmann::json data = describe();
     data["reason"] = reason_;
     data["applied"] = to_json(applied_);
+    if (!details_.empty()) data["details"] = details_;
     log_.record(now, "action_failed", data);
     return outcome_ = Outcome::failed;
 }

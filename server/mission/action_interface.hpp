@@ -25,6 +25,9 @@ public:
                     ActionController& controller, KnowledgeWriter& knowledge, EventLog& log);
 
     Outcome begin(double now);
+    // Fails the action when an over-all condition is false in the current state.
+    Outcome check_invariant(double now);
+    // Lets the controller act at `now`; on success, the at-end part.
     Outcome step(double now);
     void cancel(double now, const std::string& reason);
 
@@ -51,6 +54,7 @@ private:
     std::unique_ptr<ActionExecution> execution_;
     state::State start_state_;    // for conditional at-end effects on at-start conditions
     state::Changes applied_;      // what this action has applied so far
+    nlohmann::json details_ = nlohmann::json::object();  // the controller's last report
     double start_time_ = 0;
     Outcome outcome_ = Outcome::running;
     std::string reason_;

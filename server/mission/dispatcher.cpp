@@ -59,6 +59,10 @@ void Dispatcher::dispatch(std::size_t step, double now) {
 }
 
 void Dispatcher::step(double now) {
+    // Over-all conditions must hold up to now, so they are judged before the
+    // happenings of this instant (an invariant may end where another action's
+    // end deletes it), and again after them for the actions still running.
+    check_invariants(now);
     for (std::size_t i = 0; i < slots_.size(); ++i) {
         Slot& slot = slots_[i];
         if (!slot.action || slot.action->outcome() != ActionInterface::Outcome::running) continue;
@@ -73,6 +77,13 @@ void Dispatcher::step(double now) {
         if (outcome == ActionInterface::Outcome::achieved) happened_[PlanGraph::end_node(i)] = 1;
         if (outcome == ActionInterface::Outcome::failed) fail("action_failed", *slot.action);
     }
+    check_invariants(now);
+}
+
+void Dispatcher::check_invariants(double now) {
+    for (Slot& slot : slots_)
+        if (slot.action && slot.action->check_invariant(now) == ActionInterface::Outcome::failed)
+            fail("action_failed", *slot.action);
 }
 
 void Dispatcher::fail(std::string cause, const ActionInterface& a) {
@@ -121,6 +132,21 @@ std::vector<plan::PlanStep> Dispatcher::remaining_steps() const {
             s.time = planned_time(i);
             out.push_back(std::move(s));
         }
+    return out;
+}
+
+std::vector<Dispatcher::StepView> Dispatcher::steps() const {
+    std::vector<StepView> out;
+    for (std::size_t i = 0; i < slots_.size(); ++i) {
+        const plan::PlanStep& s = plan_.steps[i];
+        StepView v{plan::to_text(s.action), planned_time(i), planned_time(i) + s.duration.value_or(0), std::nullopt};
+        if (const auto& a = slots_[i].action) {
+            v.outcome = a->outcome();
+            v.start = a->start_time();
+            v.end = std::max(v.end - planned_time(i) + v.start, v.start);
+        }
+        out.push_back(std::move(v));
+    }
     return out;
 }
 

@@ -65,6 +65,14 @@ public:
     std::vector<plan::PlanStep> remaining_steps() const;
     std::vector<PendingEnd> pending_ends() const;
 
+    // Every step as the HUD shows it: planned times, and what became of it.
+    struct StepView {
+        std::string action;
+        double start = 0, end = 0;  // absolute sim time
+        std::optional<ActionInterface::Outcome> outcome;  // none: not dispatched
+    };
+    std::vector<StepView> steps() const;
+
 private:
     struct Slot {
         std::unique_ptr<ActionInterface> action;  // once dispatched
@@ -72,6 +80,7 @@ private:
     };
     double planned_time(std::size_t step) const { return plan_start_ + plan_.steps[step].time; }
     bool dependencies_met(std::size_t step) const;
+    void check_invariants(double now);
     void fail(std::string cause, const ActionInterface& a);
 
     const plan::Plan& plan_;

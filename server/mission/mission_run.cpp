@@ -1,6 +1,7 @@
 #include "server/mission/mission_run.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -12,7 +13,11 @@
 #include "planning/planner/planner.hpp"
 #include "server/mission/dispatcher.hpp"
 #include "server/mission/knowledge_writer.hpp"
+#include "server/mission/physical_controllers.hpp"
+#include "server/mission/mission_recording.hpp"
 #include "server/mission/plan_monitor.hpp"
+#include "server/mission/pose_sensing.hpp"
+#include "server/mission/simulated_world.hpp"
 #include "server/mission/symbolic_controller.hpp"
 
 namespace plansim::mission {
@@ -75,9 +80,22 @@ MissionRun::MissionRun(MissionSpec spec, std::filesystem::path world_dir, std::f
                 throw SpecError("goals[" + std::to_string(i) + "]", e.what());
             }
     }
-    if (!spec_.faults.empty())
-        throw SpecError("faults[0].type", spec_.faults[0].type +
-                                              " needs the simulated world, which this build of the loop does not have yet");
+    if (world_.simulated) {
+        simulated_ = std::make_unique<SimulatedWorld>(world_dir / "world.json", spec_.seed);
+        for (std::size_t i = 0; i < spec_.faults.size(); ++i)
+            simulated_->inject(spec_.faults[i], "faults[" + std::to_string(i) + "]");
+        if (!world_.sensing.empty())
+            sensing_ = std::make_unique<PoseSensing>(world_.sensing, kb_->domain(), simulated_->spec().robot_name);
+        if (spec_.render.video || spec_.render.snapshot_every_s > 0) {
+            recording_ = std::make_unique<MissionRecording>(spec_.render, world_dir / "world.json", artifact_dir_);
+            log_.set_tap([recording = recording_.get()](const MissionEvent& e) { recording->on_event(e); });
+        }
+    } else if (spec_.render.video || spec_.render.snapshot_every_s > 0) {
+        throw SpecError("render", "world " + world_.name + " has no physical geometry to render");
+    } else if (!spec_.faults.empty()) {
+        throw SpecError("faults[0].type", spec_.faults[0].type + " needs a simulated world; " + world_.name +
+                                              " has no physical geometry");
+    }
     bind_controllers();
     std::filesystem::create_directories(artifact_dir_);
 }
@@ -89,12 +107,24 @@ void MissionRun::bind_controllers() {
         const ControllerConfig config = world_.controller_for(op);
         const std::string field = (world_.dir / "world.json").string() + ": controllers." +
                                   (world_.controllers.count(op) ? op : std::string("*"));
-        if (config.type != "symbolic")
+        if (config.type != "symbolic" && !simulated_)
             throw WorldError(field + ".type: the " + config.type + " controller (operator " + op +
-                             ") needs the simulation, which this build of the loop does not have yet");
+                             ") needs a simulated world; " + world_.name + " has no physical geometry");
         try {
-            controllers_[op] =
-                std::make_unique<SymbolicController>(parse_symbolic_options(config.options, field), spec_.seed);
+            if (config.type == "navigate")
+                controllers_[op] = std::make_unique<NavigateController>(
+                    *simulated_, kb_->domain(), parse_navigate_options(config.options, field));
+            else if (config.type == "speak")
+                controllers_[op] = std::make_unique<SpeakController>(
+                    *simulated_, parse_speak_options(config.options, field), artifact_dir_,
+                    [this](const std::string& kind, const std::filesystem::path& path) {
+                        std::lock_guard lock(records_mutex_);
+                        artifacts_.push_back({kind, path, clock_.now()});
+                    },
+                    spec_.seed);
+            else
+                controllers_[op] =
+                    std::make_unique<SymbolicController>(parse_symbolic_options(config.options, field), spec_.seed);
         } catch (const std::invalid_argument& e) {
             throw WorldError(e.what());
         }
@@ -109,6 +139,7 @@ void MissionRun::set_status(MissionStatus status) {
 
 MissionOutcome MissionRun::finish(MissionStatus status, std::string reason, int replans) {
     set_status(status);
+    finish_recording();
     std::size_t plan_count;
     {
         std::lock_guard lock(records_mutex_);
@@ -135,6 +166,7 @@ MissionOutcome MissionRun::run(std::stop_token stop) {
     int replans = 0;
     std::string cause = "initial";
     set_status(MissionStatus::planning);
+    measure_distances(writer);
     while (true) {
         if (stop.stop_requested()) return finish(MissionStatus::cancelled, "cancelled", replans);
         apply_timed_literals(writer);
@@ -163,6 +195,9 @@ MissionRun::PlanAttempt MissionRun::make_plan(const std::string& cause, const st
     PlanAttempt out;
     knowledge::GeneratorOptions generator;
     generator.now = clock_.now();
+    // Goals that hold already stay goals, so that the plan must keep them
+    // (an undock at the start would otherwise leave a "docked" goal broken).
+    generator.open_goals_only = false;
     out.problem = knowledge::ProblemGenerator(*kb_).generate(generator);
     const std::string problem_text = pddl::to_pddl(out.problem);
     planner::PlanResult result;
@@ -243,6 +278,7 @@ MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeW
         wait_while_paused(stop);
         const double now = clock_.now();
         apply_timed_literals(writer);
+        sync_world(writer);
         dispatcher.step(now);
         if (!dispatcher.running() && kb_->goals_open().empty()) return {Execution::End::goals_reached, ""};
         std::vector<std::size_t> ready = dispatcher.ready(now);
@@ -254,11 +290,12 @@ MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeW
             if (dispatcher.failure()) break;
             dispatcher.dispatch(step, now);
         }
+        record_frame(dispatcher);
         if (dispatcher.finished()) {
             if (const auto& f = dispatcher.failure()) return {Execution::End::failed, describe(*f)};
             return {Execution::End::plan_done, ""};
         }
-        const double next = std::min(dispatcher.next_time(now), next_timed_literal());
+        const double next = std::min({dispatcher.next_time(now), next_timed_literal(), next_world_change()});
         if (next == kNever) return {Execution::End::failed, "the plan is stuck: nothing left can happen"};
         clock_.advance_to(std::max(next, now));
     }
@@ -315,11 +352,128 @@ void MissionRun::resume() {
 }
 
 void MissionRun::inject_fault(FaultSpec fault) {
-    throw SpecError("type", fault.type + " needs the simulated world, which this build of the loop does not have yet");
+    if (!simulated_) throw SpecError("type", fault.type + " needs a simulated world; " + world_.name + " has none");
+    if (fault.type != "noise" && fault.type != "clear") {
+        nlohmann::json j = fault.args;
+        j["type"] = fault.type;
+        try {
+            sim::parse_fault(j, "fault");  // checks the fields now, on the caller's thread
+        } catch (const std::exception& e) {
+            throw SpecError("fault", e.what());
+        }
+    }
+    std::lock_guard lock(faults_mutex_);
+    injected_.push_back(std::move(fault));
+}
+
+void MissionRun::sync_world(KnowledgeWriter& writer) {
+    if (!simulated_) return;
+    std::vector<FaultSpec> injected;
+    {
+        std::lock_guard lock(faults_mutex_);
+        injected.swap(injected_);
+    }
+    for (FaultSpec& f : injected) {
+        if (f.id.empty()) f.id = "injected" + std::to_string(clock_.now());
+        try {
+            simulated_->inject(f, "fault " + f.id);
+            log_.record(clock_.now(), "fault_injected", {{"id", f.id}, {"type", f.type}, {"at", f.at}});
+        } catch (const SpecError& e) {
+            log_.record(clock_.now(), "fault_rejected", {{"id", f.id}, {"type", f.type}, {"reason", e.what()}});
+        }
+    }
+    simulated_->advance_to(clock_.now());
+    for (const std::string& id : simulated_->apply_due_noise(clock_.now()))
+        log_.record(clock_.now(), "fault_applied", {{"id", id}, {"type", "noise"}});
+    for (const sim::SimEvent& e : simulated_->simulation().take_events())
+        log_.record(e.time, "sim_" + e.type, {{"detail", e.detail}});
+    if (sensing_) sensing_->update(*simulated_, writer);
+}
+
+// The problem's travel distances are a model; a simulated world has the real
+// ones. Every (distance a b) the knowledge base defines between two waypoints
+// of the world becomes the length of the shortest free path on its map.
+void MissionRun::measure_distances(KnowledgeWriter& writer) {
+    if (!simulated_ || !kb_->domain().find_function("distance")) return;
+    const sim::DistanceTable table = simulated_->simulation().distances();
+    for (const pddl::FluentValue& f : kb_->function_values("distance")) {
+        if (f.head.args.size() != 2) continue;
+        const auto a = std::find(table.waypoints.begin(), table.waypoints.end(), f.head.args[0].name);
+        const auto b = std::find(table.waypoints.begin(), table.waypoints.end(), f.head.args[1].name);
+        if (a == table.waypoints.end() || b == table.waypoints.end()) continue;
+        const auto& metres = table.metres[a - table.waypoints.begin()][b - table.waypoints.begin()];
+        if (metres && std::abs(*metres - f.value) > 1e-3)
+            writer.update(knowledge::Update::set_fluent(f.head, std::round(*metres * 1000) / 1000), "sensor map");
+    }
+}
+
+double MissionRun::next_world_change() const {
+    return simulated_ ? simulated_->next_noise_change() : kNever;
 }
 
 std::filesystem::path MissionRun::render_snapshot_now() {
-    throw std::runtime_error("rendering is not part of this build of the loop yet");
+    if (!recording_)
+        throw std::runtime_error("this mission renders nothing: its spec asks for no video and no snapshots");
+    std::future<std::filesystem::path> done;
+    {
+        std::lock_guard lock(snapshot_mutex_);
+        if (is_final(status())) throw std::runtime_error("the mission has ended");
+        done = snapshot_requests_.emplace_back().get_future();
+    }
+    return done.get();
+}
+
+void MissionRun::record_frame(const Dispatcher& dispatcher) {
+    if (!recording_) return;
+    std::vector<render::TimelineItem> timeline;
+    std::string action;
+    double progress = 0;
+    const double now = clock_.now();
+    for (const Dispatcher::StepView& s : dispatcher.steps()) {
+        render::TimelineItem item{s.action, s.start, s.end, render::ActionState::pending};
+        if (s.outcome == ActionInterface::Outcome::running) {
+            item.state = render::ActionState::running;
+            action = s.action;
+            progress = s.end > s.start ? std::clamp((now - s.start) / (s.end - s.start), 0.0, 1.0) : 1.0;
+        } else if (s.outcome == ActionInterface::Outcome::achieved) {
+            item.state = render::ActionState::done;
+        } else if (s.outcome) {
+            item.state = render::ActionState::failed;
+        }
+        timeline.push_back(std::move(item));
+    }
+    recording_->set_timeline(std::move(timeline), action, progress);
+    const sim::WorldSnapshot world = simulated_->simulation().snapshot();
+    recording_->observe(world);
+    std::vector<std::promise<std::filesystem::path>> requests;
+    {
+        std::lock_guard lock(snapshot_mutex_);
+        requests.swap(snapshot_requests_);
+    }
+    for (auto& request : requests) {
+        const render::SnapshotRecord shot = recording_->snapshot(world);
+        {
+            std::lock_guard lock(records_mutex_);
+            artifacts_.push_back({"snapshot", shot.path, shot.sim_time});
+        }
+        request.set_value(shot.path);
+    }
+}
+
+void MissionRun::finish_recording() {
+    if (!recording_) return;
+    {
+        std::lock_guard lock(snapshot_mutex_);
+        for (auto& request : snapshot_requests_)
+            request.set_exception(std::make_exception_ptr(std::runtime_error("the mission has ended")));
+        snapshot_requests_.clear();
+    }
+    const render::RecordingSummary summary = recording_->finish();
+    std::lock_guard lock(records_mutex_);
+    for (const render::SnapshotRecord& s : summary.snapshots)
+        if (std::none_of(artifacts_.begin(), artifacts_.end(), [&](const Artifact& a) { return a.path == s.path; }))
+            artifacts_.push_back({"snapshot", s.path, s.sim_time});
+    if (!summary.video.empty()) artifacts_.push_back({"video", summary.video, clock_.now()});
 }
 
 void MissionRun::add_artifact(std::string kind, const std::string& name, const std::string& content) {

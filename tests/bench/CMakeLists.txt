@@ -36,3 +36,31 @@ if(NOT PLANSIM_PLANNING_ONLY)
     COMMENT "Running the HTTP bench (GET /health with wrk, 200 concurrent mission submissions)")
   add_dependencies(bench bench-http)
 endif()
+
+# The speech bench: `cmake --build BUILD --target bench-speech` runs it.
+if(NOT PLANSIM_PLANNING_ONLY)
+  add_executable(plansim-bench-speech speech_bench.cpp)
+  target_link_libraries(plansim-bench-speech PRIVATE plansim_speech)
+  add_custom_target(bench-speech COMMAND plansim-bench-speech USES_TERMINAL
+    COMMENT "Running the speech bench")
+  add_dependencies(bench bench-speech)
+endif()
+
+# plansim-bench-mission (issue 7): the campus mission's simulated time over wall time.
+if(NOT PLANSIM_PLANNING_ONLY)
+  add_executable(plansim-bench-mission mission_bench.cpp)
+  target_link_libraries(plansim-bench-mission PRIVATE plansim_mission CLI11::CLI11)
+  target_compile_definitions(plansim-bench-mission PRIVATE PLANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_custom_target(bench-mission COMMAND plansim-bench-mission USES_TERMINAL
+    COMMENT "Running the mission bench (the five-room campus mission, without rendering)")
+  add_dependencies(bench bench-mission)
+endif()
+
+# The render bench (issue 5): `cmake --build BUILD --target bench-render`.
+if(NOT PLANSIM_PLANNING_ONLY)
+  add_executable(plansim-bench-render render_bench.cpp)
+  target_link_libraries(plansim-bench-render PRIVATE plansim_render CLI11::CLI11)
+  target_compile_definitions(plansim-bench-render PRIVATE PLANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_custom_target(bench-render COMMAND plansim-bench-render USES_TERMINAL COMMENT "Running the render bench")
+  add_dependencies(bench bench-render)
+endif()

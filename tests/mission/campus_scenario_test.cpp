@@ -1,0 +1,197 @@
+// Scenarios a-c of issue 7 on the campus world, each a real run: the planner,
+// ODE physics, OMPL navigation, espeak-ng synthesis into the room's noise and
+// pocketsphinx recognition.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "planning/pddl/parser.hpp"
+#include "planning/plan/plan.hpp"
+#include "planning/validation/validator.hpp"
+#include "server/mission/mission_run.hpp"
+#include "sim/world/world_spec.hpp"
+#include "tests/mission/mission_test_support.hpp"
+
+namespace plansim::mission {
+namespace {
+
+using testing::RecordingSink;
+
+const std::filesystem::path kCampus = std::filesystem::path(PLANSIM_SOURCE_DIR) / "assets/worlds/campus";
+
+struct CampusRun {
+    RecordingSink sink;
+    MissionOutcome outcome;
+    std::vector<nlohmann::json> plans;
+    std::vector<Artifact> artifacts;
+
+    std::string trouble() const {
+        std::string out;
+        for (const MissionEvent& e : sink.events())
+            if (e.type == "action_failed" || e.type == "precondition_false" || e.type == "action_cancelled" ||
+                e.type == "planning_failed" || e.type == "replan" || e.type == "plan_invalid")
+                out += std::to_string(e.sim_time) + " " + e.type + " " + e.data.dump() + "\n";
+        return out;
+    }
+    std::size_t count(const std::string& type, const std::string& action_prefix) const {
+        std::size_t n = 0;
+        for (const MissionEvent& e : sink.of_type(type))
+            if (e.data.value("action", std::string()).rfind(action_prefix, 0) == 0) ++n;
+        return n;
+    }
+};
+
+void run_campus(const nlohmann::json& body, const std::string& name, CampusRun& out,
+                std::function<void(MissionRun&, const MissionEvent&)> hook = {}) {
+    MissionRun run(parse_mission_spec(body), kCampus, testing::artifact_dir(name), out.sink);
+    if (hook) out.sink.on_each = [&](const MissionEvent& e) { hook(run, e); };
+    out.outcome = run.run({});
+    out.plans = run.plans();
+    out.artifacts = run.artifacts();
+    // Every plan executed is valid for the problem it was made from.
+    const pddl::Domain domain =
+        pddl::read_domain_file(std::string(PLANSIM_SOURCE_DIR) + "/pddl/exam_reminder/domain_distance.pddl");
+    for (const nlohmann::json& p : out.plans) {
+        if (!p.contains("plan_text")) continue;
+        const pddl::Problem problem = pddl::parse_problem(p["problem_pddl"].get<std::string>(), "problem", domain);
+        const auto v = validation::validate(domain, problem, plan::parse_plan(p["plan_text"].get<std::string>(), "plan"));
+        EXPECT_TRUE(v.valid) << "plan " << p["index"] << ": " << v.reason;
+    }
+}
+
+// a. The paper's mission: kenny visits the five exam rooms and notifies each.
+TEST(CampusScenario, FiveRoomsVisitedAndEveryNotificationRecognised) {
+    CampusRun r;
+    run_campus(nlohmann::json::object(), "campus_default", r);
+    ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason << "\n" << r.trouble();
+    EXPECT_EQ(r.outcome.replans, 0) << r.trouble();
+    EXPECT_EQ(r.count("action_achieved", "(notify_waypoint"), 5u);
+    EXPECT_EQ(r.count("action_failed", ""), 0u);
+    // The robot was in each room when it spoke: the sensor put it at the waypoint.
+    const sim::WorldSpec world = sim::load_world_spec(kCampus / "world.json");
+    std::size_t transcripts = 0;
+    for (const Artifact& a : r.artifacts)
+        if (a.kind == "transcript") {
+            ++transcripts;
+            EXPECT_TRUE(std::filesystem::is_regular_file(a.path));
+        }
+    EXPECT_EQ(transcripts, 5u);
+    EXPECT_GT(r.outcome.sim_duration, 300);
+}
+
+// Same seed, same mission: the same event log, to the event (wall time aside),
+// physics, navigation and speech included.
+TEST(CampusScenario, SameSeedSameEventLog) {
+    auto log_of = [](const nlohmann::json& body) {
+        CampusRun r;
+        run_campus(body, "campus_seeded", r);
+        std::vector<std::string> out;
+        for (const MissionEvent& e : r.sink.events()) {
+            nlohmann::json j = to_json(e);
+            j.erase("wall_time");
+            out.push_back(j.dump());
+        }
+        return out;
+    };
+    const nlohmann::json body = nlohmann::json::parse(
+        R"json({"seed": 4, "goals": ["(notified wp2)", "(notified wp3)"],
+            "faults": [{"at": 0, "type": "noise", "waypoint": "wp2", "snr_db": -5}]})json");
+    const auto first = log_of(body);
+    EXPECT_GT(first.size(), 20u);
+    EXPECT_EQ(first, log_of(body));
+}
+
+// The render hook: a short mission with video and periodic snapshots.
+TEST(CampusScenario, VideoAndSnapshotsAreArtifacts) {
+    CampusRun r;
+    run_campus(nlohmann::json::parse(R"json({"goals": ["(notified wp1)"],
+                   "render": {"video": true, "width": 160, "height": 120, "fps": 2, "playback_speed": 20,
+                              "snapshot_every_s": 30}})json"),
+               "campus_render", r);
+    ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason;
+    std::size_t videos = 0, snapshots = 0;
+    for (const Artifact& a : r.artifacts) {
+        if (a.kind == "video") ++videos;
+        if (a.kind == "snapshot") ++snapshots;
+        if (a.kind == "video" || a.kind == "snapshot") {
+            EXPECT_TRUE(std::filesystem::is_regular_file(a.path)) << a.path;
+            EXPECT_GT(std::filesystem::file_size(a.path), 100u) << a.path;
+        }
+    }
+    EXPECT_EQ(videos, 1u);
+    // One every 30 s of a mission of about 90 s.
+    EXPECT_GE(snapshots, 2u);
+}
+
+bool removed_by_controller(const CampusRun& r, const std::string& fact) {
+    for (const MissionEvent& e : r.sink.of_type("fact_removed"))
+        if (e.data["fact"] == fact && e.data["source"].get<std::string>().find("learned") != std::string::npos)
+            return true;
+    return false;
+}
+
+// b. The east corridor (wp2-wp3) blocked: the drive fails, the knowledge base
+// learns the two are not connected, and the re-plan goes round by wp4.
+TEST(CampusScenario, BlockedCorridorIsDrivenRound) {
+    CampusRun r;
+    run_campus(nlohmann::json::parse(R"({"faults": [{"at": 0, "type": "block_path", "from": "wp2", "to": "wp3"}]})"),
+               "campus_blocked", r);
+    ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason << "\n" << r.trouble();
+    bool blocked = false;
+    for (const MissionEvent& e : r.sink.of_type("action_failed"))
+        blocked |= e.data["action"] == "(goto_waypoint kenny wp2 wp3)" &&
+                   e.data["reason"].get<std::string>().find("blocked") != std::string::npos;
+    EXPECT_TRUE(blocked) << r.trouble();
+    EXPECT_TRUE(removed_by_controller(r, "(connected wp2 wp3)"));
+    EXPECT_TRUE(removed_by_controller(r, "(connected wp3 wp2)"));
+    EXPECT_GE(r.outcome.replans, 1);
+    EXPECT_EQ(r.count("action_achieved", "(goto_waypoint kenny wp2 wp3)"), 0u);
+    EXPECT_EQ(r.count("action_achieved", "(notify_waypoint"), 5u);
+}
+
+// b. With both corridors into wp3 blocked there is no way round: the mission
+// fails, and says why.
+TEST(CampusScenario, NoWayRoundFailsWithTheReason) {
+    CampusRun r;
+    run_campus(nlohmann::json::parse(R"({"faults": [
+                   {"at": 0, "type": "block_path", "from": "wp2", "to": "wp3"},
+                   {"at": 0, "type": "block_path", "from": "wp3", "to": "wp4"}]})"),
+               "campus_no_way_round", r);
+    ASSERT_EQ(r.outcome.status, MissionStatus::failed) << r.trouble();
+    EXPECT_NE(r.outcome.reason.find("no plan"), std::string::npos) << r.outcome.reason << "\n" << r.trouble();
+    EXPECT_EQ(r.count("action_achieved", "(notify_waypoint kenny wp3)"), 0u);
+}
+
+// c. A noisy room: the notification is not recognised, the action fails and
+// the re-plan retries it; once the room is quiet again, it is heard.
+TEST(CampusScenario, NoisyRoomIsNotifiedAgainOnceQuiet) {
+    CampusRun r;
+    run_campus(nlohmann::json::parse(R"({"faults": [{"id": "loud", "at": 0, "type": "noise", "waypoint": "wp3", "snr_db": -5}]})"),
+               "campus_noisy", r, [](MissionRun& run, const MissionEvent& e) {
+                   if (e.type == "action_failed" && e.data["action"] == "(notify_waypoint kenny wp3)")
+                       run.inject_fault({"quiet", 0, "clear", {{"fault", "loud"}}});
+               });
+    ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason << "\n" << r.trouble();
+    const auto failed = r.sink.of_type("action_failed");
+    ASSERT_EQ(failed.size(), 1u) << r.trouble();
+    EXPECT_EQ(failed[0].data["action"], "(notify_waypoint kenny wp3)");
+    EXPECT_NE(failed[0].data["reason"].get<std::string>().find("did not hear"), std::string::npos);
+    EXPECT_EQ(r.outcome.replans, 1);
+    EXPECT_EQ(r.count("action_achieved", "(notify_waypoint kenny wp3)"), 1u);
+}
+
+// c. A room that stays noisy ends the mission within the re-plan limit.
+TEST(CampusScenario, RoomThatStaysNoisyEndsAtTheReplanLimit) {
+    CampusRun r;
+    run_campus(nlohmann::json::parse(R"({"replan": {"max_replans": 2},
+                   "faults": [{"at": 0, "type": "noise", "room": "room3", "snr_db": -8}]})"),
+               "campus_stays_noisy", r);
+    ASSERT_EQ(r.outcome.status, MissionStatus::failed) << r.trouble();
+    EXPECT_EQ(r.outcome.replans, 2);
+    EXPECT_EQ(r.outcome.reason.rfind("re-plan limit of 2 reached", 0), 0u) << r.outcome.reason;
+    EXPECT_EQ(r.count("action_failed", "(notify_waypoint kenny wp3)"), 3u) << r.trouble();
+}
+
+}  // namespace
+}  // namespace plansim::mission
