@@ -408,8 +408,9 @@ void add_artifact_routes(Router& router, std::shared_ptr<Missions> ms) {
         try {
             run->render_snapshot_now();
         } catch (const std::runtime_error& e) {
-            throw ApiError(503, "unavailable", std::string("cannot render: ") + e.what(),
-                           {{"retry_after_s", 60}});
+            // The mission renders nothing (its spec asks for no video or
+            // snapshots), or it ended meanwhile.
+            throw ApiError::conflict(std::string("cannot render: ") + e.what());
         }
         auto shots = ms->artifacts(id, "snapshot");
         std::size_t n = shots.size() - 1;

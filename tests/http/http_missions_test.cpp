@@ -89,17 +89,15 @@ TEST(HttpRunningMission, KnowledgeBaseServicesFaultsQueueAndCancel) {
     EXPECT_EQ(kb(s, a, "goals").json()["goals"].size(), 4u);
     EXPECT_EQ(s.post(base + "goals", {{"goal", "(notified wp5)"}}).status, 201);
 
-    // Faults and snapshots need sim/ and render/; until this build has them
-    // the answer says so instead of pretending.
+    // A symbolic world has no simulation to put a fault in, and a mission
+    // whose spec asks for no video or snapshots renders nothing: both say so.
     Response fault = s.post("/missions/" + a + "/faults", {{"type", "block_path"}, {"from", "wp1"}, {"to", "wp2"}});
     expect_conforms("POST", "/missions/" + a + "/faults", fault);
-    EXPECT_TRUE(fault.status == 202 ||
-                (fault.status == 400 && fault.body.find("simulated world") != std::string::npos))
-        << fault.body;
+    EXPECT_EQ(fault.status, 400) << fault.body;
     EXPECT_EQ(s.post("/missions/" + a + "/faults", {{"type", "earthquake"}}).status, 400);
     Response shot = s.post("/missions/" + a + "/snapshots", json::object());
     expect_conforms("POST", "/missions/" + a + "/snapshots", shot);
-    EXPECT_TRUE(shot.status == 201 || (shot.status == 503 && !shot.header("retry-after").empty())) << shot.body;
+    EXPECT_EQ(shot.status, 409) << shot.body;
 
     // One worker busy, a queue of one: the third is turned away with Retry-After.
     std::string b = submit(s, kQuick);
