@@ -23,10 +23,12 @@ bool is_loopback(const std::string& host) {
 namespace {
 
 // Equal-time comparison, so the token cannot be guessed byte by byte from timings.
-bool same_secret(const std::string& a, const std::string& b) {
-    unsigned char diff = a.size() == b.size() ? 0 : 1;
-    for (std::size_t i = 0; i < a.size(); ++i) diff |= a[i] ^ b[i % (b.empty() ? 1 : b.size())];
-    return diff == 0 && !b.empty();
+bool same_secret(const std::string& given, const std::string& token) {
+    if (given.size() != token.size()) return false;
+    unsigned char diff = 0;
+    for (std::size_t i = 0; i < token.size(); ++i)
+        diff |= static_cast<unsigned char>(given[i] ^ token[i]);
+    return diff == 0;
 }
 
 }  // namespace

@@ -149,15 +149,6 @@ void MissionStore::discard(const std::string& id) {
     std::filesystem::remove_all(data_dir_ / "missions" / id, ec);
 }
 
-void MissionStore::set_status(const std::string& id, const std::string& status,
-                              const std::string& reason) {
-    std::lock_guard lock(mutex_);
-    // The first status past queued stamps the start.
-    Statement(db_, "UPDATE missions SET status = ?, reason = ?, started_at = CASE "
-                   "WHEN started_at = '' AND ? <> 'queued' THEN ? ELSE started_at END WHERE id = ?")
-        .bind(1, status).bind(2, reason).bind(3, status).bind(4, wall_time_now()).bind(5, id).run();
-}
-
 void MissionStore::finish(const std::string& id, const std::string& status,
                           const std::string& reason, double sim_duration, int replans) {
     std::lock_guard lock(mutex_);
@@ -165,14 +156,6 @@ void MissionStore::finish(const std::string& id, const std::string& status,
                    "sim_duration = ?, replans = ? WHERE id = ?")
         .bind(1, status).bind(2, reason).bind(3, wall_time_now()).bind(4, sim_duration)
         .bind(5, replans).bind(6, id).run();
-}
-
-void MissionStore::append_event(const std::string& id, const StoredEvent& e) {
-    std::lock_guard lock(mutex_);
-    Statement(db_, "INSERT OR REPLACE INTO events(mission, seq, sim_time, wall_time, type, data) "
-                   "VALUES (?, ?, ?, ?, ?, ?)")
-        .bind(1, id).bind(2, e.seq).bind(3, e.sim_time).bind(4, e.wall_time).bind(5, e.type)
-        .bind(6, e.data.dump()).run();
 }
 
 void MissionStore::write_events(const std::vector<EventWrite>& writes) {

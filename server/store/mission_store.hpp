@@ -71,11 +71,9 @@ public:
     MissionRecord create(const std::string& world, const nlohmann::json& spec);
     // Forgets a mission whose submission failed after create() (never answered).
     void discard(const std::string& id);
-    void set_status(const std::string& id, const std::string& status, const std::string& reason = "");
     void finish(const std::string& id, const std::string& status, const std::string& reason,
                 double sim_duration, int replans);
-    void append_event(const std::string& id, const StoredEvent& event);
-    // Many events (and status changes) in one transaction.
+    // Events (and the status changes they make) in one transaction.
     void write_events(const std::vector<EventWrite>& writes);
     void add_plan(const std::string& id, const nlohmann::json& plan);
     void add_artifact(const std::string& id, const ArtifactRecord& artifact);
