@@ -6,6 +6,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include "planning/pddl/error.hpp"
+#include "planning/pddl/parser.hpp"
+
 namespace plansim::server {
 
 // Each event goes to the store through the batcher; clients read events
@@ -30,8 +33,10 @@ private:
 
 struct MissionManager::Job {
     std::string id;
+    mission::MissionSpec spec;
+    const WorldEntry* world = nullptr;
     std::unique_ptr<StoreSink> sink;           // declared first: outlives the run
-    std::unique_ptr<mission::MissionRun> run;
+    std::unique_ptr<mission::MissionRun> run;  // built by the worker; guarded by mutex_
     std::stop_source stop;
     bool running = false;
     bool interrupted = false;  // stopped by shutdown, not by a client
@@ -76,10 +81,56 @@ std::shared_ptr<MissionManager::Job> MissionManager::make_job(const std::string&
                                                               const WorldEntry& world) {
     auto job = std::make_shared<Job>();
     job->id = id;
+    job->spec = spec;
+    job->world = &world;
     job->sink = std::make_unique<StoreSink>(*this, id);
-    job->run = std::make_unique<mission::MissionRun>(spec, world.folder, store_.artifact_dir(id),
-                                                     *job->sink);
     return job;
+}
+
+std::shared_ptr<const MissionManager::Model> MissionManager::world_model(const WorldEntry& world) {
+    std::lock_guard lock(models_mutex_);
+    auto& model = models_[world.name];
+    if (model) return model;
+    mission::WorldModel w = mission::load_world(world.folder);
+    if (!w.domain || !w.problem) return nullptr;
+    auto m = std::make_shared<Model>();
+    m->domain = pddl::read_domain_file(w.domain->string());
+    m->problem = pddl::read_problem_file(w.problem->string(), m->domain);
+    return model = m;
+}
+
+// The PDDL a spec brings or names is checked now, so a client hears of a
+// fault with its line and column at once; building the MissionRun (which
+// checks the rest) is the worker's, off the request's path.
+void MissionManager::check_model(const mission::MissionSpec& spec, const WorldEntry& world) {
+    std::shared_ptr<const Model> model;
+    if (spec.domain && spec.problem) {
+        auto own = std::make_shared<Model>();
+        try {
+            own->domain = pddl::parse_domain(*spec.domain, "domain");
+        } catch (const pddl::PddlError& e) {
+            throw mission::SpecError("domain", e.what());
+        }
+        try {
+            own->problem = pddl::parse_problem(*spec.problem, "problem", own->domain);
+        } catch (const pddl::PddlError& e) {
+            throw mission::SpecError("problem", e.what());
+        }
+        model = own;
+    } else {
+        model = world_model(world);
+        if (!model)
+            throw mission::SpecError("domain", "world " + world.name +
+                                                   " has no PDDL model: the mission must bring a domain and a problem");
+    }
+    for (std::size_t i = 0; i < spec.goals.size(); ++i) {
+        const std::string field = "goals[" + std::to_string(i) + "]";
+        try {
+            pddl::parse_goal(spec.goals[i], field, model->domain, model->problem);
+        } catch (const pddl::PddlError& e) {
+            throw mission::SpecError(field, e.what());
+        }
+    }
 }
 
 MissionRecord MissionManager::submit(const nlohmann::json& body) {
@@ -92,19 +143,14 @@ MissionRecord MissionManager::submit(const nlohmann::json& body) {
                                  "external planner commands are off on this server "
                                  "(start it with --allow-planner-command)");
     const WorldEntry& world = world_of(spec);
+    check_model(spec, world);
     {
         std::lock_guard lock(mutex_);
         if (stopping_) throw QueueFull(5);
         if (queue_.size() >= options_.queue_capacity) throw QueueFull(2);
     }
     MissionRecord record = store_.create(world.name, mission::to_json(spec));
-    std::shared_ptr<Job> job;
-    try {
-        job = make_job(record.id, spec, world);
-    } catch (...) {
-        store_.discard(record.id);  // never answered: the client gets the error instead
-        throw;
-    }
+    std::shared_ptr<Job> job = make_job(record.id, spec, world);
     {
         std::lock_guard lock(mutex_);
         if (stopping_ || queue_.size() >= options_.queue_capacity) {
@@ -142,7 +188,7 @@ MissionManager::CancelResult MissionManager::cancel(const std::string& id) {
 std::shared_ptr<mission::MissionRun> MissionManager::live(const std::string& id) const {
     std::lock_guard lock(mutex_);
     auto it = jobs_.find(id);
-    if (it == jobs_.end()) return nullptr;
+    if (it == jobs_.end() || !it->second->run) return nullptr;
     // Shares the job's ownership, so the run's sink stays alive with it.
     return std::shared_ptr<mission::MissionRun>(it->second, it->second->run.get());
 }
@@ -176,10 +222,16 @@ void MissionManager::run_job(Job& job) {
     spdlog::info("mission {}: started", job.id);
     mission::MissionOutcome outcome;
     try {
+        auto run = std::make_unique<mission::MissionRun>(job.spec, job.world->folder,
+                                                         store_.artifact_dir(job.id), *job.sink);
+        {
+            std::lock_guard lock(mutex_);
+            job.run = std::move(run);
+        }
         outcome = job.run->run(job.stop.get_token());
     } catch (const std::exception& e) {
         outcome.status = mission::MissionStatus::failed;
-        outcome.reason = std::string("internal error: ") + e.what();
+        outcome.reason = e.what();
     }
     std::string status(mission::to_string(outcome.status));
     bool interrupted;
@@ -193,10 +245,12 @@ void MissionManager::run_job(Job& job) {
     }
     events_.flush();  // the mission's events before its end
     try {
-        for (const auto& plan : job.run->plans()) store_.add_plan(job.id, plan);
         const auto dir = store_.artifact_dir(job.id);
-        for (const auto& a : job.run->artifacts())
-            store_.add_artifact(job.id, {a.kind, a.path.lexically_proximate(dir), a.sim_time});
+        if (job.run) {
+            for (const auto& plan : job.run->plans()) store_.add_plan(job.id, plan);
+            for (const auto& a : job.run->artifacts())
+                store_.add_artifact(job.id, {a.kind, a.path.lexically_proximate(dir), a.sim_time});
+        }
         store_.finish(job.id, status, outcome.reason, outcome.sim_duration, outcome.replans);
     } catch (const std::exception& e) {
         spdlog::error("mission {}: end not stored: {}", job.id, e.what());

@@ -1,7 +1,10 @@
 // The MissionManager: every mission the server accepts, from submission to
-// its end. A submitted spec is checked (SpecError naming the field), recorded
-// (committed to the store before the caller answers), then waits in a bounded
-// queue for one of a fixed pool of worker threads, which runs its MissionRun.
+// its end. A submitted spec is checked (SpecError naming the field; its PDDL
+// and goals parsed against the world's model, which is parsed once per
+// world), recorded (committed to the store before the caller answers), then
+// waits in a bounded queue for one of a fixed pool of worker threads, which
+// builds and runs its MissionRun (a spec the MissionRun still refuses ends
+// as failed, with the reason).
 // A queued mission is cancelled at once; a running one is asked to stop. Each
 // mission is popped from the queue exactly once, under the lock that cancel
 // also takes, so none runs twice and none is lost: at shutdown the running
@@ -65,8 +68,8 @@ public:
     enum class CancelResult { cancelled, stopping, already_finished, not_found };
     CancelResult cancel(const std::string& id);
 
-    // The mission's run while it is queued or running; null otherwise. The
-    // pointer keeps it alive even after the mission ends.
+    // The mission's run once a worker has started it, until it ends; null
+    // otherwise. The pointer keeps it alive even after the mission ends.
     std::shared_ptr<mission::MissionRun> live(const std::string& id) const;
 
     // Blocks until some mission changes (an event, an end) after `generation`,
@@ -88,10 +91,16 @@ public:
 private:
     struct Job;
     class StoreSink;
+    struct Model {  // a world's PDDL, parsed once, to check the goals of specs against
+        pddl::Domain domain;
+        pddl::Problem problem;
+    };
 
     std::shared_ptr<Job> make_job(const std::string& id, const mission::MissionSpec& spec,
                                   const WorldEntry& world);
     const WorldEntry& world_of(const mission::MissionSpec& spec) const;
+    std::shared_ptr<const Model> world_model(const WorldEntry& world);  // null: the world has none
+    void check_model(const mission::MissionSpec& spec, const WorldEntry& world);
     void work(std::stop_token stop);
     void run_job(Job& job);
     void ring();
@@ -106,6 +115,9 @@ private:
     std::deque<std::shared_ptr<Job>> queue_;
     std::size_t running_ = 0;
     bool stopping_ = false;
+
+    std::mutex models_mutex_;
+    std::map<std::string, std::shared_ptr<const Model>> models_;
 
     mutable std::mutex bell_mutex_;
     mutable std::condition_variable bell_cv_;

@@ -66,20 +66,14 @@ public:
         return *r;
     }
 
-    // The run of a mission that is queued or running; 409 once it ended.
+    // The run of a mission a worker has started; 409 before and after.
     std::shared_ptr<mission::MissionRun> live(const std::string& id) const {
         auto run = m_.live(id);
         if (run) return run;
         MissionRecord r = record(id);
+        if (r.status == "queued") throw ApiError::conflict("mission " + id + " has not started yet");
         throw ApiError::conflict("mission " + id + " is " + r.status +
                                  ": its knowledge base and simulation are gone");
-    }
-
-    std::shared_ptr<mission::MissionRun> running(const std::string& id) const {
-        auto run = live(id);
-        if (run->status() == mission::MissionStatus::queued)
-            throw ApiError::conflict("mission " + id + " has not started yet");
-        return run;
     }
 
     // The mission's artifacts of `kind` ("" for all), in the order they were made.
@@ -204,7 +198,7 @@ void add_mission_resources(Router& router, std::shared_ptr<Missions> ms) {
                 [ms](const httplib::Request& req, httplib::Response& res) {
                     std::string id = req.matches[1];
                     json body = json_body(req);
-                    auto run = ms->running(id);
+                    auto run = ms->live(id);
                     mission::FaultSpec fault;
                     try {
                         // The spec reader checks a fault as the mission spec's faults are checked.
@@ -342,14 +336,14 @@ void add_kb_routes(Router& router, std::shared_ptr<Missions> ms) {
         };
         router.post(base + path, [ms, item, text_of](const httplib::Request& req, httplib::Response& res) {
             std::string text = text_of(req);
-            auto run = ms->running(req.matches[1]);
+            auto run = ms->live(req.matches[1]);
             send_json(res, 201, run->with_knowledge_base([&](knowledge::KnowledgeBase& kb) {
                 return kb_update(kb, item, true, text);
             }));
         });
         router.del(base + path, [ms, item, text_of](const httplib::Request& req, httplib::Response& res) {
             std::string text = text_of(req);
-            auto run = ms->running(req.matches[1]);
+            auto run = ms->live(req.matches[1]);
             send_json(res, 200, run->with_knowledge_base([&](knowledge::KnowledgeBase& kb) {
                 return kb_update(kb, item, false, text);
             }));
@@ -404,7 +398,7 @@ void add_artifact_routes(Router& router, std::shared_ptr<Missions> ms) {
     });
     router.post(base + "/snapshots", [ms](const httplib::Request& req, httplib::Response& res) {
         std::string id = req.matches[1];
-        auto run = ms->running(id);
+        auto run = ms->live(id);
         try {
             run->render_snapshot_now();
         } catch (const std::runtime_error& e) {
