@@ -103,6 +103,9 @@ MissionStore::MissionStore(const std::filesystem::path& data_dir) : data_dir_(da
               mission TEXT NOT NULL REFERENCES missions(id), num INTEGER NOT NULL,
               kind TEXT NOT NULL, path TEXT NOT NULL, sim_time REAL NOT NULL,
               PRIMARY KEY (mission, num));)");
+    Statement last(db_, "SELECT COALESCE(MAX(num), 0) FROM missions");
+    last.step();
+    last_num_ = last.integer(0);
 }
 
 MissionStore::~MissionStore() { sqlite3_close(db_); }
@@ -123,22 +126,15 @@ MissionRecord MissionStore::create(const std::string& world, const nlohmann::jso
     r.world = world;
     r.spec = spec;
     r.created_at = wall_time_now();
-    exec("BEGIN IMMEDIATE");
-    try {
-        Statement next(db_, "SELECT COALESCE(MAX(num), 0) + 1 FROM missions");
-        next.step();
-        char id[32];
-        std::snprintf(id, sizeof id, "m%06lld", static_cast<long long>(next.integer(0)));
-        r.id = id;
-        Statement(db_, "INSERT INTO missions(num, id, status, world, spec, created_at) "
-                       "VALUES (?, ?, 'queued', ?, ?, ?)")
-            .bind(1, next.integer(0)).bind(2, r.id).bind(3, world).bind(4, spec.dump())
-            .bind(5, r.created_at).run();
-        exec("COMMIT");
-    } catch (...) {
-        exec("ROLLBACK");
-        throw;
-    }
+    // Every insert goes through this connection, under this lock: the counter
+    // is the table's, without asking it (one statement, one commit).
+    const std::int64_t num = ++last_num_;
+    char id[32];
+    std::snprintf(id, sizeof id, "m%06lld", static_cast<long long>(num));
+    r.id = id;
+    Statement(db_, "INSERT INTO missions(num, id, status, world, spec, created_at) "
+                   "VALUES (?, ?, 'queued', ?, ?, ?)")
+        .bind(1, num).bind(2, r.id).bind(3, world).bind(4, spec.dump()).bind(5, r.created_at).run();
     return r;
 }
 

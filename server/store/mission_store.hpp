@@ -100,7 +100,8 @@ private:
 
     std::filesystem::path data_dir_;
     sqlite3* db_ = nullptr;
-    mutable std::mutex mutex_;
+    mutable std::mutex mutex_;  // guards db_ and last_num_
+    std::int64_t last_num_ = 0;  // the highest mission number given
 };
 
 // Now, as ISO-8601 UTC with milliseconds: "2026-12-12T15:04:05.123Z".
