@@ -1,2 +1,18 @@
 # server/: the closed loop (mission/) first; the HTTP server and the store build on it.
 add_subdirectory(mission)
+
+# plansim_server_core holds what the routes call (world catalog, mission
+# store, MissionManager); the executable adds main().
+add_library(plansim_server_core STATIC
+  mission_manager.cpp
+  world_catalog.cpp
+  world_maps.cpp
+  store/event_batcher.cpp
+  store/mission_store.cpp)
+target_link_libraries(plansim_server_core PUBLIC plansim_mission plansim_planning
+  nlohmann_json::nlohmann_json PRIVATE plansim_sim plansim::sqlite3 spdlog::spdlog)
+
+add_executable(plansim-server main.cpp config.cpp)
+target_compile_definitions(plansim-server PRIVATE PLANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(plansim-server PRIVATE plansim_web_api plansim_server_core CLI11::CLI11
+  spdlog::spdlog)

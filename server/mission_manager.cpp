@@ -1,0 +1,304 @@
+#include "server/mission_manager.hpp"
+
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <spdlog/spdlog.h>
+
+#include "planning/pddl/error.hpp"
+#include "planning/pddl/parser.hpp"
+
+namespace plansim::server {
+
+// Each event goes to the store through the batcher; clients read events
+// only from the store, so none is seen before it is committed.
+class MissionManager::StoreSink : public mission::EventSink {
+public:
+    StoreSink(MissionManager& manager, std::string id) : manager_(manager), id_(std::move(id)) {}
+
+    void on_event(const mission::MissionEvent& e) override {
+        EventWrite w{id_, {e.seq, e.sim_time, e.wall_time, e.type, e.data}, std::nullopt};
+        // The end is written by the worker, with the outcome's reason.
+        if (e.type == "status_changed" && e.data.contains("to") && e.data["to"].is_string() &&
+            !is_final_status(e.data["to"]))
+            w.status = e.data["to"].get<std::string>();
+        manager_.events_.add(std::move(w));
+    }
+
+private:
+    MissionManager& manager_;
+    std::string id_;
+};
+
+struct MissionManager::Job {
+    std::string id;
+    mission::MissionSpec spec;
+    const WorldEntry* world = nullptr;
+    std::unique_ptr<StoreSink> sink;           // declared first: outlives the run
+    std::unique_ptr<mission::MissionRun> run;  // built by the worker; guarded by mutex_
+    std::stop_source stop;
+    bool running = false;
+    bool interrupted = false;  // stopped by shutdown, not by a client
+};
+
+MissionManager::MissionManager(MissionStore& store, const WorldCatalog& worlds,
+                               ManagerOptions options)
+    : store_(store), worlds_(worlds), options_(options), events_(store, [this] { ring(); }) {
+    int interrupted = store_.mark_unfinished_interrupted();
+    if (interrupted > 0)
+        spdlog::info("{} mission(s) left running by the last process marked interrupted", interrupted);
+    for (const auto& record : store_.queued()) {
+        try {
+            mission::MissionSpec spec = mission::parse_mission_spec(record.spec);
+            auto job = make_job(record.id, spec, world_of(spec));
+            jobs_[record.id] = job;
+            queue_.push_back(job);
+        } catch (const std::exception& e) {
+            store_.finish(record.id, "failed", std::string("cannot be resumed: ") + e.what(), 0, 0);
+        }
+    }
+    if (!queue_.empty()) spdlog::info("{} queued mission(s) resumed", queue_.size());
+    for (std::size_t i = 0; i < std::max<std::size_t>(1, options_.workers); ++i)
+        workers_.emplace_back([this](std::stop_token stop) { work(stop); });
+}
+
+MissionManager::~MissionManager() { shutdown(); }
+
+const WorldEntry& MissionManager::world_of(const mission::MissionSpec& spec) const {
+    const WorldEntry* world = worlds_.find(spec.world);
+    if (!world) {
+        std::string known;
+        for (const auto* w : worlds_.all()) known += (known.empty() ? "" : ", ") + w->name;
+        throw mission::SpecError("world", "unknown world '" + spec.world + "' (known: " +
+                                              (known.empty() ? "none" : known) + ")");
+    }
+    return *world;
+}
+
+std::shared_ptr<MissionManager::Job> MissionManager::make_job(const std::string& id,
+                                                              const mission::MissionSpec& spec,
+                                                              const WorldEntry& world) {
+    auto job = std::make_shared<Job>();
+    job->id = id;
+    job->spec = spec;
+    job->world = &world;
+    job->sink = std::make_unique<StoreSink>(*this, id);
+    return job;
+}
+
+std::shared_ptr<const MissionManager::Model> MissionManager::world_model(const WorldEntry& world) {
+    std::lock_guard lock(models_mutex_);
+    auto& model = models_[world.name];
+    if (model) return model;
+    mission::WorldModel w = mission::load_world(world.folder);
+    if (!w.domain || !w.problem) return nullptr;
+    auto m = std::make_shared<Model>();
+    m->domain = pddl::read_domain_file(w.domain->string());
+    m->problem = pddl::read_problem_file(w.problem->string(), m->domain);
+    return model = m;
+}
+
+// The PDDL a spec brings or names is checked now, so a client hears of a
+// fault with its line and column at once; building the MissionRun (which
+// checks the rest) is the worker's, off the request's path.
+void MissionManager::check_model(const mission::MissionSpec& spec, const WorldEntry& world) {
+    std::shared_ptr<const Model> model;
+    if (spec.domain && spec.problem) {
+        auto own = std::make_shared<Model>();
+        try {
+            own->domain = pddl::parse_domain(*spec.domain, "domain");
+        } catch (const pddl::PddlError& e) {
+            throw mission::SpecError("domain", e.what());
+        }
+        try {
+            own->problem = pddl::parse_problem(*spec.problem, "problem", own->domain);
+        } catch (const pddl::PddlError& e) {
+            throw mission::SpecError("problem", e.what());
+        }
+        model = own;
+    } else {
+        model = world_model(world);
+        if (!model)
+            throw mission::SpecError("domain", "world " + world.name +
+                                                   " has no PDDL model: the mission must bring a domain and a problem");
+    }
+    for (std::size_t i = 0; i < spec.goals.size(); ++i) {
+        const std::string field = "goals[" + std::to_string(i) + "]";
+        try {
+            pddl::parse_goal(spec.goals[i], field, model->domain, model->problem);
+        } catch (const pddl::PddlError& e) {
+            throw mission::SpecError(field, e.what());
+        }
+    }
+}
+
+MissionRecord MissionManager::submit(const nlohmann::json& body) {
+    mission::MissionSpec spec = mission::parse_mission_spec(body);
+    if (spec.planner_time_limit_s > options_.max_planner_time_s)
+        throw mission::SpecError("planner.time_limit_s",
+                                 "must be at most " + std::to_string(options_.max_planner_time_s));
+    if (spec.planner_command && !options_.allow_planner_command)
+        throw mission::SpecError("planner.command",
+                                 "external planner commands are off on this server "
+                                 "(start it with --allow-planner-command)");
+    const WorldEntry& world = world_of(spec);
+    check_model(spec, world);
+    {
+        std::lock_guard lock(mutex_);
+        if (stopping_) throw QueueFull(5);
+        if (queue_.size() >= options_.queue_capacity) throw QueueFull(2);
+    }
+    MissionRecord record = store_.create(world.name, mission::to_json(spec));
+    std::shared_ptr<Job> job = make_job(record.id, spec, world);
+    {
+        std::lock_guard lock(mutex_);
+        if (stopping_ || queue_.size() >= options_.queue_capacity) {
+            store_.discard(record.id);
+            throw QueueFull(stopping_ ? 5 : 2);
+        }
+        jobs_[record.id] = job;
+        queue_.push_back(job);
+    }
+    work_cv_.notify_one();
+    ring();
+    return record;
+}
+
+MissionManager::CancelResult MissionManager::cancel(const std::string& id) {
+    std::lock_guard lock(mutex_);
+    auto it = jobs_.find(id);
+    if (it == jobs_.end()) {
+        auto record = store_.get(id);
+        if (!record) return CancelResult::not_found;
+        return is_final_status(record->status) ? CancelResult::already_finished
+                                               : CancelResult::stopping;
+    }
+    if (it->second->running) {
+        it->second->stop.request_stop();
+        return CancelResult::stopping;
+    }
+    std::erase(queue_, it->second);
+    jobs_.erase(it);
+    store_.finish(id, "cancelled", "cancelled before it started", 0, 0);
+    ring();
+    return CancelResult::cancelled;
+}
+
+std::shared_ptr<mission::MissionRun> MissionManager::live(const std::string& id) const {
+    std::lock_guard lock(mutex_);
+    auto it = jobs_.find(id);
+    if (it == jobs_.end() || !it->second->run) return nullptr;
+    // Shares the job's ownership, so the run's sink stays alive with it.
+    return std::shared_ptr<mission::MissionRun>(it->second, it->second->run.get());
+}
+
+void MissionManager::work(std::stop_token stop) {
+    // Missions run in the background: with every core busy running them, the
+    // HTTP threads still answer at once (Linux nice is per thread).
+    setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
+    for (;;) {
+        std::shared_ptr<Job> job;
+        {
+            std::unique_lock lock(mutex_);
+            if (!work_cv_.wait(lock, stop, [&] { return stopping_ || !queue_.empty(); })) return;
+            if (stopping_) return;
+            job = queue_.front();
+            queue_.pop_front();
+            job->running = true;
+            ++running_;
+        }
+        run_job(*job);
+        {
+            std::lock_guard lock(mutex_);
+            jobs_.erase(job->id);
+            --running_;
+        }
+        ring();
+    }
+}
+
+void MissionManager::run_job(Job& job) {
+    spdlog::info("mission {}: started", job.id);
+    mission::MissionOutcome outcome;
+    try {
+        auto run = std::make_unique<mission::MissionRun>(job.spec, job.world->folder,
+                                                         store_.artifact_dir(job.id), *job.sink);
+        {
+            std::lock_guard lock(mutex_);
+            job.run = std::move(run);
+        }
+        outcome = job.run->run(job.stop.get_token());
+    } catch (const std::exception& e) {
+        outcome.status = mission::MissionStatus::failed;
+        outcome.reason = e.what();
+    }
+    std::string status(mission::to_string(outcome.status));
+    bool interrupted;
+    {
+        std::lock_guard lock(mutex_);
+        interrupted = job.interrupted;
+    }
+    if (interrupted) {
+        status = "interrupted";
+        outcome.reason = "the server stopped before the mission finished";
+    }
+    events_.flush();  // the mission's events before its end
+    try {
+        const auto dir = store_.artifact_dir(job.id);
+        if (job.run) {
+            for (const auto& plan : job.run->plans()) store_.add_plan(job.id, plan);
+            for (const auto& a : job.run->artifacts())
+                store_.add_artifact(job.id, {a.kind, a.path.lexically_proximate(dir), a.sim_time});
+        }
+        store_.finish(job.id, status, outcome.reason, outcome.sim_duration, outcome.replans);
+    } catch (const std::exception& e) {
+        spdlog::error("mission {}: end not stored: {}", job.id, e.what());
+    }
+    spdlog::info("mission {}: {} ({}) after {:.1f} s of sim time", job.id, status, outcome.reason,
+                 outcome.sim_duration);
+}
+
+void MissionManager::ring() {
+    {
+        std::lock_guard lock(bell_mutex_);
+        ++generation_;
+    }
+    bell_cv_.notify_all();
+}
+
+std::uint64_t MissionManager::generation() const {
+    std::lock_guard lock(bell_mutex_);
+    return generation_;
+}
+
+std::uint64_t MissionManager::wait_for_change(std::uint64_t seen,
+                                              std::chrono::milliseconds timeout) const {
+    std::unique_lock lock(bell_mutex_);
+    bell_cv_.wait_for(lock, timeout, [&] { return generation_ != seen; });
+    return generation_;
+}
+
+MissionManager::Load MissionManager::load() const {
+    std::lock_guard lock(mutex_);
+    return {queue_.size(), running_, workers_.size()};
+}
+
+void MissionManager::shutdown() {
+    {
+        std::lock_guard lock(mutex_);
+        if (stopping_) return;
+        stopping_ = true;
+        for (auto& [id, job] : jobs_)
+            if (job->running) {
+                job->interrupted = true;
+                job->stop.request_stop();
+            }
+    }
+    work_cv_.notify_all();
+    for (auto& w : workers_) w.join();
+    workers_.clear();
+    ring();
+}
+
+}  // namespace plansim::server

@@ -1,0 +1,130 @@
+// The MissionManager: every mission the server accepts, from submission to
+// its end. A submitted spec is checked (SpecError naming the field; its PDDL
+// and goals parsed against the world's model, which is parsed once per
+// world), recorded (committed to the store before the caller answers), then
+// waits in a bounded queue for one of a fixed pool of worker threads, which
+// builds and runs its MissionRun (a spec the MissionRun still refuses ends
+// as failed, with the reason).
+// A queued mission is cancelled at once; a running one is asked to stop. Each
+// mission is popped from the queue exactly once, under the lock that cancel
+// also takes, so none runs twice and none is lost: at shutdown the running
+// ones are stopped and recorded as interrupted, and the queued ones stay
+// queued in the store, to run when the server starts again.
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "server/mission/mission_run.hpp"
+#include "server/store/event_batcher.hpp"
+#include "server/store/mission_store.hpp"
+#include "server/world_catalog.hpp"
+
+namespace plansim::server {
+
+struct ManagerOptions {
+    std::size_t workers = 1;
+    std::size_t queue_capacity = 64;   // missions waiting for a worker
+    double max_planner_time_s = 60;    // a spec may not ask for more
+    // planner.command runs a client's shell command line: off unless the
+    // operator allows it.
+    bool allow_planner_command = false;
+};
+
+// The queue is full: come back after retry_after_s.
+class QueueFull : public std::runtime_error {
+public:
+    explicit QueueFull(int retry_after_s)
+        : std::runtime_error("the mission queue is full"), retry_after_s_(retry_after_s) {}
+    int retry_after_s() const { return retry_after_s_; }
+
+private:
+    int retry_after_s_;
+};
+
+class MissionManager {
+public:
+    // Marks the missions a previous process left running as interrupted,
+    // queues those it left queued, and starts the workers.
+    MissionManager(MissionStore& store, const WorldCatalog& worlds, ManagerOptions options);
+    ~MissionManager();
+    MissionManager(const MissionManager&) = delete;
+    MissionManager& operator=(const MissionManager&) = delete;
+
+    // Throws mission::SpecError (the field at fault) or QueueFull.
+    MissionRecord submit(const nlohmann::json& spec);
+
+    enum class CancelResult { cancelled, stopping, already_finished, not_found };
+    CancelResult cancel(const std::string& id);
+
+    // The mission's run once a worker has started it, until it ends; null
+    // otherwise. The pointer keeps it alive even after the mission ends.
+    std::shared_ptr<mission::MissionRun> live(const std::string& id) const;
+
+    // Blocks until some mission changes (an event, an end) after `generation`,
+    // or `timeout` passes; returns the current generation. For event streams.
+    std::uint64_t wait_for_change(std::uint64_t generation, std::chrono::milliseconds timeout) const;
+    std::uint64_t generation() const;
+
+    struct Load {
+        std::size_t queued = 0, running = 0, workers = 0;
+    };
+    Load load() const;
+
+    // Stops the workers: running missions end as interrupted. Idempotent.
+    void shutdown();
+
+    MissionStore& store() { return store_; }
+    const WorldCatalog& worlds() const { return worlds_; }
+
+private:
+    struct Job;
+    class StoreSink;
+    struct Model {  // a world's PDDL, parsed once, to check the goals of specs against
+        pddl::Domain domain;
+        pddl::Problem problem;
+    };
+
+    std::shared_ptr<Job> make_job(const std::string& id, const mission::MissionSpec& spec,
+                                  const WorldEntry& world);
+    const WorldEntry& world_of(const mission::MissionSpec& spec) const;
+    std::shared_ptr<const Model> world_model(const WorldEntry& world);  // null: the world has none
+    void check_model(const mission::MissionSpec& spec, const WorldEntry& world);
+    void work(std::stop_token stop);
+    void run_job(Job& job);
+    void ring();
+
+    MissionStore& store_;
+    const WorldCatalog& worlds_;
+    ManagerOptions options_;
+
+    mutable std::mutex mutex_;  // guards jobs_, queue_, running_, stopping_
+    std::condition_variable_any work_cv_;
+    std::map<std::string, std::shared_ptr<Job>> jobs_;  // queued or running
+    std::deque<std::shared_ptr<Job>> queue_;
+    std::size_t running_ = 0;
+    bool stopping_ = false;
+
+    std::mutex models_mutex_;
+    std::map<std::string, std::shared_ptr<const Model>> models_;
+
+    mutable std::mutex bell_mutex_;
+    mutable std::condition_variable bell_cv_;
+    std::uint64_t generation_ = 0;
+
+    EventBatcher events_;
+    std::vector<std::jthread> workers_;  // last: stopped before what they use
+};
+
+}  // namespace plansim::server
