@@ -73,7 +73,11 @@ void Dispatcher::step(double now) {
             fail("timeout", *slot.action);
             continue;
         }
-        const auto outcome = slot.action->step(now);
+        // A wake-up a rounding error after now belongs to this instant: an
+        // action the plan ends exactly where another starts (start + duration
+        // summed in floating point) must end before that start, not after it.
+        const double wake = slot.action->next_wake();
+        const auto outcome = slot.action->step(wake > now && wake <= now + kTimeEpsilon ? wake : now);
         if (outcome == ActionInterface::Outcome::achieved) happened_[PlanGraph::end_node(i)] = 1;
         if (outcome == ActionInterface::Outcome::failed) fail("action_failed", *slot.action);
     }

@@ -122,6 +122,31 @@ TEST(Dispatcher, DispatchesEachActionAtItsPlannedTime) {
     EXPECT_TRUE(sink.of_type("action_late").empty());
 }
 
+// The planner starts work exactly where heat ends, as an over-all condition's
+// achiever may share the start's happening; but 0.101 + 0.2 is
+// 0.30100000000000005 in floating point: heat's end must still come first,
+// or work finds the room cold.
+TEST(Dispatcher, AnEndAtTheSameInstantAsAStartComesFirst) {
+    MissionSpec spec;
+    spec.world = "symbolic";
+    spec.domain = R"((define (domain lamp)
+  (:requirements :durative-actions)
+  (:predicates (ready) (hot) (worked))
+  (:durative-action prepare :parameters () :duration (= ?duration 0.1)
+    :condition () :effect (at end (ready)))
+  (:durative-action heat :parameters () :duration (= ?duration 0.2)
+    :condition (at start (ready)) :effect (at end (hot)))
+  (:durative-action work :parameters () :duration (= ?duration 0.3)
+    :condition (over all (hot)) :effect (at end (worked)))))";
+    spec.problem = "(define (problem lamp2) (:domain lamp) (:init) (:goal (worked)))";
+    RecordingSink sink;
+    MissionRun run(spec, testing::test_world("symbolic"), testing::artifact_dir("same_instant"), sink);
+    const MissionOutcome outcome = run.run({});
+    ASSERT_EQ(outcome.status, MissionStatus::succeeded) << outcome.reason;
+    EXPECT_EQ(outcome.replans, 0);
+    EXPECT_TRUE(sink.of_type("action_failed").empty());
+}
+
 TEST(Dispatcher, RunsOverlappingActionsConcurrently) {
     RecordingSink sink;
     MissionRun run(two_spec(), testing::test_world("symbolic"), testing::artifact_dir("concurrent"), sink);
