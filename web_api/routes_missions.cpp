@@ -234,13 +234,17 @@ void add_event_routes(Router& router, std::shared_ptr<Missions> ms) {
         if (!stream) {
             std::int64_t limit = query_integer("limit", req.get_param_value("limit"), req.has_param("limit"),
                                                1000, 1, 10000);
+            // The status first: a mission's events are all stored before it
+            // is marked final, so a final status read before the events
+            // means the page holds the last of them. Read after, it could
+            // turn final between the two reads and cut the list short.
+            const bool final_status = server::is_final_status(ms->record(id).status);
             auto events = ms->manager().store().events(id, after, limit);
             json list = json::array();
             for (const auto& e : events)
                 list.push_back({{"seq", e.seq}, {"sim_time", e.sim_time}, {"wall_time", e.wall_time},
                                 {"type", e.type}, {"data", e.data}});
-            bool finished = server::is_final_status(ms->record(id).status) &&
-                            static_cast<std::int64_t>(events.size()) < limit;
+            bool finished = final_status && static_cast<std::int64_t>(events.size()) < limit;
             send_json(res, 200, {{"events", list},
                                  {"next_after", events.empty() ? after : events.back().seq},
                                  {"finished", finished}});
