@@ -24,53 +24,24 @@ if(PLANSIM_TESTS)
   gtest_discover_tests(child_run_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endif()
 
-# The HTTP bench (issue 6): `cmake --build BUILD --target bench-http` runs
-# plansim-bench-http (wrk on /health, 200 concurrent mission submissions).
-if(NOT PLANSIM_PLANNING_ONLY)
-  add_executable(plansim-bench-http http_bench.cpp)
-  target_link_libraries(plansim-bench-http PRIVATE plansim::httplib nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
-  target_compile_definitions(plansim-bench-http PRIVATE
+# The module benches: plansim-bench-<module> and a target bench-<module> that
+# runs it from the source folder; `bench` runs them all.
+function(plansim_add_bench module comment)
+  add_executable(plansim-bench-${module} ${module}_bench.cpp)
+  target_link_libraries(plansim-bench-${module} PRIVATE ${ARGN} CLI11::CLI11)
+  target_compile_definitions(plansim-bench-${module} PRIVATE
     PLANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PLANSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_custom_target(bench-${module} COMMAND plansim-bench-${module} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    USES_TERMINAL COMMENT "Running the ${module} bench (${comment})")
+  add_dependencies(bench bench-${module})
+endfunction()
+
+if(NOT PLANSIM_PLANNING_ONLY)
+  plansim_add_bench(sim "navigation's real-time factor, OMPL plan times" plansim_sim)
+  plansim_add_bench(speech "synthesis, recognition, an SNR sweep" plansim_speech)
+  plansim_add_bench(render "frames/s of rendering, encoding and the pipeline" plansim_render)
+  plansim_add_bench(mission "the five-room campus mission, without rendering" plansim_mission)
+  plansim_add_bench(http "GET /health with wrk, 200 concurrent mission submissions"
+    plansim::httplib nlohmann_json::nlohmann_json Threads::Threads)
   add_dependencies(plansim-bench-http plansim-server)
-  add_custom_target(bench-http COMMAND plansim-bench-http USES_TERMINAL
-    COMMENT "Running the HTTP bench (GET /health with wrk, 200 concurrent mission submissions)")
-  add_dependencies(bench bench-http)
-endif()
-
-# The speech bench: `cmake --build BUILD --target bench-speech` runs it.
-if(NOT PLANSIM_PLANNING_ONLY)
-  add_executable(plansim-bench-speech speech_bench.cpp)
-  target_link_libraries(plansim-bench-speech PRIVATE plansim_speech)
-  add_custom_target(bench-speech COMMAND plansim-bench-speech USES_TERMINAL
-    COMMENT "Running the speech bench")
-  add_dependencies(bench bench-speech)
-endif()
-
-# plansim-bench-mission (issue 7): the campus mission's simulated time over wall time.
-if(NOT PLANSIM_PLANNING_ONLY)
-  add_executable(plansim-bench-mission mission_bench.cpp)
-  target_link_libraries(plansim-bench-mission PRIVATE plansim_mission CLI11::CLI11)
-  target_compile_definitions(plansim-bench-mission PRIVATE PLANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_custom_target(bench-mission COMMAND plansim-bench-mission USES_TERMINAL
-    COMMENT "Running the mission bench (the five-room campus mission, without rendering)")
-  add_dependencies(bench bench-mission)
-endif()
-
-# The render bench (issue 5): `cmake --build BUILD --target bench-render`.
-if(NOT PLANSIM_PLANNING_ONLY)
-  add_executable(plansim-bench-render render_bench.cpp)
-  target_link_libraries(plansim-bench-render PRIVATE plansim_render CLI11::CLI11)
-  target_compile_definitions(plansim-bench-render PRIVATE PLANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_custom_target(bench-render COMMAND plansim-bench-render USES_TERMINAL COMMENT "Running the render bench")
-  add_dependencies(bench bench-render)
-endif()
-
-# The simulation bench (issue 4): `cmake --build BUILD --target bench-sim`.
-if(NOT PLANSIM_PLANNING_ONLY)
-  add_executable(plansim-bench-sim sim_bench.cpp)
-  target_link_libraries(plansim-bench-sim PRIVATE plansim_sim CLI11::CLI11)
-  target_compile_definitions(plansim-bench-sim PRIVATE PLANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_custom_target(bench-sim COMMAND plansim-bench-sim WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} USES_TERMINAL
-    COMMENT "Running the simulation bench")
-  add_dependencies(bench bench-sim)
 endif()
