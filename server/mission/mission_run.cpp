@@ -279,7 +279,10 @@ MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeW
         apply_timed_literals(writer);
         sync_world(writer);
         dispatcher.step(now);
-        if (!dispatcher.running() && kb_->goals_open().empty()) return {Execution::End::goals_reached, ""};
+        if (!dispatcher.running() && kb_->goals_open().empty()) {
+            record_frame(dispatcher);  // the video runs to the instant the last goal came true
+            return {Execution::End::goals_reached, ""};
+        }
         std::vector<std::size_t> ready = dispatcher.ready(now);
         if (!ready.empty() && spec_.replan_strategy == "validate" && kb_->revision() != validated_revision) {
             if (!plan_still_valid(dispatcher, writer)) ready.clear();

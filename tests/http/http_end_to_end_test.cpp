@@ -25,12 +25,10 @@ double ffprobe_duration(const fs::path& video) {
 
 TEST(HttpEndToEnd, TheExamReminderOnTheCampusGivesAVideoAndSnapshots) {
     ServerProcess s("end_to_end");
-    const double speed = 8;
-    Response created = s.post("/missions", {{"render", {{"video", true}, {"fps", 5}, {"playback_speed", speed},
+    const double speed = 8, fps = 5;
+    Response created = s.post("/missions", {{"render", {{"video", true}, {"fps", fps}, {"playback_speed", speed},
                                                         {"width", 320}, {"height", 240}, {"snapshot_every_s", 60}}}});
     expect_conforms("POST", "/missions", created);
-    if (created.status == 422 && created.json()["error"]["code"] == "world_unusable")
-        GTEST_SKIP() << "this build cannot run the campus mission yet: " << created.json()["error"]["message"];
     ASSERT_EQ(created.status, 202) << created.body;
     std::string id = created.json()["id"];
 
@@ -44,7 +42,8 @@ TEST(HttpEndToEnd, TheExamReminderOnTheCampusGivesAVideoAndSnapshots) {
     fs::path file = s.dir() / "video.mp4";
     std::ofstream(file, std::ios::binary) << video.body;
     double expected = mission["sim_duration"].get<double>() / speed;
-    EXPECT_NEAR(ffprobe_duration(file), expected, std::max(1.0, 0.05 * expected));
+    // To the frame: the video runs to the mission's last instant.
+    EXPECT_NEAR(ffprobe_duration(file), expected, 1.0 / fps);
 
     Response part = s.get("/missions/" + id + "/video", {"-r", "100-199"});
     EXPECT_EQ(part.status, 206);
