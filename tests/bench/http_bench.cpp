@@ -7,11 +7,8 @@
 //      percentiles (target p99 < 50 ms).
 // It starts its own plansim-server (the one built beside it) on a free port
 // with a fresh data folder; the missions are the symbolic exam reminder.
-#include <arpa/inet.h>
-#include <netinet/in.h>
 #include <signal.h>
 #include <spawn.h>
-#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -31,6 +28,8 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/http/free_port.hpp"
+
 extern char** environ;
 
 namespace {
@@ -38,18 +37,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
-
-int free_port() {
-    int s = socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in addr{};
-    addr.sin_family = AF_INET;
-    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    bind(s, reinterpret_cast<sockaddr*>(&addr), sizeof addr);
-    socklen_t len = sizeof addr;
-    getsockname(s, reinterpret_cast<sockaddr*>(&addr), &len);
-    close(s);
-    return ntohs(addr.sin_port);
-}
+using plansim::http_test::free_port;
 
 pid_t spawn(std::vector<std::string> argv) {
     std::vector<char*> args;
