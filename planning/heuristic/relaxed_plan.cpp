@@ -86,6 +86,13 @@ void RelaxedPlanHeuristic::build() {
                                   (relaxed_[r].numeric_b && !relaxed_[r].numeric_b->empty());
     }
     consumers_ = FlatLists(consumer_lists);
+    std::vector<int> achievers(consumer_lists.size(), 0);
+    for (const auto& r : relaxed_)
+        for (int f : r.adds) ++achievers[f];
+    for (const auto& til : task_.timed_literals)
+        if (til.positive) ++achievers[til.fact];
+    sole_achiever_.resize(achievers.size());
+    for (size_t f = 0; f < achievers.size(); ++f) sole_achiever_[f] = achievers[f] == 1;
     std::vector<std::vector<int>> add_lists;
     for (const auto& r : relaxed_) add_lists.push_back(r.adds);
     adds_ = FlatLists(add_lists);
@@ -213,6 +220,9 @@ void RelaxedPlanHeuristic::reset(const search::TemporalState& s) {
     frontier_.clear();
     next_frontier_.clear();
     waiting_.clear();
+    events_.clear();
+    pending_time_.assign(n, kInf);
+    ready_layer_.assign(relaxed_.size(), 0);
     layer_ = 0;
 
     goal_facts_ = task_.goal.positive;
@@ -231,7 +241,7 @@ void RelaxedPlanHeuristic::reset(const search::TemporalState& s) {
     std::swap(frontier_, next_frontier_);
     for (int t = s.next_timed_literal; t < static_cast<int>(task_.timed_literals.size()); ++t) {
         const auto& til = task_.timed_literals[t];
-        if (til.positive && fact_layer_[til.fact] == kUnreached) reach_fact(til.fact, 1, til_achiever(t), til.time);
+        if (til.positive && fact_layer_[til.fact] != 0) reach_fact(til.fact, 1, til_achiever(t), til.time);
     }
     for (const auto& support : long_supports_) reach_long_support(support, s, 1);
 }
@@ -240,11 +250,17 @@ void RelaxedPlanHeuristic::reset(const search::TemporalState& s) {
 // window is what holds it; a timed literal's p (layer 1) lasts.
 void RelaxedPlanHeuristic::reach_long_support(const LongSupport& support, const search::TemporalState& s,
                                               int layer) {
-    if (fact_layer_[support.fact] != layer) return;
     if (layer == 1) {
-        reach_fact(support.id, 1, fact_achiever_[support.fact], fact_time_[support.fact]);
+        if (s.facts.test(support.fact)) return;
+        for (int t = s.next_timed_literal; t < static_cast<int>(task_.timed_literals.size()); ++t) {
+            const auto& til = task_.timed_literals[t];
+            if (!til.positive || til.fact != support.fact) continue;
+            reach_fact(support.id, 1, til_achiever(t), til.time);
+            return;
+        }
         return;
     }
+    if (fact_layer_[support.fact] != 0) return;
     const bool held_by_short = std::any_of(s.running.begin(), s.running.end(), [&](const search::RunningAction& r) {
         return std::find(support.short_windows.begin(), support.short_windows.end(), r.action) !=
                support.short_windows.end();
@@ -274,13 +290,21 @@ double RelaxedPlanHeuristic::earliest_start(const RelaxedAction& a) const {
 }
 
 void RelaxedPlanHeuristic::reach_fact(int fact, int layer, int achiever, double time) {
-    if (fact_layer_[fact] != kUnreached) {
-        if (time_aware_ && fact_layer_[fact] == layer && achiever >= 0 && time < fact_time_[fact]) {
-            fact_time_[fact] = time;
-            fact_achiever_[fact] = achiever;
-        }
+    if (fact_layer_[fact] != kUnreached) return;
+    // Timed: what holds now is settled at once; anything else waits its turn,
+    // so that the earliest of its achievers settles it.
+    if (time_aware_ && layer > 0 && !sole_achiever_[fact]) {
+        if (time >= pending_time_[fact]) return;  // an achiever already on its way is as soon
+        pending_time_[fact] = time;
+        events_.push_back({time, fact, achiever, layer});
+        std::push_heap(events_.begin(), events_.end(), std::greater<>());
         return;
     }
+    settle(fact, layer, achiever, time);
+    if (time_aware_) layer_ = std::max(layer_, layer);
+}
+
+void RelaxedPlanHeuristic::settle(int fact, int layer, int achiever, double time) {
     fact_layer_[fact] = layer;
     fact_achiever_[fact] = achiever;
     fact_time_[fact] = time;
@@ -338,13 +362,7 @@ bool RelaxedPlanHeuristic::expand() {
         for (int r : ready) {
             action_layer_[r] = layer_;
             const RelaxedAction& a = relaxed_[r];
-            const double start = time_aware_ ? earliest_start(a) : 0.0;
-            const bool starts = a.snap.kind == SnapKind::Start;
-            for (int f : adds_.of(r)) {
-                // An action's end can come no sooner than its shortest duration after its start.
-                const bool ends_later = starts && f == started(a.snap.index);
-                reach_fact(f, layer_ + 1, r, ends_later ? start + min_duration_[a.snap.index] : start);
-            }
+            for (int f : adds_.of(r)) reach_fact(f, layer_ + 1, r);
             if (!a.numeric_effects.empty()) widened |= apply_numeric(a, r);
         }
         ready.clear();
@@ -361,10 +379,79 @@ bool RelaxedPlanHeuristic::expand() {
     }
 }
 
+// Settles facts in the order of the time they can first hold, as POPF's
+// temporal relaxed planning graph does: a fact's achiever is the one that
+// has it soonest, wherever it lies in the graph. An action starts when the
+// last of its conditions holds; its effects hold an epsilon later, and its
+// end no sooner than its shortest duration after its start. A fact's layer
+// is one more than its achiever's, for FF's extraction.
+bool RelaxedPlanHeuristic::expand_by_time() {
+    next_frontier_.insert(next_frontier_.end(), frontier_.begin(), frontier_.end());
+    frontier_.clear();
+    for (int r : unconditional_) consider(r);
+    while (true) {
+        // Settling a fact can settle others at once (see sole_achiever_).
+        while (!next_frontier_.empty()) {
+            std::swap(frontier_, next_frontier_);
+            for (int f : frontier_)
+                for (int r : consumers_.of(f)) {
+                    ready_layer_[r] = std::max(ready_layer_[r], fact_layer_[f]);
+                    if (--unmet_[r] == 0) consider(r);
+                }
+            frontier_.clear();
+        }
+        if (goal_reached()) {
+            finish_time_ = 0.0;
+            for (int g : goal_facts_) finish_time_ = std::max(finish_time_, fact_time_[g]);
+            return true;
+        }
+        while (!events_.empty() && next_frontier_.empty()) {
+            std::pop_heap(events_.begin(), events_.end(), std::greater<>());
+            const Event e = events_.back();
+            events_.pop_back();
+            if (fact_layer_[e.fact] != kUnreached) continue;
+            settle(e.fact, e.layer, e.achiever, e.time);
+            layer_ = std::max(layer_, e.layer);
+        }
+        if (next_frontier_.empty()) return false;
+    }
+}
+
+// An action whose facts all hold fires if its numeric conditions can, else
+// waits for a numeric effect that might let it.
+void RelaxedPlanHeuristic::consider(int r) {
+    if (relaxed_[r].has_numeric && !numeric_ok(relaxed_[r])) {
+        waiting_.push_back(r);
+        return;
+    }
+    fire(r);
+}
+
+void RelaxedPlanHeuristic::fire(int r) {
+    const RelaxedAction& a = relaxed_[r];
+    action_layer_[r] = ready_layer_[r];
+    const double start = earliest_start(a);
+    const bool starts = a.snap.kind == SnapKind::Start;
+    for (int f : adds_.of(r)) {
+        const bool ends_later = starts && f == started(a.snap.index);
+        reach_fact(f, action_layer_[r] + 1, r, start + (ends_later ? min_duration_[a.snap.index] : search::kEpsilon));
+    }
+    if (a.numeric_effects.empty() || !apply_numeric(a, r)) return;
+    std::vector<int> now_ok;
+    std::erase_if(waiting_, [&](int w) {
+        if (!numeric_ok(relaxed_[w])) return false;
+        now_ok.push_back(w);
+        return true;
+    });
+    for (int w : now_ok) fire(w);
+}
+
 Evaluation RelaxedPlanHeuristic::evaluate(const search::TemporalState& s) {
     reset(s);
-    if (!expand()) return {};
-    return extract(s);
+    if (!(time_aware_ ? expand_by_time() : expand())) return {};
+    Evaluation out = extract(s);
+    out.finish = time_aware_ ? finish_time_ : s.makespan;
+    return out;
 }
 
 // FF's backward extraction: each open goal, latest layer first, is achieved
@@ -374,6 +461,12 @@ Evaluation RelaxedPlanHeuristic::extract(const search::TemporalState& s) {
     in_plan_.assign(relaxed_.size(), 0);
     achieved_at_.assign(consumers_.lists(), kUnreached);
     plan_.clear();
+    // What is running must end: those ends come first, so that whatever
+    // they add is not achieved a second time by another action.
+    for (const auto& r : s.running) {
+        const int end = ended(r.action);
+        include(fact_achiever_[end], fact_layer_[end] - 1, s);
+    }
     for (int g : goal_facts_) need_fact(g, layer_ + 1);
     for (const auto& c : task_.goal.numeric) support_numeric(c, s, layer_ + 1);
     Evaluation out;

@@ -25,17 +25,22 @@ struct Evaluation {
     // relaxed plan still need. Trying the least destructive first finds the
     // improving successor sooner.
     std::vector<int> conflicts;
+    // When the relaxed plan reaches the goal on the state's schedule (time
+    // aware), or the state's makespan: a makespan estimate that ignores
+    // resource contention.
+    double finish = 0.0;
 };
 
 class RelaxedPlanHeuristic {
 public:
     explicit RelaxedPlanHeuristic(const grounding::Task& task);
     Evaluation evaluate(const search::TemporalState& s);
-    // Time aware (the default): of the achievers that reach a fact in one
-    // layer, the relaxed plan takes the one that has it soonest on the
-    // state's schedule, not the first found. The count is the same, but the
-    // helpful actions then favour an agent that is idle over one that is
-    // busy, and plans come out more parallel. Off: FF's first achiever.
+    // Time aware (the default): the graph is built in the order of the time
+    // each fact can first hold on the state's schedule, as POPF's temporal
+    // graph is, and the relaxed plan takes each fact's soonest achiever.
+    // Helpful actions then favour an agent that is idle over one that is
+    // busy, even when the idle one needs more actions, and plans come out
+    // more parallel. Off: FF's layers and first achievers.
     void set_time_aware(bool on) { time_aware_ = on; }
 
 private:
@@ -69,10 +74,14 @@ private:
     bool numeric_ok(const grounding::NumericCondition& c) const;
     Interval range(const grounding::Expr& e) const;
     void reach_fact(int fact, int layer, int achiever, double time = 0.0);
+    void settle(int fact, int layer, int achiever, double time);
     void set_available_times(const search::TemporalState& s);
     double earliest_start(const RelaxedAction& a) const;
     bool apply_numeric(const RelaxedAction& a, int action);
     bool expand();
+    bool expand_by_time();
+    void consider(int relaxed_action);
+    void fire(int relaxed_action);
     bool goal_reached() const;
     Evaluation extract(const search::TemporalState& s);
     void need_fact(int fact, int at_most);
@@ -115,11 +124,24 @@ private:
     FlatLists adds_;       // relaxed action -> facts it adds
     std::vector<int> initial_unmet_;           // relaxed action -> number of preconditions
     std::vector<int> unconditional_;           // relaxed actions without preconditions
+    // Relaxed facts with one achiever (an action's start, most goals): no
+    // other can have them sooner, so the time-ordered graph settles them as
+    // soon as that achiever fires instead of queueing them.
+    std::vector<char> sole_achiever_;
 
     // Per evaluation.
     std::vector<int> fact_layer_, fact_achiever_, unmet_, action_layer_;
     std::vector<double> fact_time_;  // earliest time a fact can hold, on the state's schedule
     std::vector<char> dated_;        // fact -> its time was read off the plan
+    struct Event {  // a fact an achiever can make hold at a time
+        double time;
+        int fact, achiever, layer;
+        auto operator<=>(const Event&) const = default;
+    };
+    std::vector<Event> events_;      // a min-heap on time
+    std::vector<double> pending_time_;  // fact -> its soonest event so far
+    std::vector<int> ready_layer_;   // relaxed action -> latest layer of its facts so far
+    double finish_time_ = 0.0;
     std::vector<Interval> values_;
     std::vector<int> raise_achiever_, lower_achiever_;  // var -> action that widened it
     std::vector<int> frontier_, next_frontier_, waiting_;

@@ -19,6 +19,9 @@ using Clock = std::chrono::steady_clock;
 
 // Evaluations one hill-climbing step may spend looking for a better state.
 constexpr size_t kPlateauLimit = 50000;
+// Starts that destroy what the relaxed plan needs which an eager climb tries
+// before ending anything.
+constexpr int kEagerDestructiveStarts = 1;
 // Hill-climbs of the improvement phase, at most.
 constexpr int kMaxClimbs = 64;
 
@@ -44,6 +47,8 @@ public:
 
     SearchResult run() {
         const TemporalState init = applier_.initial_state();
+        // Soonest achievers serve makespan; a metric of costs wants FF's.
+        heuristic_.set_time_aware(time_metric());
         const Evaluation e = evaluate(init);
         if (e.value == kDeadEnd) return finish(SearchOutcome::ProvenUnsolvable);
         // The time-aware heuristic gives more parallel plans; where its
@@ -55,7 +60,7 @@ public:
                 result_.stats.used_best_first = true;
                 best_first(init, plain);
             }
-            heuristic_.set_time_aware(true);
+            heuristic_.set_time_aware(time_metric());
         }
         if (!result_.plans.empty() && limits_.improve && stop_ == Stop::None) improve(init, e);
         if (!result_.plans.empty()) return finish(SearchOutcome::Solved);
@@ -124,30 +129,37 @@ private:
     // first, and among those, starts before ends (what starts while others
     // run makes a shorter plan); a seeded order among equals.
     std::vector<Snap> preferred(const TemporalState& s, const Evaluation& e) {
+        std::vector<std::pair<Snap, int>> options;  // snap, conflicts
+        for (size_t i = 0; i < e.helpful.size(); ++i) options.emplace_back(e.helpful[i], e.conflicts[i]);
+        for (const auto& r : s.running) options.emplace_back(Snap{SnapKind::End, r.action}, 0);
+        auto key = [](const auto& o) { return std::tuple(static_cast<int>(o.first.kind), o.first.index, o.second); };
+        std::sort(options.begin(), options.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
+        options.erase(std::unique(options.begin(), options.end(),
+                                  [](const auto& a, const auto& b) { return a.first == b.first; }),
+                      options.end());
+        std::shuffle(options.begin(), options.end(), random_);
         std::vector<std::pair<int, Snap>> ranked;
-        auto rank = [&](int conflicts, const Snap& x) {
-            const int ending = x.kind == SnapKind::End;
-            return eager_starts_ ? 2 * ending + (conflicts > 0) : 2 * conflicts + ending;
-        };
-        for (size_t i = 0; i < e.helpful.size(); ++i)
-            ranked.emplace_back(rank(e.conflicts[i], e.helpful[i]), e.helpful[i]);
-        for (const auto& r : s.running) {
-            const Snap end{SnapKind::End, r.action};
-            ranked.emplace_back(rank(0, end), end);
-        }
-        auto key = [](const Snap& x) { return std::pair(static_cast<int>(x.kind), x.index); };
-        std::sort(ranked.begin(), ranked.end(), [&](const auto& a, const auto& b) {
-            return std::pair(key(a.second), a.first) < std::pair(key(b.second), b.first);
-        });
-        ranked.erase(std::unique(ranked.begin(), ranked.end(),
-                                 [](const auto& a, const auto& b) { return a.second == b.second; }),
-                     ranked.end());
-        std::shuffle(ranked.begin(), ranked.end(), random_);
+        int destructive_starts = 0;
+        for (const auto& [snap, conflicts] : options)
+            ranked.emplace_back(rank(snap, conflicts, destructive_starts), snap);
         std::stable_sort(ranked.begin(), ranked.end(),
                          [](const auto& a, const auto& b) { return a.first < b.first; });
         std::vector<Snap> out;
         for (const auto& [rank, snap] : ranked) out.push_back(snap);
         return out;
+    }
+
+    // Eager (see improve): starts that destroy nothing the relaxed plan
+    // needs, then kEagerDestructiveStarts that do, then ends, then the other
+    // destructive starts. Not all of them before the ends: when one agent is
+    // wanted everywhere at once, every start that moves it looks alike, and
+    // trying them all first makes each step a plateau.
+    int rank(const Snap& snap, int conflicts, int& destructive_starts) const {
+        const int ending = snap.kind == SnapKind::End;
+        if (!eager_starts_) return 2 * conflicts + ending;
+        if (ending) return 2;
+        if (conflicts == 0) return 0;
+        return destructive_starts++ < kEagerDestructiveStarts ? 1 : 3;
     }
 
     // Enforced hill-climbing: breadth-first over helpful successors until a
@@ -278,10 +290,9 @@ private:
 
     // Plans must end earlier than the best so far, unless the metric is not
     // about time, in which case makespan cannot be used to cut.
-    double best_makespan_bound() const {
-        const bool time_metric = !task_.has_metric || task_.metric.uses_total_time;
-        return time_metric ? best_makespan_ - 1e-6 : grounding::kInfinity;
-    }
+    double best_makespan_bound() const { return time_metric() ? best_makespan_ - 1e-6 : grounding::kInfinity; }
+
+    bool time_metric() const { return !task_.has_metric || task_.metric.uses_total_time; }
 
     // Half the budget goes to hill-climbing again from the start, each climb
     // in another seeded order and cut where it cannot beat the best plan,
@@ -317,7 +328,7 @@ private:
     uint64_t checks_ = 0;
     size_t stored_bytes_ = 0;
     size_t evaluation_cap_ = SIZE_MAX;  // set for the improvement phase
-    bool eager_starts_ = false;         // rank helpful starts before ends, ignoring conflicts
+    bool eager_starts_ = false;         // rank helpful starts before ends (see rank)
     bool steepest_ = false;             // hill-climb to the best improving child, not the first
     double climb_bound_ = grounding::kInfinity;  // hill-climbing cuts states this late
     double best_quality_ = 0.0, best_makespan_ = 0.0;
