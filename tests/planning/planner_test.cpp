@@ -881,6 +881,40 @@ TEST(PlannerMakespan, FirstPlanSharesTheWorkBetweenIdleAgents) {
     EXPECT_LE(s.result.makespan, 20.0 + 2 * kEps) << plan::to_text(s.plan());
 }
 
+// Camera c1 is calibrated, c2 is not; each shot takes 10 s, a calibration 1 s.
+// Counting actions, c1 takes both shots (20 s): c2 would need one action
+// more. A graph ordered by time sees c2 calibrated and shooting by 11 s, while
+// c1 is still busy with the first shot, and the first plan uses both (11 s).
+TEST(PlannerMakespan, FirstPlanUsesAnIdleAgentThatNeedsMoreActions) {
+    const Model m = parse(R"(
+(define (domain cameras)
+  (:requirements :typing :durative-actions)
+  (:types camera target)
+  (:predicates (ready ?c - camera) (calibrated ?c - camera) (shot ?t - target))
+  (:durative-action calibrate
+    :parameters (?c - camera)
+    :duration (= ?duration 1)
+    :condition (at start (ready ?c))
+    :effect (at end (calibrated ?c)))
+  (:durative-action shoot
+    :parameters (?c - camera ?t - target)
+    :duration (= ?duration 10)
+    :condition (and (at start (ready ?c)) (at start (calibrated ?c)))
+    :effect (and (at start (not (ready ?c))) (at end (ready ?c)) (at end (shot ?t)))))
+)",
+                          R"(
+(define (problem two_shots) (:domain cameras)
+  (:objects c1 c2 - camera t1 t2 - target)
+  (:init (ready c1) (calibrated c1) (ready c2))
+  (:goal (and (shot t1) (shot t2))))
+)");
+    PlannerOptions first_plan_only = quick();
+    first_plan_only.anytime = false;
+    const Solution s = solve_valid(m, first_plan_only);
+    ASSERT_TRUE(s.ok);
+    EXPECT_LE(s.result.makespan, 11.0 + 2 * kEps) << plan::to_text(s.plan());
+}
+
 TEST(PlannerMetric, MinimizeTotalTimeTakesTheFastRoute) {
     const Model m = parse(kRoutesDomain, routes_problem("minimize (total-time)"));
     const Solution s = solve_valid(m);
