@@ -222,7 +222,7 @@ void RelaxedPlanHeuristic::reset(const search::TemporalState& s) {
     waiting_.clear();
     events_.clear();
     pending_time_.assign(n, kInf);
-    ready_layer_.assign(relaxed_.size(), 0);
+    readiness_.assign(relaxed_.size(), {});
     layer_ = 0;
 
     goal_facts_ = task_.goal.positive;
@@ -281,12 +281,6 @@ void RelaxedPlanHeuristic::set_available_times(const search::TemporalState& s) {
                 dated_[f] = 1;
                 fact_time_[f] = s.times[h->step];
             }
-}
-
-double RelaxedPlanHeuristic::earliest_start(const RelaxedAction& a) const {
-    double t = 0.0;
-    for (int f : a.preconditions) t = std::max(t, fact_time_[f]);
-    return t;
 }
 
 void RelaxedPlanHeuristic::reach_fact(int fact, int layer, int achiever, double time) {
@@ -395,7 +389,9 @@ bool RelaxedPlanHeuristic::expand_by_time() {
             std::swap(frontier_, next_frontier_);
             for (int f : frontier_)
                 for (int r : consumers_.of(f)) {
-                    ready_layer_[r] = std::max(ready_layer_[r], fact_layer_[f]);
+                    Ready& ready = readiness_[r];
+                    ready.layer = std::max(ready.layer, fact_layer_[f]);
+                    ready.time = std::max(ready.time, fact_time_[f]);
                     if (--unmet_[r] == 0) consider(r);
                 }
             frontier_.clear();
@@ -429,8 +425,8 @@ void RelaxedPlanHeuristic::consider(int r) {
 
 void RelaxedPlanHeuristic::fire(int r) {
     const RelaxedAction& a = relaxed_[r];
-    action_layer_[r] = ready_layer_[r];
-    const double start = earliest_start(a);
+    action_layer_[r] = readiness_[r].layer;
+    const double start = readiness_[r].time;
     const bool starts = a.snap.kind == SnapKind::Start;
     for (int f : adds_.of(r)) {
         const bool ends_later = starts && f == started(a.snap.index);

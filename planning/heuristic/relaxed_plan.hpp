@@ -76,7 +76,6 @@ private:
     void reach_fact(int fact, int layer, int achiever, double time = 0.0);
     void settle(int fact, int layer, int achiever, double time);
     void set_available_times(const search::TemporalState& s);
-    double earliest_start(const RelaxedAction& a) const;
     bool apply_numeric(const RelaxedAction& a, int action);
     bool expand();
     bool expand_by_time();
@@ -140,7 +139,11 @@ private:
     };
     std::vector<Event> events_;      // a min-heap on time
     std::vector<double> pending_time_;  // fact -> its soonest event so far
-    std::vector<int> ready_layer_;   // relaxed action -> latest layer of its facts so far
+    struct Ready {  // of a relaxed action's facts, those settled so far
+        double time = 0.0;  // the latest time
+        int layer = 0;      // the latest layer
+    };
+    std::vector<Ready> readiness_;
     double finish_time_ = 0.0;
     std::vector<Interval> values_;
     std::vector<int> raise_achiever_, lower_achiever_;  // var -> action that widened it
