@@ -446,7 +446,7 @@ Evaluation RelaxedPlanHeuristic::evaluate(const search::TemporalState& s) {
     reset(s);
     if (!(time_aware_ ? expand_by_time() : expand())) return {};
     Evaluation out = extract(s);
-    out.finish = time_aware_ ? finish_time_ : s.makespan;
+    out.finish = time_aware_ ? std::max(s.makespan, finish_time_) : s.makespan;
     return out;
 }
 

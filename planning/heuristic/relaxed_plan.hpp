@@ -25,9 +25,9 @@ struct Evaluation {
     // relaxed plan still need. Trying the least destructive first finds the
     // improving successor sooner.
     std::vector<int> conflicts;
-    // When the relaxed plan reaches the goal on the state's schedule (time
-    // aware), or the state's makespan: a makespan estimate that ignores
-    // resource contention.
+    // No plan through this state ends sooner: the state's makespan, or
+    // (time aware) when the relaxed graph reaches the goal on the state's
+    // schedule if that is later. Optimistic, as it ignores deletes.
     double finish = 0.0;
 };
 

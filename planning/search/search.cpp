@@ -185,10 +185,10 @@ private:
         // A plateau this wide is better left to best-first search.
         const size_t give_up = std::min(result_.stats.evaluated + kPlateauLimit, evaluation_cap_);
         // Steepest: of the improving children of `from`, the best value, then
-        // the earliest makespan, rather than the first found.
+        // the earliest finish, rather than the first found.
         std::optional<std::pair<TemporalState, Evaluation>> best;
-        auto better = [](const TemporalState& s, const Evaluation& e, const auto& than) {
-            return !than || std::pair(e.value, s.makespan) < std::pair(than->second.value, than->first.makespan);
+        auto better = [](const Evaluation& e, const auto& than) {
+            return !than || std::pair(e.value, e.finish) < std::pair(than->second.value, than->second.finish);
         };
         for (bool first_level = true; !queue.empty() && result_.stats.evaluated < give_up; first_level = false) {
             auto [state, snaps] = std::move(queue.front());
@@ -201,10 +201,10 @@ private:
                     continue;
                 ++result_.stats.generated;
                 Evaluation e = evaluate(*next);
-                if (e.value == kDeadEnd) continue;
+                if (e.value == kDeadEnd || e.finish >= climb_bound_) continue;
                 const bool improving = e.value < h || applier_.is_goal(*next);
                 if (improving && steepest_ && first_level) {
-                    if (better(*next, e, best)) best.emplace(std::move(*next), std::move(e));
+                    if (better(e, best)) best.emplace(std::move(*next), std::move(e));
                     continue;
                 }
                 if (improving) return std::pair(std::move(*next), std::move(e));
@@ -263,7 +263,7 @@ private:
                 }
                 if (is_duplicate(*next, nodes, by_situation, improving)) continue;
                 Evaluation ne = evaluate(*next);
-                if (ne.value == kDeadEnd) continue;
+                if (ne.value == kDeadEnd || ne.finish >= bound) continue;
                 const size_t nid = nodes.size();
                 stored_bytes_ += state_bytes(*next);
                 by_situation[next->situation_hash()].push_back(nid);
