@@ -184,12 +184,17 @@ bool removed_by_controller(const CampusRun& r, const std::string& fact) {
     return false;
 }
 
-// b. The east corridor (wp2-wp3) blocked: the drive fails, the knowledge base
-// learns the two are not connected, and the re-plan goes round by wp4.
+// b. The east corridor (wp2-wp3) blocked once the plan is made (a block there
+// at 0 s would already lengthen the distances the plan is made from): the
+// drive fails, the knowledge base learns the two are not connected, and the
+// re-plan goes round by wp4.
 TEST(CampusScenario, BlockedCorridorIsDrivenRound) {
     CampusRun r;
-    run_campus(nlohmann::json::parse(R"({"faults": [{"at": 0, "type": "block_path", "from": "wp2", "to": "wp3"}]})"),
+    run_campus(nlohmann::json::parse(R"({"faults": [{"at": 1, "type": "block_path", "from": "wp2", "to": "wp3"}]})"),
                "campus_blocked", r);
+    ASSERT_FALSE(r.plans.empty());
+    ASSERT_NE(r.plans[0].value("plan_text", std::string()).find("(goto_waypoint kenny wp2 wp3)"), std::string::npos)
+        << "the scenario needs a first plan through the east corridor:\n" << r.plans[0].value("plan_text", std::string());
     ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason << "\n" << r.trouble();
     bool blocked = false;
     for (const MissionEvent& e : r.sink.of_type("action_failed"))
