@@ -850,6 +850,13 @@ std::string routes_problem(const std::string& metric) {
            " (:goal (arrived)) (:metric " + metric + "))";
 }
 
+// The first plan, before any improvement: what the heuristic chose.
+Solution solve_first_plan_only(const Model& m) {
+    PlannerOptions options = quick();
+    options.anytime = false;
+    return solve_valid(m, options);
+}
+
 // Two couriers wait at the hub with four letters; each round trip takes 10 s.
 // Every courier costs the relaxed plan the same, so a heuristic that only
 // counts actions hands all four letters to the first one (40 s). The
@@ -874,9 +881,7 @@ TEST(PlannerMakespan, FirstPlanSharesTheWorkBetweenIdleAgents) {
   (:init (free c1) (free c2) (waiting l1) (waiting l2) (waiting l3) (waiting l4))
   (:goal (and (delivered l1) (delivered l2) (delivered l3) (delivered l4))))
 )");
-    PlannerOptions first_plan_only = quick();
-    first_plan_only.anytime = false;
-    const Solution s = solve_valid(m, first_plan_only);
+    const Solution s = solve_first_plan_only(m);
     ASSERT_TRUE(s.ok);
     EXPECT_LE(s.result.makespan, 20.0 + 2 * kEps) << plan::to_text(s.plan());
 }
@@ -908,9 +913,7 @@ TEST(PlannerMakespan, FirstPlanUsesAnIdleAgentThatNeedsMoreActions) {
   (:init (ready c1) (calibrated c1) (ready c2))
   (:goal (and (shot t1) (shot t2))))
 )");
-    PlannerOptions first_plan_only = quick();
-    first_plan_only.anytime = false;
-    const Solution s = solve_valid(m, first_plan_only);
+    const Solution s = solve_first_plan_only(m);
     ASSERT_TRUE(s.ok);
     EXPECT_LE(s.result.makespan, 11.0 + 2 * kEps) << plan::to_text(s.plan());
 }
