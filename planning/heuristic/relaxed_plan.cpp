@@ -89,8 +89,12 @@ void RelaxedPlanHeuristic::build() {
     std::vector<int> achievers(consumer_lists.size(), 0);
     for (const auto& r : relaxed_)
         for (int f : r.adds) ++achievers[f];
-    for (const auto& til : task_.timed_literals)
-        if (til.positive) ++achievers[til.fact];
+    for (const auto& til : task_.timed_literals) {
+        if (!til.positive) continue;
+        ++achievers[til.fact];
+        for (const auto& support : long_supports_)  // a timed literal's fact lasts
+            if (support.fact == til.fact) ++achievers[support.id];
+    }
     sole_achiever_.resize(achievers.size());
     for (size_t f = 0; f < achievers.size(); ++f) sole_achiever_[f] = achievers[f] == 1;
     std::vector<std::vector<int>> add_lists;
