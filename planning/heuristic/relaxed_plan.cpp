@@ -289,8 +289,9 @@ void RelaxedPlanHeuristic::set_available_times(const search::TemporalState& s) {
 
 void RelaxedPlanHeuristic::reach_fact(int fact, int layer, int achiever, double time) {
     if (fact_layer_[fact] != kUnreached) return;
-    // Timed: what holds now is settled at once; anything else waits its turn,
-    // so that the earliest of its achievers settles it.
+    // Timed: what holds now, and what only one achiever adds, is settled at
+    // once; anything else waits its turn, so that its soonest achiever
+    // settles it.
     if (time_aware_ && layer > 0 && !sole_achiever_[fact]) {
         if (time >= pending_time_[fact]) return;  // an achiever already on its way is as soon
         pending_time_[fact] = time;
