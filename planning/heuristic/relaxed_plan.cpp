@@ -224,9 +224,11 @@ void RelaxedPlanHeuristic::reset(const search::TemporalState& s) {
     frontier_.clear();
     next_frontier_.clear();
     waiting_.clear();
-    events_.clear();
-    pending_time_.assign(n, kInf);
-    readiness_.assign(relaxed_.size(), {});
+    if (time_aware_) {  // the time-ordered graph's own bookkeeping
+        events_.clear();
+        pending_time_.assign(n, kInf);
+        readiness_.assign(relaxed_.size(), {});
+    }
     layer_ = 0;
 
     goal_facts_ = task_.goal.positive;
