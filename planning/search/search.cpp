@@ -48,19 +48,21 @@ public:
     SearchResult run() {
         const TemporalState init = applier_.initial_state();
         // Soonest achievers serve makespan; a metric of costs wants FF's.
-        heuristic_.set_time_aware(time_metric());
+        const bool timed = time_metric();
+        heuristic_.set_time_aware(timed);
         const Evaluation e = evaluate(init);
         if (e.value == kDeadEnd) return finish(SearchOutcome::ProvenUnsolvable);
         // The time-aware heuristic gives more parallel plans; where its
-        // hill-climbing gets stuck, FF's plain one sometimes does not.
+        // hill-climbing gets stuck, FF's plain one sometimes does not (and
+        // where the first climb was FF's already, it is not tried again).
         if (!hill_climb(init, e) && stop_ == Stop::None) {
             heuristic_.set_time_aware(false);
-            const Evaluation plain = evaluate(init);
-            if (!hill_climb(init, plain) && stop_ == Stop::None) {
+            const Evaluation plain = timed ? evaluate(init) : e;
+            if (!(timed && hill_climb(init, plain)) && stop_ == Stop::None) {
                 result_.stats.used_best_first = true;
                 best_first(init, plain);
             }
-            heuristic_.set_time_aware(time_metric());
+            heuristic_.set_time_aware(timed);
         }
         if (!result_.plans.empty() && limits_.improve && stop_ == Stop::None) improve(init, e);
         if (!result_.plans.empty()) return finish(SearchOutcome::Solved);
