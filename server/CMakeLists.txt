@@ -2,7 +2,8 @@
 add_subdirectory(mission)
 
 # plansim_server_core holds what the routes call (world catalog, mission
-# store, MissionManager); the executable adds main().
+# store, MissionManager). The executable lives in app/: it is the one part
+# that includes web_api/, so the layers read app -> web_api -> core -> mission.
 add_library(plansim_server_core STATIC
   mission_manager.cpp
   world_catalog.cpp
@@ -12,7 +13,7 @@ add_library(plansim_server_core STATIC
 target_link_libraries(plansim_server_core PUBLIC plansim_mission plansim_planning
   nlohmann_json::nlohmann_json PRIVATE plansim_sim plansim::sqlite3 spdlog::spdlog)
 
-add_executable(plansim-server main.cpp config.cpp)
+add_executable(plansim-server app/main.cpp app/config.cpp)
 target_compile_definitions(plansim-server PRIVATE PLANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(plansim-server PRIVATE plansim_web_api plansim_server_core CLI11::CLI11
   spdlog::spdlog)

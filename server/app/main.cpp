@@ -7,7 +7,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "server/config.hpp"
+#include "server/app/config.hpp"
 #include "server/store/mission_store.hpp"
 #include "server/world_catalog.hpp"
 #include "web_api/api_server.hpp"
