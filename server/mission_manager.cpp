@@ -1,5 +1,7 @@
 #include "server/mission_manager.hpp"
 
+#include <algorithm>
+
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -8,6 +10,7 @@
 
 #include "planning/pddl/error.hpp"
 #include "planning/pddl/parser.hpp"
+#include "sim/world/world_spec.hpp"
 
 namespace plansim::server {
 
@@ -133,6 +136,35 @@ void MissionManager::check_model(const mission::MissionSpec& spec, const WorldEn
     }
 }
 
+std::shared_ptr<const sim::WorldSpec> MissionManager::world_geometry(const WorldEntry& world) {
+    std::lock_guard lock(models_mutex_);
+    auto [it, fresh] = geometries_.try_emplace(world.name);
+    if (fresh && mission::load_world(world.folder).simulated)
+        it->second = std::make_shared<sim::WorldSpec>(sim::load_world_spec(world.folder / "world.json"));
+    return it->second;
+}
+
+// Faults and the camera name parts of the world: a name it lacks is the
+// client's error now, not a mission that fails later.
+void MissionManager::check_world_fit(const mission::MissionSpec& spec, const WorldEntry& world) {
+    const std::shared_ptr<const sim::WorldSpec> geometry = world_geometry(world);
+    if (!geometry) return;  // MissionRun refuses faults and rendering in a world without geometry
+    for (std::size_t i = 0; i < spec.faults.size(); ++i) try {
+            sim::check_fault(spec.faults[i], *geometry, "faults[" + std::to_string(i) + "]");
+        } catch (const sim::FieldError& e) {
+            throw mission::SpecError(e.field(), e.message());
+        }
+    const std::string& camera = spec.render.camera;
+    const auto& cameras = geometry->cameras;
+    if (camera != "overview" && camera != "follow" &&
+        std::none_of(cameras.begin(), cameras.end(), [&](const auto& c) { return c.name == camera; })) {
+        std::string known = "overview, follow";
+        for (const auto& c : cameras) known += ", " + c.name;
+        throw mission::SpecError("render.camera", "world " + world.name + " has no camera " + camera +
+                                                      " (its cameras: " + known + ")");
+    }
+}
+
 MissionRecord MissionManager::submit(const nlohmann::json& body) {
     mission::MissionSpec spec = mission::parse_mission_spec(body);
     if (spec.planner_time_limit_s > options_.max_planner_time_s)
@@ -144,6 +176,7 @@ MissionRecord MissionManager::submit(const nlohmann::json& body) {
                                  "(start it with --allow-planner-command)");
     const WorldEntry& world = world_of(spec);
     check_model(spec, world);
+    check_world_fit(spec, world);
     {
         std::lock_guard lock(mutex_);
         if (stopping_) throw QueueFull(5);

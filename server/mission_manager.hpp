@@ -101,6 +101,9 @@ private:
     const WorldEntry& world_of(const mission::MissionSpec& spec) const;
     std::shared_ptr<const Model> world_model(const WorldEntry& world);  // null: the world has none
     void check_model(const mission::MissionSpec& spec, const WorldEntry& world);
+    // The world's geometry, read once; null for a world without (symbolic).
+    std::shared_ptr<const sim::WorldSpec> world_geometry(const WorldEntry& world);
+    void check_world_fit(const mission::MissionSpec& spec, const WorldEntry& world);
     void work(std::stop_token stop);
     void run_job(Job& job);
     void ring();
@@ -118,6 +121,8 @@ private:
 
     std::mutex models_mutex_;
     std::map<std::string, std::shared_ptr<const Model>> models_;
+
+    std::map<std::string, std::shared_ptr<const sim::WorldSpec>> geometries_;  // under models_mutex_
 
     mutable std::mutex bell_mutex_;
     mutable std::condition_variable bell_cv_;

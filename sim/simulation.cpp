@@ -1,5 +1,7 @@
 #include "sim/simulation.hpp"
 
+#include "sim/seed.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -17,14 +19,6 @@ std::string format(double v) {
 
 std::string where(Pose2 p) { return "(" + format(p.x) + ", " + format(p.y) + ")"; }
 
-// Seeds for the parts that draw random numbers, from the mission's seed.
-std::uint32_t derive(std::uint32_t seed, std::uint32_t salt) {
-  std::uint64_t z = (std::uint64_t(seed) << 32 | salt) + 0x9e3779b97f4a7c15ull;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return std::uint32_t((z ^ (z >> 31)) | 1);
-}
-
 }  // namespace
 
 Simulation::Simulation(std::shared_ptr<const World> world, SimulationOptions options)
@@ -32,8 +26,8 @@ Simulation::Simulation(std::shared_ptr<const World> world, SimulationOptions opt
       options_(options),
       inflation_(options.robot.footprint_radius + options.clearance),
       physics_(world_->geometry(), options.robot, options.start.value_or(world_->spec().robot_start),
-               derive(options.seed, 1)),
-      pose_sensor_(options.pose_sensor, options.robot.max_speed, derive(options.seed, 2)),
+               std::uint32_t(derive_seed(options.seed, SeedStream::physics))),
+      pose_sensor_(options.pose_sensor, options.robot.max_speed, derive_seed(options.seed, SeedStream::pose_sensor)),
       navigator_(options.robot, options.navigation),
       true_map_(world_->static_map().inflated(inflation_)),
       robot_map_(true_map_) {
@@ -89,7 +83,7 @@ void Simulation::navigate_to(Pose2 goal, std::string name) {
   estimate_ = pose_sensor_.measure(now, physics_.pose());
   look_around(estimate_.pose);
   map_changed_ = false;
-  navigator_.start(goal, name, now, estimate_.pose, robot_map_, derive(options_.seed, 100 + ++goals_));
+  navigator_.start(goal, name, now, estimate_.pose, robot_map_, derive_seed(derive_seed(options_.seed, SeedStream::navigation), ++goals_));
   const NavigationStatus& s = navigator_.status();
   emit("navigation_started", (name.empty() ? where(goal) : name) + " from " + where(estimate_.pose));
   reported_replans_ = 0;
@@ -121,20 +115,13 @@ std::string Simulation::fresh_id() {
   }
 }
 
-std::string Simulation::inject(FaultSpec fault) {
-  const WorldSpec& spec = world_->spec();
+std::string Simulation::inject(FaultSpec fault, const std::string& field) {
   // Check the names now, so a scheduled fault fails when it is given.
-  try {
-    if (fault.type == FaultType::close_door) spec.door(fault.door);
-    if (fault.type == FaultType::block_path) spec.corridor_between(fault.from, fault.to);
-    if (fault.type == FaultType::kidnap && !fault.waypoint.empty()) spec.waypoint(fault.waypoint);
-  } catch (const std::out_of_range& e) {
-    throw FaultError(std::string(to_string(fault.type)) + ": " + e.what());
-  }
+  check_fault(fault, world_->spec(), field);
   // A robot put inside a wall would be thrown out of it by the physics.
   if (fault.type == FaultType::kidnap && fault.waypoint.empty() &&
       world_->static_map().inflated(options_.robot.footprint_radius).occupied(Vec2{fault.pose.x, fault.pose.y}))
-    throw FaultError("kidnap.to: " + where(fault.pose) + " lies in or against an obstacle");
+    throw FaultError(field + ".to", where(fault.pose) + " lies in or against an obstacle");
   const std::string id = fault.id.empty() ? fresh_id() : fault.id;
   if (fault.at && *fault.at > time()) {
     scheduled_.emplace_back(std::move(fault), id);
@@ -189,10 +176,26 @@ void Simulation::apply(const FaultSpec& fault, const std::string& id) {
       physics_.set_motor_factor(fault.wheel == "left" ? Wheel::left : Wheel::right, fault.factor);
       detail = fault.wheel + " motor at " + format(fault.factor * 100) + " %";
       break;
+    case FaultType::noise:
+      detail = noisy_waypoint(fault, spec) + " at " + format(fault.snr_db) + " dB";
+      break;
   }
   if (fault.type != FaultType::kidnap) active_.push_back(std::move(active));
   emit("fault_applied", id + " " + std::string(to_string(fault.type)) + ": " + detail);
-  rebuild_maps();
+  if (fault.type != FaultType::noise) rebuild_maps();  // noise changes what is heard, not where one can go
+}
+
+std::optional<double> Simulation::next_fault_at() const {
+  if (scheduled_.empty()) return std::nullopt;
+  return scheduled_.front().first.at;
+}
+
+double Simulation::snr_db_at(const std::string& waypoint) const {
+  // The latest noise fault in force there wins; clearing it uncovers the one before.
+  for (auto it = active_.rbegin(); it != active_.rend(); ++it)
+    if (it->spec.type == FaultType::noise && noisy_waypoint(it->spec, world_->spec()) == waypoint)
+      return it->spec.snr_db;
+  return options_.quiet_snr_db;
 }
 
 void Simulation::add_box(ActiveFault& fault, ObstacleBox box) {
@@ -204,7 +207,7 @@ void Simulation::clear(const std::string& id) {
   const auto it = std::find_if(active_.begin(), active_.end(), [&](const auto& f) { return f.id == id; });
   if (it == active_.end()) {
     const auto pending = std::find_if(scheduled_.begin(), scheduled_.end(), [&](const auto& f) { return f.second == id; });
-    if (pending == scheduled_.end()) throw FaultError("clear: no active or scheduled fault '" + id + "'");
+    if (pending == scheduled_.end()) throw FaultError("fault.fault", "no active or scheduled fault '" + id + "'");
     scheduled_.erase(pending);
     emit("fault_cleared", id + " (before it happened)");
     return;

@@ -24,7 +24,7 @@
 namespace plansim::sim {
 
 struct SimulationOptions {
-  std::uint32_t seed = 1;
+  std::uint64_t seed = 1;
   double step = 0.005;            // s per physics step
   int control_every = 10;         // steps per control period (20 Hz at 5 ms, like move_base)
   RobotSpec robot;
@@ -34,6 +34,7 @@ struct SimulationOptions {
   double sensor_range = 3.5;      // m: an obstacle a fault adds is known once this near (an LDS-01's range)
   double trail_spacing = 0.1;     // m between the trail's points
   std::optional<Pose2> start;     // default: the world's robot start
+  double quiet_snr_db = 30;       // speech over noise in a room no noise fault touches
 };
 
 // Something that happened, for the mission's event log.
@@ -101,9 +102,14 @@ class Simulation {
 
   // Applies the fault now or, when spec.at lies ahead, at that sim time.
   // Returns its id. Throws FaultError for a fault that names nothing here
-  // (an unknown door, corridor, waypoint or fault id).
-  std::string inject(FaultSpec fault);
+  // (an unknown door, corridor, waypoint, room or fault id), naming the
+  // field under `where`.
+  std::string inject(FaultSpec fault, const std::string& where = "fault");
   const std::vector<ActiveFault>& active_faults() const { return active_; }
+  // When the next scheduled fault is due; none when nothing is scheduled.
+  std::optional<double> next_fault_at() const;
+  // Speech over noise at a waypoint, in dB, with the noise faults in force.
+  double snr_db_at(const std::string& waypoint) const;
 
   // The events since the last call.
   std::vector<SimEvent> take_events();

@@ -5,6 +5,7 @@
 #include "planning/plan/plan.hpp"
 #include "planning/planner/planner.hpp"
 #include "planning/validation/validator.hpp"
+#include "server/mission/planner_json.hpp"
 #include "web_api/error.hpp"
 #include "web_api/request_json.hpp"
 
@@ -52,12 +53,6 @@ nlohmann::json step_json(const plan::PlanStep& step) {
     return j;
 }
 
-nlohmann::json stats_json(const planner::PlannerStatistics& s) {
-    return {{"grounding_s", s.grounding_seconds}, {"search_s", s.search_seconds},
-            {"facts", s.facts},     {"actions", s.actions},
-            {"evaluated", s.evaluated}, {"expanded", s.expanded},
-            {"generated", s.generated}, {"plans_found", s.plan_makespans.size()}};
-}
 
 }  // namespace
 
@@ -78,7 +73,7 @@ nlohmann::json plan_endpoint(const nlohmann::json& body, const PlanningLimits& l
     nlohmann::json out = {{"status", planner::to_string(r.status)},
                           {"solved", planner::is_solved(r.status)},
                           {"message", r.message},
-                          {"stats", stats_json(r.stats)}};
+                          {"stats", mission::to_json(r.stats)}};
     out["plan"] = r.plan ? nlohmann::json(plan::to_text(*r.plan)) : nlohmann::json(nullptr);
     out["steps"] = nlohmann::json::array();
     if (r.plan)

@@ -148,9 +148,7 @@ void add_mission_resources(Router& router, std::shared_ptr<Missions> ms) {
         server::MissionFilter f;
         if (req.has_param("status")) {
             std::string s = req.get_param_value("status");
-            static const std::vector<std::string> known = {"queued", "planning", "executing", "replanning",
-                                                           "succeeded", "failed", "cancelled", "interrupted"};
-            if (std::find(known.begin(), known.end(), s) == known.end())
+            if (!mission::parse_mission_status(s))
                 throw ApiError::invalid_field("status", "unknown status '" + s + "'");
             f.status = s;
         }
@@ -199,20 +197,15 @@ void add_mission_resources(Router& router, std::shared_ptr<Missions> ms) {
                     std::string id = req.matches[1];
                     json body = json_body(req);
                     auto run = ms->live(id);
-                    mission::FaultSpec fault;
+                    sim::FaultSpec fault;
                     try {
-                        // The spec reader checks a fault as the mission spec's faults are checked.
-                        fault = mission::parse_mission_spec({{"faults", json::array({body})}}).faults.at(0);
-                        run->inject_fault(fault);
+                        fault = run->inject_fault(sim::parse_fault(body, ""));
+                    } catch (const sim::FieldError& e) {
+                        throw ApiError::invalid_field(e.field(), e.message());
                     } catch (const mission::SpecError& e) {
-                        std::string field = std::regex_replace(e.field(), std::regex(R"(^faults\[0\]\.?)"), "");
-                        throw ApiError(400, "invalid_field",
-                                       (field.empty() ? "fault" : field) + ": " +
-                                           std::string(e.what()).substr(e.field().size() + 2),
-                                       {{"field", field.empty() ? "fault" : field}});
+                        throw spec_error(e);
                     }
-                    send_json(res, 202, {{"fault", {{"id", fault.id}, {"type", fault.type},
-                                                    {"at", fault.at}, {"args", fault.args}}}});
+                    send_json(res, 202, {{"fault", sim::to_json(fault)}});
                 });
 }
 

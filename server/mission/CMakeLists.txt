@@ -12,6 +12,7 @@ add_library(plansim_mission STATIC
   physical_controllers.cpp
   plan_graph.cpp
   plan_monitor.cpp
+  planner_json.cpp
   pose_sensing.cpp
   simulated_world.cpp
   symbolic_controller.cpp

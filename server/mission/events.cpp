@@ -20,6 +20,12 @@ std::string_view to_string(MissionStatus status) {
     return "unknown";
 }
 
+std::optional<MissionStatus> parse_mission_status(std::string_view word) {
+    for (MissionStatus s : kMissionStatuses)
+        if (to_string(s) == word) return s;
+    return std::nullopt;
+}
+
 bool is_final(MissionStatus status) {
     return status == MissionStatus::succeeded || status == MissionStatus::failed ||
            status == MissionStatus::cancelled || status == MissionStatus::interrupted;

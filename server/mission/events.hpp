@@ -5,9 +5,11 @@
 // replan, plan_invalid, fault_injected, status_changed, mission_finished).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,7 +20,14 @@ namespace plansim::mission {
 
 enum class MissionStatus { queued, planning, executing, replanning, succeeded, failed, cancelled, interrupted };
 
+// Every status, in the order a mission may pass through them: the one list
+// the store, the routes and the OpenAPI document's MissionStatus follow.
+inline constexpr std::array kMissionStatuses = {
+    MissionStatus::queued,    MissionStatus::planning, MissionStatus::executing, MissionStatus::replanning,
+    MissionStatus::succeeded, MissionStatus::failed,   MissionStatus::cancelled, MissionStatus::interrupted};
 std::string_view to_string(MissionStatus status);
+// None for a word that names no status.
+std::optional<MissionStatus> parse_mission_status(std::string_view word);
 bool is_final(MissionStatus status);
 
 struct MissionEvent {

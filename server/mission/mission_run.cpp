@@ -16,6 +16,7 @@
 #include "server/mission/physical_controllers.hpp"
 #include "server/mission/mission_recording.hpp"
 #include "server/mission/plan_monitor.hpp"
+#include "server/mission/planner_json.hpp"
 #include "server/mission/pose_sensing.hpp"
 #include "server/mission/simulated_world.hpp"
 #include "server/mission/symbolic_controller.hpp"
@@ -93,8 +94,8 @@ MissionRun::MissionRun(MissionSpec spec, std::filesystem::path world_dir, std::f
     } else if (spec_.render.video || spec_.render.snapshot_every_s > 0) {
         throw SpecError("render", "world " + world_.name + " has no physical geometry to render");
     } else if (!spec_.faults.empty()) {
-        throw SpecError("faults[0].type", spec_.faults[0].type + " needs a simulated world; " + world_.name +
-                                              " has no physical geometry");
+        throw SpecError("faults[0].type", std::string(sim::to_string(spec_.faults[0].type)) +
+                                              " needs a simulated world; " + world_.name + " has no physical geometry");
     }
     bind_controllers();
     std::filesystem::create_directories(artifact_dir_);
@@ -180,7 +181,7 @@ MissionOutcome MissionRun::run(std::stop_token stop) {
         const std::string why = e.end == Execution::End::plan_done
                                     ? "the plan was carried out but goals are still open"
                                     : e.reason;
-        if (spec_.replan_strategy == "none") return finish(MissionStatus::failed, why, replans);
+        if (spec_.replan_strategy == ReplanStrategy::none) return finish(MissionStatus::failed, why, replans);
         if (replans >= spec_.max_replans)
             return finish(MissionStatus::failed,
                           "re-plan limit of " + std::to_string(spec_.max_replans) + " reached; last: " + why, replans);
@@ -229,14 +230,7 @@ MissionRun::PlanAttempt MissionRun::make_plan(const std::string& cause, const st
                              {"problem_pddl", problem_text},
                              {"status", planner::to_string(result.status)},
                              {"message", result.message},
-                             {"statistics",
-                              {{"grounding_seconds", result.stats.grounding_seconds},
-                               {"search_seconds", result.stats.search_seconds},
-                               {"facts", result.stats.facts},
-                               {"actions", result.stats.actions},
-                               {"evaluated", result.stats.evaluated},
-                               {"expanded", result.stats.expanded},
-                               {"plans_found", result.stats.plan_makespans.size()}}}};
+                             {"statistics", to_json(result.stats)}};
     if (planner::is_solved(result.status) && result.plan) {
         const PlanGraph graph(kb_->domain(), out.problem, *result.plan);
         const std::string plan_text = plan::to_text(*result.plan);
@@ -284,7 +278,7 @@ MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeW
             return {Execution::End::goals_reached, ""};
         }
         std::vector<std::size_t> ready = dispatcher.ready(now);
-        if (!ready.empty() && spec_.replan_strategy == "validate" && kb_->revision() != validated_revision) {
+        if (!ready.empty() && spec_.replan_strategy == ReplanStrategy::validate && kb_->revision() != validated_revision) {
             if (!plan_still_valid(dispatcher, writer)) ready.clear();
             validated_revision = kb_->revision();
         }
@@ -355,40 +349,39 @@ void MissionRun::resume() {
     pause_cv_.notify_all();
 }
 
-void MissionRun::inject_fault(FaultSpec fault) {
-    if (!simulated_) throw SpecError("type", fault.type + " needs a simulated world; " + world_.name + " has none");
-    if (fault.type != "noise" && fault.type != "clear") {
-        nlohmann::json j = fault.args;
-        j["type"] = fault.type;
-        try {
-            sim::parse_fault(j, "fault");  // checks the fields now, on the caller's thread
-        } catch (const std::exception& e) {
-            throw SpecError("fault", e.what());
-        }
+sim::FaultSpec MissionRun::inject_fault(sim::FaultSpec fault) {
+    if (!simulated_)
+        throw SpecError("type", std::string(sim::to_string(fault.type)) + " needs a simulated world; " + world_.name +
+                                    " has none");
+    try {
+        sim::check_fault(fault, simulated_->spec(), "");  // on the caller's thread, so the caller hears of it
+    } catch (const sim::FieldError& e) {
+        throw SpecError(e.field(), e.message());
     }
     std::lock_guard lock(faults_mutex_);
-    injected_.push_back(std::move(fault));
+    // Numbered on from the spec's own faults, so every fault of a mission has its own id.
+    if (fault.id.empty()) fault.id = "fault" + std::to_string(spec_.faults.size() + ++faults_injected_);
+    injected_.push_back(fault);
+    return fault;
 }
 
 void MissionRun::sync_world(KnowledgeWriter& writer) {
     if (!simulated_) return;
-    std::vector<FaultSpec> injected;
+    std::vector<sim::FaultSpec> injected;
     {
         std::lock_guard lock(faults_mutex_);
         injected.swap(injected_);
     }
-    for (FaultSpec& f : injected) {
-        if (f.id.empty()) f.id = "injected" + std::to_string(clock_.now());
+    for (sim::FaultSpec& f : injected) {
+        const std::string type(sim::to_string(f.type));
         try {
-            simulated_->inject(f, "fault " + f.id);
-            log_.record(clock_.now(), "fault_injected", {{"id", f.id}, {"type", f.type}, {"at", f.at}});
+            simulated_->inject(f, "fault");
+            log_.record(clock_.now(), "fault_injected", {{"id", f.id}, {"type", type}, {"at", f.at.value_or(0)}});
         } catch (const SpecError& e) {
-            log_.record(clock_.now(), "fault_rejected", {{"id", f.id}, {"type", f.type}, {"reason", e.what()}});
+            log_.record(clock_.now(), "fault_rejected", {{"id", f.id}, {"type", type}, {"reason", e.what()}});
         }
     }
     simulated_->advance_to(clock_.now());
-    for (const std::string& id : simulated_->apply_due_noise(clock_.now()))
-        log_.record(clock_.now(), "fault_applied", {{"id", id}, {"type", "noise"}});
     for (const sim::SimEvent& e : simulated_->simulation().take_events())
         log_.record(e.time, "sim_" + e.type, {{"detail", e.detail}});
     if (sensing_) sensing_->update(*simulated_, writer);
@@ -412,7 +405,8 @@ void MissionRun::measure_distances(KnowledgeWriter& writer) {
 }
 
 double MissionRun::next_world_change() const {
-    return simulated_ ? simulated_->next_noise_change() : kNever;
+    if (!simulated_) return kNever;
+    return simulated_->simulation().next_fault_at().value_or(kNever);
 }
 
 std::filesystem::path MissionRun::render_snapshot_now() {

@@ -73,7 +73,7 @@ public:
     double sim_time() const { return clock_.now(); }
     // Applied at the next step (or at fault.at if that lies ahead). Throws
     // SpecError for a fault that does not fit (a symbolic world has none).
-    void inject_fault(FaultSpec fault);
+    sim::FaultSpec inject_fault(sim::FaultSpec fault);
     void pause();
     void resume();
     // The knowledge base is synchronised itself; updates posted through it
@@ -138,7 +138,8 @@ private:
     std::vector<Artifact> artifacts_;
 
     std::mutex faults_mutex_;
-    std::vector<FaultSpec> injected_;  // posted by inject_fault, not yet applied
+    std::vector<sim::FaultSpec> injected_;  // posted by inject_fault, not yet applied
+    std::size_t faults_injected_ = 0;
 
     std::mutex pause_mutex_;
     std::condition_variable_any pause_cv_;

@@ -8,9 +8,12 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "sim/faults/fault.hpp"
 
 namespace plansim::mission {
 
@@ -25,14 +28,11 @@ private:
     std::string field_;
 };
 
-// An exogenous event in the simulated world, at sim time `at`. `args` holds the
-// type's own fields ("from"/"to" of block_path, "snr_db" of noise, ...).
-struct FaultSpec {
-    std::string id;  // "fault<N>" when the client gives none
-    double at = 0;
-    std::string type;  // block_path | close_door | clear | noise | kidnap | motor
-    nlohmann::json args = nlohmann::json::object();
-};
+// How the loop answers a world that disagrees with the plan: never re-plan,
+// re-plan when an action fails (the paper's algorithm 1), or also check the
+// rest of the plan against the KB at every step (algorithm 2).
+enum class ReplanStrategy { none, on_failure, validate };
+std::string_view to_string(ReplanStrategy strategy);
 
 struct RenderSpec {
     bool video = false;
@@ -46,14 +46,16 @@ struct MissionSpec {
     std::string world = "campus";
     std::vector<std::string> goals;              // PDDL literals; replace the world problem's goals
     std::optional<std::string> domain, problem;  // PDDL text; replace the world's model
-    std::string replan_strategy = "on_failure";  // none | on_failure | validate
+    ReplanStrategy replan_strategy = ReplanStrategy::on_failure;
     int max_replans = 5;
     double planner_time_limit_s = 10;
     std::optional<std::string> planner_command;  // external planner, "popf {domain} {problem}"
     // The Dispatcher cancels an action running longer than its planned
     // duration times (1 + overrun_fraction).
     double overrun_fraction = 0.5;
-    std::vector<FaultSpec> faults;
+    // Exogenous events in the simulated world, typed once here; each has an
+    // id ("fault<N>" when the client gives none) and a time (0 when none).
+    std::vector<sim::FaultSpec> faults;
     RenderSpec render;
     std::uint64_t seed = 1;
 };

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "planning/pddl/printer.hpp"
+#include "sim/random/seed.hpp"
 
 namespace plansim::mission {
 namespace {
@@ -201,7 +202,7 @@ std::unique_ptr<ActionExecution> SpeakController::execute(const ActionRequest& r
                                                      pddl::format_number(at.x) + ", " + pddl::format_number(at.y) + ")"));
     speech::SpeechChannel& channel = world_.speech(options_.message);
     const speech::Utterance u =
-        channel.say({"", options_.minutes}, {world_.snr_db_at(waypoint)}, seed_ * 1000003ULL + request.id);
+        channel.say({"", options_.minutes}, {world_.snr_db_at(waypoint)}, sim::derive_seed(sim::derive_seed(seed_, sim::SeedStream::speech), request.id));
     const std::string stem = "speech_" + std::to_string(request.id) + "_" + waypoint;
     speech::write_artifacts(u, artifact_dir_, stem);
     add_artifact_("audio", artifact_dir_ / (stem + ".spoken.wav"));

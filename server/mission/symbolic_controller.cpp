@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "sim/random/seed.hpp"
+
 namespace plansim::mission {
 namespace {
 
@@ -56,7 +58,7 @@ SymbolicOptions parse_symbolic_options(const nlohmann::json& options, const std:
 
 std::unique_ptr<ActionExecution> SymbolicController::execute(const ActionRequest& request) {
     // One stream per dispatch: what one action draws does not shift the others.
-    SplitMix random(seed_ * 0x100000001b3ULL + static_cast<std::uint64_t>(request.id));
+    SplitMix random(sim::derive_seed(sim::derive_seed(seed_, sim::SeedStream::symbolic_action), request.id));
     const double stretch = 1 + options_.duration_spread * (2 * random.uniform() - 1);
     const bool fails = random.uniform() < options_.failure_probability;
     return std::make_unique<SymbolicExecution>(request.start_time + request.planned_duration * stretch, fails);

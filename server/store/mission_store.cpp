@@ -6,6 +6,8 @@
 #include <ctime>
 #include <stdexcept>
 
+#include "server/mission/events.hpp"
+
 namespace plansim::server {
 
 std::string wall_time_now() {
@@ -22,7 +24,8 @@ std::string wall_time_now() {
 }
 
 bool is_final_status(const std::string& s) {
-    return s == "succeeded" || s == "failed" || s == "cancelled" || s == "interrupted";
+    const auto status = mission::parse_mission_status(s);
+    return status && mission::is_final(*status);
 }
 
 // A prepared statement, finalized on scope exit; bind() takes 1-based positions.
@@ -265,10 +268,15 @@ std::vector<ArtifactRecord> MissionStore::artifacts(const std::string& id) const
 }
 
 int MissionStore::mark_unfinished_interrupted() {
+    // Started and not final: planning, executing, replanning.
+    std::string started;
+    for (mission::MissionStatus s : mission::kMissionStatuses)
+        if (s != mission::MissionStatus::queued && !mission::is_final(s))
+            started += std::string(started.empty() ? "'" : ", '") + std::string(to_string(s)) + "'";
     std::lock_guard lock(mutex_);
-    Statement(db_, "UPDATE missions SET status = 'interrupted', "
-                   "reason = 'the server stopped before the mission finished', finished_at = ? "
-                   "WHERE status IN ('planning', 'executing', 'replanning')")
+    Statement(db_, ("UPDATE missions SET status = 'interrupted', "
+                    "reason = 'the server stopped before the mission finished', finished_at = ? "
+                    "WHERE status IN (" + started + ")").c_str())
         .bind(1, wall_time_now()).run();
     return sqlite3_changes(db_);
 }

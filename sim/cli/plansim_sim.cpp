@@ -21,7 +21,7 @@ std::vector<FaultSpec> parse_faults(const std::vector<std::string>& texts) {
     try {
       j = nlohmann::json::parse(texts[i]);
     } catch (const nlohmann::json::parse_error& e) {
-      throw FaultError("--fault " + std::to_string(i + 1) + ": not valid JSON: " + e.what());
+      throw FaultError("--fault " + std::to_string(i + 1), std::string("not valid JSON: ") + e.what());
     }
     faults.push_back(parse_fault(j, "--fault " + std::to_string(i + 1)));
   }

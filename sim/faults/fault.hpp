@@ -1,21 +1,23 @@
 // Faults, the exogenous events a mission injects into its world: an obstacle
 // box, a closed door, a blocked corridor, a kidnap, a weakened wheel motor,
-// and `clear`, which undoes an earlier fault. Read from the mission spec's
-// JSON (`{"at": 40.0, "type": "block_path", "from": "wp2", "to": "wp3"}`).
+// noise in a room (what the speech channel hears there), and `clear`, which
+// undoes an earlier fault. Read once, strictly, from the JSON that clients
+// write (`{"at": 40.0, "type": "block_path", "from": "wp2", "to": "wp3"}`),
+// checked against the world before it is accepted, and passed down typed.
 #pragma once
 
+#include "sim/json/object_reader.hpp"
 #include "sim/world/world_spec.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 
 namespace plansim::sim {
 
-enum class FaultType { obstacle, close_door, block_path, clear, kidnap, motor };
+enum class FaultType { obstacle, close_door, block_path, clear, kidnap, motor, noise };
 
 struct FaultSpec {
   std::string id;             // empty: the simulation names it (f1, f2, ...)
@@ -27,14 +29,18 @@ struct FaultSpec {
   std::string door;           // close_door
   std::string from, to;       // block_path: the corridor between these waypoints
   std::string target;         // clear: the fault id to undo (JSON "fault" or "target")
-  std::string waypoint;       // kidnap to this waypoint, when set
+  std::string waypoint;       // kidnap: to this waypoint, when set; noise: at this waypoint
+  std::string room;           // noise: in this room (instead of a waypoint)
+  double snr_db = 0;          // noise: speech over noise in the room, dB
   std::string wheel;          // motor: left or right
   double factor = 1.0;        // motor: share of speed and torque left, in [0, 1]
 };
 
-class FaultError : public std::invalid_argument {
+// A fault that does not fit; field() is the JSON path of the culprit
+// ("faults[2].door").
+class FaultError : public FieldError {
  public:
-  using std::invalid_argument::invalid_argument;
+  using FieldError::FieldError;
 };
 
 // Builders for code that injects faults (the fields above stay readable).
@@ -46,12 +52,21 @@ FaultSpec clear(std::string fault_id);
 FaultSpec kidnap(std::string waypoint);
 FaultSpec kidnap(Pose2 to);
 FaultSpec motor(std::string wheel, double factor);
+FaultSpec noise(std::string waypoint, double snr_db);
 FaultSpec scheduled_at(double time, FaultSpec fault);
 }  // namespace faults
 
-// Throws FaultError naming the field under `where` ("faults[2].door: ...").
-// `noise` is the speech simulation's, not a world fault: it is refused here.
+// Throws FaultError naming the field under `where` ("faults[2].door"); a
+// field the type does not take is an error too.
 FaultSpec parse_fault(const nlohmann::json& value, const std::string& where = "fault");
+// The fault in the form parse_fault reads.
+nlohmann::json to_json(const FaultSpec& fault);
+
+// Throws FaultError naming the field under `where` when the fault names a
+// door, corridor, waypoint or room the world does not have.
+void check_fault(const FaultSpec& fault, const WorldSpec& world, const std::string& where = "fault");
+// The waypoint a noise fault makes noisy (its room's, when it names a room).
+const std::string& noisy_waypoint(const FaultSpec& noise, const WorldSpec& world);
 
 std::string_view to_string(FaultType type);
 

@@ -1,6 +1,7 @@
 #include "sim/navigation/global_planner.hpp"
 
 #include "sim/map/geodesic.hpp"
+#include "sim/random/seed.hpp"
 
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathSimplifier.h>
@@ -81,7 +82,7 @@ std::optional<Vec2> GlobalPlanner::nearest_free(Vec2 p, double radius) const {
   return best;
 }
 
-std::optional<Path> GlobalPlanner::plan(Pose2 from, Pose2 to, std::uint32_t seed) const {
+std::optional<Path> GlobalPlanner::plan(Pose2 from, Pose2 to, std::uint64_t seed) const {
   if (map_.occupied(Vec2{to.x, to.y})) return std::nullopt;
   // A robot pushed into an obstacle's margin (it may touch a wall) starts
   // from the nearest free cell, as move_base's recovery would clear it.
@@ -97,7 +98,7 @@ std::optional<Path> GlobalPlanner::plan(Pose2 from, Pose2 to, std::uint32_t seed
   }
   std::optional<Path> best;
   for (int attempt = 0; attempt < std::max(1, options_.attempts); ++attempt) {
-    auto path = plan_once(from, to, seed + std::uint32_t(attempt) * 7919u);
+    auto path = plan_once(from, to, derive_seed(seed, attempt));
     if (path && (!best || path_length(*path) < path_length(*best))) best = std::move(path);
     // Good enough unless the grid has a path shorter by accept_ratio; the
     // search gives up past that length, so a good path costs little to check.
@@ -108,12 +109,12 @@ std::optional<Path> GlobalPlanner::plan(Pose2 from, Pose2 to, std::uint32_t seed
   return prefix;
 }
 
-std::optional<Path> GlobalPlanner::plan_once(Pose2 from, Pose2 to, std::uint32_t seed) const {
+std::optional<Path> GlobalPlanner::plan_once(Pose2 from, Pose2 to, std::uint64_t seed) const {
   std::lock_guard lock(ompl_seed_lock());
   // Re-seeding after the first plan makes OMPL log that sampling may not be
   // deterministic; it is, as every plan builds its samplers after the seed.
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-  ompl::RNG::setSeed(seed == 0 ? 1 : seed);
+  ompl::RNG::setSeed(std::uint32_t(seed) | 1);  // OMPL takes 32 bits and refuses 0
 
   auto space = std::make_shared<ob::SE2StateSpace>();
   ob::RealVectorBounds bounds(2);

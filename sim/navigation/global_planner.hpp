@@ -28,7 +28,7 @@ struct GlobalPlannerOptions {
   bool simplify = true;
   // RRTConnect may take the long way round a ring of corridors; a path
   // longer than accept_ratio × the grid's shortest is planned again with
-  // the next seed, up to `attempts` times, and the shortest kept.
+  // a seed derived from the next attempt, up to `attempts` times, and the shortest kept.
   int attempts = 4;
   double accept_ratio = 1.25;
   double escape_radius = 0.3;            // m: how far a start in an obstacle's margin may move out
@@ -43,14 +43,14 @@ class GlobalPlanner {
 
   // nullopt when no path was found within the time limit, when the goal's
   // cell is occupied or no free cell lies within escape_radius of the start.
-  std::optional<Path> plan(Pose2 from, Pose2 to, std::uint32_t seed) const;
+  std::optional<Path> plan(Pose2 from, Pose2 to, std::uint64_t seed) const;
 
   // The names `algorithm` accepts.
   static const std::vector<std::string>& algorithms();
 
  private:
   std::optional<Vec2> nearest_free(Vec2 p, double radius) const;
-  std::optional<Path> plan_once(Pose2 from, Pose2 to, std::uint32_t seed) const;
+  std::optional<Path> plan_once(Pose2 from, Pose2 to, std::uint64_t seed) const;
 
   const OccupancyGrid& map_;
   GlobalPlannerOptions options_;

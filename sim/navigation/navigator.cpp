@@ -1,5 +1,7 @@
 #include "sim/navigation/navigator.hpp"
 
+#include "sim/random/seed.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -33,7 +35,7 @@ Navigator::Navigator(const RobotSpec& robot, NavigationOptions options)
     : robot_(robot), options_(options), follower_(robot, options.follower) {}
 
 void Navigator::start(Pose2 goal, std::string goal_name, double now, Pose2 pose, const OccupancyGrid& map,
-                      std::uint32_t seed) {
+                      std::uint64_t seed) {
   status_ = NavigationStatus{NavigationState::running, "planning", std::move(goal_name), goal, now, 0, 0, 0};
   seed_ = seed;
   const std::string name = status_.goal_name.empty() ? where(goal) : status_.goal_name;
@@ -85,7 +87,7 @@ bool Navigator::replan(double now, Pose2 pose, const OccupancyGrid& map, const s
   }
   ++status_.replans;
   const GlobalPlanner planner(map, options_.planner);
-  const auto path = planner.plan(pose, status_.goal, seed_ + std::uint32_t(status_.replans));
+  const auto path = planner.plan(pose, status_.goal, derive_seed(seed_, status_.replans));
   if (!path) {
     finish(NavigationState::blocked, now, why + "; no other path from " + where(pose) + " to " + name);
     return false;

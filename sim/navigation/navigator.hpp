@@ -39,7 +39,7 @@ class Navigator {
   Navigator(const RobotSpec& robot, NavigationOptions options);
 
   // Plans at once, on `map` (the robot's inflated view of the world).
-  void start(Pose2 goal, std::string goal_name, double now, Pose2 pose, const OccupancyGrid& map, std::uint32_t seed);
+  void start(Pose2 goal, std::string goal_name, double now, Pose2 pose, const OccupancyGrid& map, std::uint64_t seed);
   void cancel(double now);
 
   // One control period. `map_changed`: the robot's map differs from the last
@@ -60,7 +60,7 @@ class Navigator {
   NavigationOptions options_;
   PathFollower follower_;
   NavigationStatus status_;
-  std::uint32_t seed_ = 1;
+  std::uint64_t seed_ = 1;
   double deadline_ = 0;
   double best_remaining_ = 0, best_at_ = 0;
   int stalls_ = 0;  // no-progress periods in a row

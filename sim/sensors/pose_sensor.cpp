@@ -5,7 +5,7 @@
 
 namespace plansim::sim {
 
-PoseSensor::PoseSensor(PoseSensorOptions options, double max_speed, std::uint32_t seed)
+PoseSensor::PoseSensor(PoseSensorOptions options, double max_speed, std::uint64_t seed)
     : options_(options), max_speed_(max_speed), random_(seed) {}
 
 PoseEstimate PoseSensor::measure(double time, Pose2 truth) {

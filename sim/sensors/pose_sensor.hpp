@@ -32,7 +32,7 @@ struct PoseJump {
 
 class PoseSensor {
  public:
-  PoseSensor(PoseSensorOptions options, double max_speed, std::uint32_t seed);
+  PoseSensor(PoseSensorOptions options, double max_speed, std::uint64_t seed);
 
   // The estimate at `time` of the true pose; also remembers it for jump detection.
   PoseEstimate measure(double time, Pose2 truth);

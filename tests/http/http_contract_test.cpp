@@ -2,6 +2,7 @@
 // each response checked against web_api/openapi.json.
 #include <gtest/gtest.h>
 
+#include "server/mission/events.hpp"
 #include "tests/http/server_process.hpp"
 
 namespace plansim::http_test {
@@ -51,6 +52,12 @@ TEST(HttpService, HealthAndTheOpenApiDocument) {
     ASSERT_EQ(doc.status, 200);
     EXPECT_EQ(doc.json(), openapi().json());
     EXPECT_EQ(doc.json()["openapi"].get<std::string>().substr(0, 2), "3.");
+}
+
+TEST(HttpService, TheDocumentsStatusesAreTheLoopsStatuses) {
+    std::vector<std::string> ours;
+    for (mission::MissionStatus s : mission::kMissionStatuses) ours.emplace_back(to_string(s));
+    EXPECT_EQ(openapi().json()["components"]["schemas"]["MissionStatus"]["enum"].get<std::vector<std::string>>(), ours);
 }
 
 TEST(HttpService, UnknownPathIs404AndWrongMethodIs405WithAllow) {

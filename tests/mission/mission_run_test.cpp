@@ -249,7 +249,7 @@ TEST(Replanning, OnFailureReplansAfterAFailedAction) {
 TEST(Replanning, NoneFailsTheMissionAtTheFirstFailure) {
     RecordingSink sink;
     MissionSpec spec = exam_spec();
-    spec.replan_strategy = "none";
+    spec.replan_strategy = ReplanStrategy::none;
     MissionRun run(spec, exam_world("flaky", flaky_notify()), testing::artifact_dir("none"), sink);
     const MissionOutcome outcome = run.run({});
     EXPECT_EQ(outcome.status, MissionStatus::failed);
@@ -283,10 +283,11 @@ struct ExogenousRun {
     std::vector<nlohmann::json> plans;
 };
 
-void run_with_corridor_closed(const std::string& strategy, ExogenousRun& out) {
+void run_with_corridor_closed(ReplanStrategy strategy, ExogenousRun& out) {
     MissionSpec spec = exam_spec();
     spec.replan_strategy = strategy;
-    MissionRun run(spec, testing::test_world("exam_symbolic"), testing::artifact_dir("exogenous_" + strategy), out.sink);
+    MissionRun run(spec, testing::test_world("exam_symbolic"),
+                   testing::artifact_dir("exogenous_" + std::string(to_string(strategy))), out.sink);
     bool posted = false;
     out.sink.on_each = [&](const MissionEvent& e) {
         if (e.type == "plan_found" && out.closed.empty())
@@ -304,7 +305,7 @@ void run_with_corridor_closed(const std::string& strategy, ExogenousRun& out) {
 
 TEST(Replanning, ValidateCatchesAnExogenousChangeBeforeDispatch) {
     ExogenousRun r;
-    run_with_corridor_closed("validate", r);
+    run_with_corridor_closed(ReplanStrategy::validate, r);
     ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason;
     ASSERT_EQ(r.closed.size(), 3u);
     const std::string corridor = "(connected " + r.closed[1] + " " + r.closed[2] + ")";
@@ -326,7 +327,7 @@ TEST(Replanning, ValidateCatchesAnExogenousChangeBeforeDispatch) {
 
 TEST(Replanning, OnFailureFindsTheSameChangeOnlyAtDispatch) {
     ExogenousRun r;
-    run_with_corridor_closed("on_failure", r);
+    run_with_corridor_closed(ReplanStrategy::on_failure, r);
     ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason;
     const auto refused = r.sink.of_type("precondition_false");
     ASSERT_EQ(refused.size(), 1u);

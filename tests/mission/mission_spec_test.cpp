@@ -22,7 +22,7 @@ TEST(MissionSpec, EmptyBodyIsTheWorldsDefaultMission) {
     EXPECT_EQ(spec.world, "campus");
     EXPECT_TRUE(spec.goals.empty());
     EXPECT_FALSE(spec.domain);
-    EXPECT_EQ(spec.replan_strategy, "on_failure");
+    EXPECT_EQ(spec.replan_strategy, ReplanStrategy::on_failure);
     EXPECT_EQ(spec.max_replans, 5);
     EXPECT_EQ(spec.seed, 1u);
     EXPECT_FALSE(spec.render.video);
@@ -41,16 +41,20 @@ TEST(MissionSpec, ReadsEveryField) {
       "seed": 7})json");
     const MissionSpec spec = parse_mission_spec(body);
     EXPECT_EQ(spec.goals.size(), 2u);
-    EXPECT_EQ(spec.replan_strategy, "validate");
+    EXPECT_EQ(spec.replan_strategy, ReplanStrategy::validate);
     EXPECT_EQ(spec.max_replans, 2);
     EXPECT_DOUBLE_EQ(spec.planner_time_limit_s, 3);
     EXPECT_EQ(*spec.planner_command, "popf {domain} {problem}");
     EXPECT_DOUBLE_EQ(spec.overrun_fraction, 0.25);
     ASSERT_EQ(spec.faults.size(), 2u);
     EXPECT_EQ(spec.faults[0].id, "fault1");
-    EXPECT_EQ(spec.faults[0].args, json({{"from", "wp2"}, {"to", "wp3"}}));
+    EXPECT_EQ(spec.faults[0].type, sim::FaultType::block_path);
+    EXPECT_EQ(spec.faults[0].from, "wp2");
+    EXPECT_EQ(spec.faults[0].to, "wp3");
     EXPECT_EQ(spec.faults[1].id, "loud");
-    EXPECT_DOUBLE_EQ(spec.faults[1].args["snr_db"].get<double>(), -5);
+    EXPECT_EQ(spec.faults[1].type, sim::FaultType::noise);
+    EXPECT_EQ(spec.faults[1].waypoint, "wp3");
+    EXPECT_DOUBLE_EQ(spec.faults[1].snr_db, -5);
     EXPECT_TRUE(spec.render.video);
     EXPECT_EQ(spec.render.camera, "lobby");
     EXPECT_EQ(spec.seed, 7u);
@@ -60,7 +64,7 @@ TEST(MissionSpec, ReadsEveryField) {
 }
 
 TEST(MissionSpec, ErrorsNameTheField) {
-    EXPECT_EQ(error_field(json::array()), "(mission spec)");
+    EXPECT_EQ(error_field(json::array()), "body");
     EXPECT_EQ(error_field({{"wrold", "campus"}}), "wrold");
     EXPECT_EQ(error_field({{"world", 3}}), "world");
     EXPECT_EQ(error_field({{"world", "../etc"}}), "world");
@@ -76,9 +80,14 @@ TEST(MissionSpec, ErrorsNameTheField) {
     EXPECT_EQ(error_field({{"faults", {{{"at", 1}}}}}), "faults[0].type");
     EXPECT_EQ(error_field({{"faults", {{{"at", -1}, {"type", "noise"}}}}}), "faults[0].at");
     EXPECT_EQ(error_field({{"faults", {{{"type", "earthquake"}}}}}), "faults[0].type");
+    // A field the fault's type does not take is a typo, not an extra.
+    EXPECT_EQ(error_field({{"faults", {{{"type", "close_door"}, {"door", "door3"}, {"dor", "door3"}}}}}), "faults[0].dor");
+    EXPECT_EQ(error_field({{"faults", {{{"type", "noise"}, {"room", "room3"}}}}}), "faults[0].snr_db");
+    EXPECT_EQ(error_field({{"faults", {{{"type", "motor"}, {"wheel", "left"}, {"factor", 1.5}}}}}), "faults[0].factor");
     EXPECT_EQ(error_field({{"render", {{"fps", "ten"}}}}), "render.fps");
     EXPECT_EQ(error_field({{"render", {{"width", 1}}}}), "render.width");
     EXPECT_EQ(error_field({{"seed", -3}}), "seed");
+    EXPECT_EQ(error_field({{"render", {{"video", "yes"}}}}), "render.video");
 }
 
 TEST(MissionSpec, MessageSaysWhatIsExpected) {

@@ -28,13 +28,55 @@ TEST(SimFaults, ParsesTheMissionSpecForms) {
   EXPECT_EQ(parse_fault(nlohmann::json::parse(R"({"type": "clear", "fault": "f1"})")).target, "f1");
 }
 
+TEST(SimFaults, WritesWhatItReads) {
+  for (const char* text : {R"({"at": 40.0, "type": "block_path", "from": "wp2", "to": "wp3", "id": "b"})",
+                           R"({"type": "kidnap", "to": [1, 2, 0.5]})", R"({"type": "noise", "room": "room3", "snr_db": -5})",
+                           R"({"type": "obstacle", "pose": [1, 2, 0], "size": [0.5, 0.6, 0.8]})"}) {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    EXPECT_EQ(to_json(parse_fault(j)), j) << text;
+  }
+}
+
+TEST(SimFaults, NamesAreCheckedAgainstTheWorld) {
+  const WorldSpec& world = testing::campus()->spec();
+  const auto error_in_world = [&](const char* text) {
+    try {
+      check_fault(parse_fault(nlohmann::json::parse(text), "faults[0]"), world, "faults[0]");
+    } catch (const FaultError& e) {
+      return e.field();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(error_in_world(R"({"type": "close_door", "door": "door9"})"), "faults[0].door");
+  EXPECT_EQ(error_in_world(R"({"type": "block_path", "from": "wp2", "to": "wp42"})"), "faults[0].to");
+  EXPECT_EQ(error_in_world(R"({"type": "noise", "room": "attic", "snr_db": 0})"), "faults[0].room");
+  EXPECT_EQ(error_in_world(R"({"type": "kidnap", "to": "wp99"})"), "faults[0].to");
+  EXPECT_EQ(error_in_world(R"({"type": "close_door", "door": "door3"})"), "accepted");
+}
+
+TEST(SimFaults, NoiseIsHeardWhereItIsAndClearedByClear) {
+  Simulation sim(testing::campus());
+  EXPECT_EQ(sim.snr_db_at("wp3"), 30);
+  const std::string id = sim.inject(faults::noise("wp3", -5));
+  EXPECT_EQ(sim.snr_db_at("wp3"), -5);
+  EXPECT_EQ(sim.snr_db_at("wp2"), 30);
+  sim.inject(faults::clear(id));
+  EXPECT_EQ(sim.snr_db_at("wp3"), 30);
+  sim.inject(faults::scheduled_at(1.0, faults::noise("wp2", 3)));
+  EXPECT_EQ(sim.next_fault_at(), 1.0);
+  sim.advance(1.01);
+  EXPECT_EQ(sim.snr_db_at("wp2"), 3);
+  EXPECT_FALSE(sim.next_fault_at());
+}
+
 TEST(SimFaults, ErrorsNameTheField) {
-  EXPECT_EQ(error_of(R"({"type": "close_door"})"), "faults[0].door: missing");
-  EXPECT_EQ(error_of(R"({"type": "motor", "wheel": "middle", "factor": 1})"), "faults[0].wheel: expected 'left' or 'right'");
-  EXPECT_EQ(error_of(R"({"type": "motor", "wheel": "left", "factor": 2})"), "faults[0].factor: must lie in [0, 1]");
-  EXPECT_NE(error_of(R"({"type": "flood"})").find("faults[0].type: unknown fault type 'flood'"), std::string::npos);
-  EXPECT_NE(error_of(R"({"type": "noise", "waypoint": "wp3"})").find("speech fault"), std::string::npos);
-  EXPECT_EQ(error_of(R"({"type": "block_path", "from": "wp2", "to": "wp3", "at": -1})"), "faults[0].at: must not be negative");
+  EXPECT_EQ(error_of(R"({"type": "close_door"})"), "faults[0].door: is required");
+  EXPECT_EQ(error_of(R"({"type": "motor", "wheel": "middle", "factor": 1})"), "faults[0].wheel: must be \"left\" or \"right\"");
+  EXPECT_EQ(error_of(R"({"type": "motor", "wheel": "left", "factor": 2})"), "faults[0].factor: must be between 0 and 1");
+  EXPECT_NE(error_of(R"({"type": "flood"})").find("faults[0].type: must be one of obstacle, "), std::string::npos);
+  EXPECT_EQ(error_of(R"({"type": "noise", "waypoint": "wp3"})"), "faults[0].snr_db: is required: speech over noise, in dB");
+  EXPECT_EQ(error_of(R"({"type": "block_path", "from": "wp2", "to": "wp3", "at": -1})"), "faults[0].at: must be between 0 and 1000000000");
+  EXPECT_EQ(error_of(R"({"type": "block_path", "from": "wp2", "to": "wp3", "extra": {"a": 1}})"), "faults[0].extra: unknown field");
 }
 
 TEST(SimFaults, UnknownNamesAreRefusedWhenInjected) {
