@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/world/world.hpp"
+#include "sim/loaded_world.hpp"
 
 namespace plansim::server {
 

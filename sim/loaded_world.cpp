@@ -1,4 +1,4 @@
-#include "sim/world/world.hpp"
+#include "sim/loaded_world.hpp"
 
 namespace plansim::sim {
 

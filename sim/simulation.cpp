@@ -1,6 +1,6 @@
 #include "sim/simulation.hpp"
 
-#include "sim/seed.hpp"
+#include "sim/random/seed.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -11,7 +11,7 @@
 #include "sim/navigation/navigator.hpp"
 #include "sim/physics/physics_world.hpp"
 #include "sim/sensors/pose_sensor.hpp"
-#include "sim/world/world.hpp"
+#include "sim/loaded_world.hpp"
 
 #include <cstdint>
 #include <map>

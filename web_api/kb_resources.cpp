@@ -114,9 +114,9 @@ json kb_operator(const knowledge::KnowledgeBase& kb, const std::string& name) {
 }
 
 json kb_query(const knowledge::KnowledgeBase& kb, const json& body) {
-    JsonFields fields(body, "");
-    fields.refuse_unknown({"items"});
+    sim::ObjectReader fields(body, "");
     const json* items = fields.find("items");
+    fields.finish();
     if (!items || !items->is_array() || items->empty())
         throw ApiError::invalid_field("items", "must be a non-empty array of PDDL conditions");
     std::vector<std::string> texts_in;

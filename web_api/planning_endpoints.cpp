@@ -24,9 +24,9 @@ struct Model {
     pddl::Problem problem;
 };
 
-Model read_model(const JsonFields& fields, const PlanningLimits& limits) {
-    std::string domain_text = fields.required_string("domain", limits.max_pddl_bytes);
-    std::string problem_text = fields.required_string("problem", limits.max_pddl_bytes);
+Model read_model(sim::ObjectReader& fields, const PlanningLimits& limits) {
+    std::string domain_text = bounded_string(fields, "domain", limits.max_pddl_bytes);
+    std::string problem_text = bounded_string(fields, "problem", limits.max_pddl_bytes);
     Model m;
     try {
         m.domain = pddl::parse_domain(domain_text, "domain");
@@ -53,13 +53,11 @@ nlohmann::json step_json(const plan::PlanStep& step) {
     return j;
 }
 
-
 }  // namespace
 
 nlohmann::json plan_endpoint(const nlohmann::json& body, const PlanningLimits& limits,
                              const std::atomic<bool>* cancel) {
-    JsonFields fields(body, "");
-    fields.refuse_unknown({"domain", "problem", "time_limit_s", "seed", "anytime"});
+    sim::ObjectReader fields(body, "");
     Model m = read_model(fields, limits);
     planner::PlannerOptions options;
     options.time_limit_s = fields.number("time_limit_s", 0.001, limits.max_time_limit_s)
@@ -67,6 +65,7 @@ nlohmann::json plan_endpoint(const nlohmann::json& body, const PlanningLimits& l
     options.seed = static_cast<std::uint64_t>(
         fields.integer("seed", 0, std::numeric_limits<std::int64_t>::max()).value_or(1));
     options.anytime = fields.boolean("anytime").value_or(true);
+    fields.finish();
     options.cancel = cancel;
 
     planner::PlanResult r = planner::solve(m.domain, m.problem, options);
@@ -84,10 +83,10 @@ nlohmann::json plan_endpoint(const nlohmann::json& body, const PlanningLimits& l
 }
 
 nlohmann::json validate_endpoint(const nlohmann::json& body, const PlanningLimits& limits) {
-    JsonFields fields(body, "");
-    fields.refuse_unknown({"domain", "problem", "plan"});
+    sim::ObjectReader fields(body, "");
     Model m = read_model(fields, limits);
-    std::string plan_text = fields.required_string("plan", limits.max_pddl_bytes);
+    std::string plan_text = bounded_string(fields, "plan", limits.max_pddl_bytes);
+    fields.finish();
     plan::Plan plan;
     try {
         plan = plan::parse_plan(plan_text, "plan", {.planner_output = true});

@@ -1,8 +1,6 @@
 #include "web_api/request_json.hpp"
 
-#include <algorithm>
 #include <charconv>
-#include <cmath>
 
 #include "web_api/error.hpp"
 
@@ -27,82 +25,13 @@ nlohmann::json parse_json_body(std::string_view content_type, std::string_view b
     }
 }
 
-JsonFields::JsonFields(const nlohmann::json& object, std::string path)
-    : object_(object), path_(std::move(path)) {
-    if (!object_.is_object())
-        throw ApiError::invalid_field(path_.empty() ? "body" : path_, "must be an object");
-}
-
-std::string JsonFields::path_of(const std::string& key) const {
-    return path_.empty() ? key : path_ + "." + key;
-}
-
-const nlohmann::json* JsonFields::find(const std::string& key) const {
-    auto it = object_.find(key);
-    if (it == object_.end() || it->is_null()) return nullptr;
-    return &*it;
-}
-
-std::optional<std::string> JsonFields::string(const std::string& key,
-                                              std::size_t max_length) const {
-    const nlohmann::json* v = find(key);
-    if (!v) return std::nullopt;
-    if (!v->is_string()) throw ApiError::invalid_field(path_of(key), "must be a string");
-    const auto& s = v->get_ref<const std::string&>();
+std::string bounded_string(sim::ObjectReader& fields, const std::string& key, std::size_t max_length) {
+    const std::string s = fields.required_string(key);
     if (s.size() > max_length)
         throw ApiError(413, "too_large",
-                       path_of(key) + ": longer than the limit of " +
-                           std::to_string(max_length) + " bytes",
-                       {{"field", path_of(key)}, {"limit", max_length}});
+                       fields.path_of(key) + ": longer than the limit of " + std::to_string(max_length) + " bytes",
+                       {{"field", fields.path_of(key)}, {"limit", max_length}});
     return s;
-}
-
-std::string JsonFields::required_string(const std::string& key, std::size_t max_length) const {
-    auto s = string(key, max_length);
-    if (!s) throw ApiError::invalid_field(path_of(key), "is required");
-    return *s;
-}
-
-std::optional<double> JsonFields::number(const std::string& key, double min, double max) const {
-    const nlohmann::json* v = find(key);
-    if (!v) return std::nullopt;
-    if (!v->is_number()) throw ApiError::invalid_field(path_of(key), "must be a number");
-    double d = v->get<double>();
-    if (!std::isfinite(d) || d < min || d > max) {
-        char range[96];
-        std::snprintf(range, sizeof range, "must be between %g and %g", min, max);
-        throw ApiError::invalid_field(path_of(key), range);
-    }
-    return d;
-}
-
-std::optional<std::int64_t> JsonFields::integer(const std::string& key, std::int64_t min,
-                                                std::int64_t max) const {
-    const nlohmann::json* v = find(key);
-    if (!v) return std::nullopt;
-    if (!v->is_number_integer())
-        throw ApiError::invalid_field(path_of(key), "must be an integer");
-    if (v->is_number_unsigned() && v->get<std::uint64_t>() > static_cast<std::uint64_t>(max))
-        throw ApiError::invalid_field(path_of(key), "must be at most " + std::to_string(max));
-    std::int64_t i = v->get<std::int64_t>();
-    if (i < min || i > max)
-        throw ApiError::invalid_field(path_of(key), "must be between " + std::to_string(min) +
-                                                        " and " + std::to_string(max));
-    return i;
-}
-
-std::optional<bool> JsonFields::boolean(const std::string& key) const {
-    const nlohmann::json* v = find(key);
-    if (!v) return std::nullopt;
-    if (!v->is_boolean()) throw ApiError::invalid_field(path_of(key), "must be true or false");
-    return v->get<bool>();
-}
-
-void JsonFields::refuse_unknown(std::initializer_list<std::string_view> known) const {
-    for (const auto& [key, value] : object_.items()) {
-        if (std::find(known.begin(), known.end(), key) == known.end())
-            throw ApiError::invalid_field(path_of(key), "is not a known field");
-    }
 }
 
 std::int64_t query_integer(const std::string& name, const std::string& text, bool present,

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "sim/json/object_reader.hpp"
 #include "web_api/error.hpp"
 
 namespace plansim::web_api {
@@ -21,6 +22,8 @@ void send_exception(httplib::Response& res, std::exception_ptr error) {
         if (e.details().contains("retry_after_s"))
             res.set_header("Retry-After", std::to_string(e.details()["retry_after_s"].get<int>()));
         send_json(res, e.status(), e.body());
+    } catch (const sim::FieldError& e) {  // a request field that does not fit, read by sim's ObjectReader
+        send_exception(res, std::make_exception_ptr(ApiError::invalid_field(e.field(), e.message())));
     } catch (const std::exception& e) {
         spdlog::error("internal error: {}", e.what());
         send_json(res, 500, error_body("internal", e.what()));

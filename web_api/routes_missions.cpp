@@ -327,9 +327,10 @@ void add_kb_routes(Router& router, std::shared_ptr<Missions> ms) {
         auto text_of = [field](const httplib::Request& req) {
             if (req.has_param(field)) return req.get_param_value(field);
             json body = json_body(req);
-            JsonFields fields(body, "");
-            fields.refuse_unknown({field});
-            return fields.required_string(field, 1 << 16);
+            sim::ObjectReader fields(body, "");
+            std::string text = bounded_string(fields, field, 1 << 16);
+            fields.finish();
+            return text;
         };
         router.post(base + path, [ms, item, text_of](const httplib::Request& req, httplib::Response& res) {
             std::string text = text_of(req);

@@ -406,7 +406,11 @@ void MissionRun::measure_distances(KnowledgeWriter& writer) {
 
 double MissionRun::next_world_change() const {
     if (!simulated_) return kNever;
-    return simulated_->simulation().next_fault_at().value_or(kNever);
+    const sim::Simulation& sim = simulated_->simulation();
+    // A fault due now is applied by the simulation's next step, so the clock
+    // must move on by at least one.
+    const auto due = sim.next_fault_at();
+    return due ? std::max(*due, sim.time() + sim.step_size()) : kNever;
 }
 
 std::filesystem::path MissionRun::render_snapshot_now() {

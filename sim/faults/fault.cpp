@@ -96,7 +96,7 @@ json pose_json(Pose2 p) { return json::array({p.x, p.y, p.yaw}); }
 
 }  // namespace
 
-FaultSpec parse_fault(const json& value, const std::string& where) {
+FaultSpec parse_fault(const json& value, const std::string& where) try {
   ObjectReader r(value, where);
   FaultSpec f;
   f.type = type_of(r);
@@ -105,6 +105,10 @@ FaultSpec parse_fault(const json& value, const std::string& where) {
   read_fields(r, f);
   r.finish();
   return f;
+} catch (const FaultError&) {
+  throw;
+} catch (const FieldError& e) {  // the reader's own errors are a fault's errors here
+  throw FaultError(e.field(), e.message());
 }
 
 json to_json(const FaultSpec& f) {

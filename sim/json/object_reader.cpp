@@ -1,11 +1,16 @@
 #include "sim/json/object_reader.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 namespace plansim::sim {
 namespace {
 
-std::string shortest(double d) { return nlohmann::json(d).dump(); }
+std::string shortest(double d) {
+  char out[32];
+  std::snprintf(out, sizeof out, "%.15g", d);
+  return out;
+}
 
 }  // namespace
 
@@ -45,7 +50,7 @@ std::optional<std::string> ObjectReader::string(const std::string& key) {
 
 std::string ObjectReader::required_string(const std::string& key) {
   auto s = string(key);
-  if (!s || s->empty()) fail(key, "is required");
+  if (!s) fail(key, "is required");
   return *s;
 }
 

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/json/object_reader.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -12,40 +14,38 @@ namespace {
 
 using nlohmann::json;
 
-// Reads fields of one JSON object, each error naming the path to the field.
+// The geometry readers of world.json (poses, boxes, lists of named things)
+// over sim's one ObjectReader; a FieldError becomes a WorldFileError naming
+// the file in parse_world_spec. world.json is shared with mission/'s and
+// render/'s readers, so no object here refuses the fields it does not read.
 class Reader {
  public:
-  Reader(const json& value, std::string path, const std::filesystem::path& file)
-      : value_(value), path_(std::move(path)), file_(file) {
-    if (!value_.is_object()) fail("expected an object");
-  }
+  Reader(const json& value, std::string path) : fields_(value, std::move(path)) {}
 
-  [[noreturn]] void fail(const std::string& what) const { fail_at(path_, what); }
-  [[noreturn]] void fail_at(const std::string& path, const std::string& what) const {
-    throw WorldFileError(file_.string() + ": " + (path.empty() ? "(top level)" : path) + ": " + what);
-  }
+  [[noreturn]] void fail_at(const std::string& path, const std::string& what) const { fail_field(path, what); }
 
-  std::string field_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-  bool has(const std::string& key) const { return value_.contains(key); }
+  std::string field_path(const std::string& key) const { return fields_.path_of(key); }
+  bool has(const std::string& key) const { return fields_.has(key); }
 
   const json& get(const std::string& key) const {
-    if (!value_.contains(key)) fail_at(field_path(key), "missing");
-    return value_.at(key);
+    const json* v = fields_.find(key);
+    if (!v) fail_at(field_path(key), "missing");
+    return *v;
   }
 
   std::string string(const std::string& key) const {
-    const json& v = get(key);
-    if (!v.is_string() || v.get<std::string>().empty()) fail_at(field_path(key), "expected a non-empty string");
-    return v.get<std::string>();
+    const auto s = fields_.string(key);
+    if (!s || s->empty()) fail_at(field_path(key), s ? "expected a non-empty string" : "missing");
+    return *s;
   }
   std::string string_or(const std::string& key, const std::string& fallback) const {
     return has(key) ? string(key) : fallback;
   }
 
   double number(const std::string& key) const {
-    const json& v = get(key);
-    if (!v.is_number() || !std::isfinite(v.get<double>())) fail_at(field_path(key), "expected a number");
-    return v.get<double>();
+    const auto d = fields_.number(key);
+    if (!d) fail_at(field_path(key), "missing");
+    return *d;
   }
   double number_or(const std::string& key, double fallback) const { return has(key) ? number(key) : fallback; }
   double positive(const std::string& key) const {
@@ -81,18 +81,11 @@ class Reader {
     if (!required && !has(key)) return;
     const json& v = get(key);
     if (!v.is_array()) fail_at(field_path(key), "expected an array");
-    for (std::size_t i = 0; i < v.size(); ++i)
-      f(Reader(v[i], field_path(key) + "[" + std::to_string(i) + "]", file_));
+    for (std::size_t i = 0; i < v.size(); ++i) f(Reader(v[i], field_path(key) + "[" + std::to_string(i) + "]"));
   }
 
-  const std::filesystem::path& file() const { return file_; }
-  const std::string& path() const { return path_; }
-  const json& value() const { return value_; }
-
  private:
-  const json& value_;
-  std::string path_;
-  const std::filesystem::path& file_;
+  mutable ObjectReader fields_;  // reading marks a field as read, which nothing here asks about
 };
 
 std::filesystem::path resolve(const std::filesystem::path& file, const std::string& relative) {
@@ -175,7 +168,7 @@ void read_model(const Reader& r, WorldSpec& w) {
     const json& cs = r.get("controllers");
     if (!cs.is_object()) r.fail_at("controllers", "expected an object: operator -> controller");
     for (const auto& [op, value] : cs.items()) {
-      const Reader c(value, "controllers." + op, r.file());
+      const Reader c(value, "controllers." + op);
       ControllerSpec spec{c.string("type"), c.string_or("message", "")};
       if (spec.type != "navigate" && spec.type != "speak" && spec.type != "symbolic")
         c.fail_at(c.field_path("type"), "unknown controller type '" + spec.type + "' (known: navigate, speak, symbolic)");
@@ -187,6 +180,26 @@ void read_model(const Reader& r, WorldSpec& w) {
   });
 }
 
+WorldSpec read_world(const json& root, const std::filesystem::path& file) {
+  const Reader r(root, "");
+  WorldSpec w;
+  w.file = std::filesystem::absolute(file).lexically_normal();
+  w.name = r.string("name");
+  w.description = r.string_or("description", "");
+  read_meshes(r, w);
+  const Reader bounds(r.get("bounds"), "bounds");
+  w.bounds_min = bounds.vec2("min");
+  w.bounds_max = bounds.vec2("max");
+  if (w.bounds_min.x >= w.bounds_max.x || w.bounds_min.y >= w.bounds_max.y) bounds.fail_at("bounds.max", "must exceed min");
+  const Reader robot(r.get("robot"), "robot");
+  w.robot_name = robot.string("name");
+  w.robot_start = robot.pose("start");
+  read_places(r, w);
+  read_views(r, w);
+  read_model(r, w);
+  return w;
+}
+
 }  // namespace
 
 WorldSpec parse_world_spec(std::string_view text, const std::filesystem::path& file) {
@@ -196,23 +209,11 @@ WorldSpec parse_world_spec(std::string_view text, const std::filesystem::path& f
   } catch (const json::parse_error& e) {
     throw WorldFileError(file.string() + ": not valid JSON: " + e.what());
   }
-  const Reader r(root, "", file);
-  WorldSpec w;
-  w.file = std::filesystem::absolute(file).lexically_normal();
-  w.name = r.string("name");
-  w.description = r.string_or("description", "");
-  read_meshes(r, w);
-  const Reader bounds(r.get("bounds"), "bounds", file);
-  w.bounds_min = bounds.vec2("min");
-  w.bounds_max = bounds.vec2("max");
-  if (w.bounds_min.x >= w.bounds_max.x || w.bounds_min.y >= w.bounds_max.y) bounds.fail_at("bounds.max", "must exceed min");
-  const Reader robot(r.get("robot"), "robot", file);
-  w.robot_name = robot.string("name");
-  w.robot_start = robot.pose("start");
-  read_places(r, w);
-  read_views(r, w);
-  read_model(r, w);
-  return w;
+  try {
+    return read_world(root, file);
+  } catch (const FieldError& e) {
+    throw WorldFileError(file.string() + ": " + e.what());
+  }
 }
 
 WorldSpec load_world_spec(const std::filesystem::path& file) {

@@ -228,7 +228,7 @@ TEST(CampusScenario, NoisyRoomIsNotifiedAgainOnceQuiet) {
     run_campus(nlohmann::json::parse(R"({"faults": [{"id": "loud", "at": 0, "type": "noise", "waypoint": "wp3", "snr_db": -5}]})"),
                "campus_noisy", r, [](MissionRun& run, const MissionEvent& e) {
                    if (e.type == "action_failed" && e.data["action"] == "(notify_waypoint kenny wp3)")
-                       run.inject_fault({"quiet", 0, "clear", {{"fault", "loud"}}});
+                       run.inject_fault(sim::faults::clear("loud"));
                });
     ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason << "\n" << r.trouble();
     const auto failed = r.sink.of_type("action_failed");

@@ -55,7 +55,7 @@ TEST(SimCli, ErrorsNameTheirCause) {
   EXPECT_NE(missing.out.find("/nonexistent/world.json"), std::string::npos) << missing.out;
   const Result fault = run("drive " + world + " --fault '{\"type\":\"close_door\"}' wp1");
   EXPECT_EQ(fault.status, 2);
-  EXPECT_NE(fault.out.find("--fault 1.door: missing"), std::string::npos) << fault.out;
+  EXPECT_NE(fault.out.find("--fault 1.door: is required"), std::string::npos) << fault.out;
   const Result waypoint = run("drive " + world + " wp9");
   EXPECT_EQ(waypoint.status, 2);
   EXPECT_NE(waypoint.out.find("no waypoint 'wp9'"), std::string::npos) << waypoint.out;
