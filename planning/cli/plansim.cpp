@@ -1,4 +1,4 @@
-// plansim: the command-line face of planning/ (DESIGN.md, "Command line").
+// plansim: the command-line face of planning/ (docs/architecture.md, "Command line").
 // Scripts outside the project call it, so subcommands, output lines and exit
 // codes are a contract:
 //

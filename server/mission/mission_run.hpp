@@ -1,4 +1,4 @@
-// One mission: the closed loop of DESIGN.md on the sim clock. The knowledge
+// One mission: the closed loop of docs/architecture.md ("The loop, exactly") on the sim clock. The knowledge
 // base is loaded from the world's (or the mission's own) domain and problem,
 // the mission's goals are posted, a problem is generated and planned, the plan
 // is dispatched, the controllers act, effects and sensed facts update the

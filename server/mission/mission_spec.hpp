@@ -1,4 +1,4 @@
-// What a client asks of a mission (the body of POST /missions, DESIGN.md's
+// What a client asks of a mission (the body of POST /missions, docs/architecture.md's
 // "Mission spec"), read strictly: every field is optional, but a field that is
 // present must have the right type and value, and a field nobody knows is an
 // error, so that a typo never silently runs the default mission.

@@ -1,4 +1,4 @@
-// The one clock of a mission (DESIGN.md, "Time"). It moves only when the loop
+// The one clock of a mission (docs/architecture.md, "Time"). It moves only when the loop
 // moves it, to the next moment something happens, so a mission runs as fast as
 // the CPU allows and two runs with one seed see the same times. Nothing in a
 // mission sleeps on the wall clock.

@@ -1,5 +1,5 @@
 // The plansim command line as scripts see it: the built binary run on good and
-// bad inputs, its stdout, stderr and exit code checked (DESIGN.md, "Command line").
+// bad inputs, its stdout, stderr and exit code checked (docs/architecture.md, "Command line").
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
