@@ -7,7 +7,7 @@ set -euo pipefail
 
 packages=(
   # toolchain
-  build-essential cmake pkg-config git ca-certificates
+  build-essential cmake pkg-config git ca-certificates clang-format
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # core libraries: JSON, command line, logging
