@@ -8,8 +8,8 @@ namespace plansim::heuristic {
 
 using grounding::Expr;
 using grounding::NumericCondition;
-using search::Snap;
-using search::SnapKind;
+using temporal::Snap;
+using temporal::SnapKind;
 
 namespace {
 
@@ -139,7 +139,7 @@ int RelaxedPlanHeuristic::add_long_supports() {
             if (w == windows.end()) continue;
             LongSupport support{f, d, first + static_cast<int>(ids.size()), {}};
             for (const auto& [action, length] : w->second)
-                if (length < d + 2 * search::kEpsilon) support.short_windows.push_back(action);
+                if (length < d + 2 * temporal::kEpsilon) support.short_windows.push_back(action);
             if (support.short_windows.empty()) continue;
             auto [it, fresh] = ids.try_emplace({f, d}, support.id);
             if (fresh) long_supports_.push_back(std::move(support));
@@ -209,7 +209,7 @@ bool RelaxedPlanHeuristic::numeric_ok(const RelaxedAction& a) const {
     return true;
 }
 
-void RelaxedPlanHeuristic::reset(const search::TemporalState& s) {
+void RelaxedPlanHeuristic::reset(const temporal::TemporalState& s) {
     const size_t n = consumers_.lists();
     fact_layer_.assign(n, kUnreached);
     fact_achiever_.assign(n, -1);
@@ -254,7 +254,7 @@ void RelaxedPlanHeuristic::reset(const search::TemporalState& s) {
 
 // "p for at least d" holds now (layer 0) when p does and no running short
 // window is what holds it; a timed literal's p (layer 1) lasts.
-void RelaxedPlanHeuristic::reach_long_support(const LongSupport& support, const search::TemporalState& s,
+void RelaxedPlanHeuristic::reach_long_support(const LongSupport& support, const temporal::TemporalState& s,
                                               int layer) {
     if (layer == 1) {
         if (s.facts.test(support.fact)) return;
@@ -267,7 +267,7 @@ void RelaxedPlanHeuristic::reach_long_support(const LongSupport& support, const 
         return;
     }
     if (fact_layer_[support.fact] != 0) return;
-    const bool held_by_short = std::any_of(s.running.begin(), s.running.end(), [&](const search::RunningAction& r) {
+    const bool held_by_short = std::any_of(s.running.begin(), s.running.end(), [&](const temporal::RunningAction& r) {
         return std::find(support.short_windows.begin(), support.short_windows.end(), r.action) !=
                support.short_windows.end();
     });
@@ -277,11 +277,11 @@ void RelaxedPlanHeuristic::reach_long_support(const LongSupport& support, const 
 // When each fact of `s` came true: the time of the latest happening that
 // added it, looking back a bounded number of happenings (older ones count as
 // the start of the plan: the estimate errs early).
-void RelaxedPlanHeuristic::set_available_times(const search::TemporalState& s) {
+void RelaxedPlanHeuristic::set_available_times(const temporal::TemporalState& s) {
     constexpr int kLookBack = 256;
     dated_.assign(facts_, 0);
     int walked = 0;
-    for (const search::Happening* h = s.last.get(); h && walked < kLookBack; h = h->previous.get(), ++walked)
+    for (const temporal::Happening* h = s.last.get(); h && walked < kLookBack; h = h->previous.get(), ++walked)
         for (grounding::FactId f : h->interactions.added)
             if (!dated_[f]) {
                 dated_[f] = 1;
@@ -437,7 +437,7 @@ void RelaxedPlanHeuristic::fire(int r) {
     const bool starts = a.snap.kind == SnapKind::Start;
     for (int f : adds_.of(r)) {
         const bool ends_later = starts && f == started(a.snap.index);
-        reach_fact(f, action_layer_[r] + 1, r, start + (ends_later ? min_duration_[a.snap.index] : search::kEpsilon));
+        reach_fact(f, action_layer_[r] + 1, r, start + (ends_later ? min_duration_[a.snap.index] : temporal::kEpsilon));
     }
     if (a.numeric_effects.empty() || !apply_numeric(a, r)) return;
     std::vector<int> now_ok;
@@ -449,7 +449,7 @@ void RelaxedPlanHeuristic::fire(int r) {
     for (int w : now_ok) fire(w);
 }
 
-Evaluation RelaxedPlanHeuristic::evaluate(const search::TemporalState& s) {
+Evaluation RelaxedPlanHeuristic::evaluate(const temporal::TemporalState& s) {
     reset(s);
     if (!(time_aware_ ? expand_by_time() : expand())) return {};
     Evaluation out = extract(s);
@@ -459,7 +459,7 @@ Evaluation RelaxedPlanHeuristic::evaluate(const search::TemporalState& s) {
 
 // FF's backward extraction: each open goal, latest layer first, is achieved
 // by the action that first reached it; that action's conditions become goals.
-Evaluation RelaxedPlanHeuristic::extract(const search::TemporalState& s) {
+Evaluation RelaxedPlanHeuristic::extract(const temporal::TemporalState& s) {
     goals_.assign(layer_ + 2, {});
     in_plan_.assign(relaxed_.size(), 0);
     achieved_at_.assign(consumers_.lists(), kUnreached);
@@ -512,7 +512,7 @@ void RelaxedPlanHeuristic::need_fact(int fact, int at_most) {
     if (fact_layer_[fact] > 0) goals_[std::max(1, std::min(fact_layer_[fact], at_most))].push_back(fact);
 }
 
-void RelaxedPlanHeuristic::include(int r, int at_most, const search::TemporalState& s) {
+void RelaxedPlanHeuristic::include(int r, int at_most, const temporal::TemporalState& s) {
     if (in_plan_[r]) return;
     in_plan_[r] = 1;
     plan_.push_back(r);
@@ -528,7 +528,7 @@ void RelaxedPlanHeuristic::include(int r, int at_most, const search::TemporalSta
 
 // A numeric condition that fails now is supported by the first action that
 // moved each of its variables in the direction the comparison needs.
-void RelaxedPlanHeuristic::support_numeric(const NumericCondition& c, const search::TemporalState& s,
+void RelaxedPlanHeuristic::support_numeric(const NumericCondition& c, const temporal::TemporalState& s,
                                            int at_most) {
     if (c.holds(s.values)) return;
     using pddl::Comparison;

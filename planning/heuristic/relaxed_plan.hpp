@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "planning/grounding/task.hpp"
-#include "planning/search/temporal_state.hpp"
+#include "planning/temporal/temporal_state.hpp"
 
 namespace plansim::heuristic {
 
@@ -20,7 +20,7 @@ inline constexpr int kDeadEnd = std::numeric_limits<int>::max();
 
 struct Evaluation {
     int value = kDeadEnd;
-    std::vector<search::Snap> helpful;
+    std::vector<temporal::Snap> helpful;
     // Per helpful snap: how many facts it deletes that other actions of the
     // relaxed plan still need. Trying the least destructive first finds the
     // improving successor sooner.
@@ -34,7 +34,7 @@ struct Evaluation {
 class RelaxedPlanHeuristic {
 public:
     explicit RelaxedPlanHeuristic(const grounding::Task& task);
-    Evaluation evaluate(const search::TemporalState& s);
+    Evaluation evaluate(const temporal::TemporalState& s);
     // Time aware (the default): the graph is built in the order of the time
     // each fact can first hold on the state's schedule, as POPF's temporal
     // graph is, and the relaxed plan takes each fact's soonest achiever.
@@ -45,7 +45,7 @@ public:
 
 private:
     struct RelaxedAction {
-        search::Snap snap;
+        temporal::Snap snap;
         std::vector<int> preconditions;  // relaxed fact ids
         std::vector<int> adds;
         const std::vector<grounding::NumericCondition>* numeric_a = nullptr;
@@ -68,25 +68,25 @@ private:
 
     void build();
     int add_long_supports();
-    void reach_long_support(const LongSupport& support, const search::TemporalState& s, int layer);
-    void reset(const search::TemporalState& s);
+    void reach_long_support(const LongSupport& support, const temporal::TemporalState& s, int layer);
+    void reset(const temporal::TemporalState& s);
     bool numeric_ok(const RelaxedAction& a) const;
     bool numeric_ok(const grounding::NumericCondition& c) const;
     Interval range(const grounding::Expr& e) const;
     void reach_fact(int fact, int layer, int achiever, double time = 0.0);
     void settle(int fact, int layer, int achiever, double time);
-    void set_available_times(const search::TemporalState& s);
+    void set_available_times(const temporal::TemporalState& s);
     bool apply_numeric(const RelaxedAction& a, int action);
     bool expand();
     bool expand_by_time();
     void consider(int relaxed_action);
     void fire(int relaxed_action);
     bool goal_reached() const;
-    Evaluation extract(const search::TemporalState& s);
+    Evaluation extract(const temporal::TemporalState& s);
     void need_fact(int fact, int at_most);
     void rank_helpful(Evaluation& out);
-    void include(int relaxed_action, int at_most, const search::TemporalState& s);
-    void support_numeric(const grounding::NumericCondition& c, const search::TemporalState& s,
+    void include(int relaxed_action, int at_most, const temporal::TemporalState& s);
+    void support_numeric(const grounding::NumericCondition& c, const temporal::TemporalState& s,
                          int at_most);
 
     int started(int action) const { return facts_ + action; }

@@ -15,6 +15,11 @@ namespace {
 
 using heuristic::Evaluation;
 using heuristic::kDeadEnd;
+using temporal::RunningAction;
+using temporal::Snap;
+using temporal::SnapApplier;
+using temporal::SnapKind;
+using temporal::TemporalState;
 using Clock = std::chrono::steady_clock;
 
 // Evaluations one hill-climbing step may spend looking for a better state.

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "planning/grounding/task.hpp"
-#include "planning/search/temporal_state.hpp"
+#include "planning/temporal/temporal_state.hpp"
 
 namespace plansim::search {
 
@@ -41,7 +41,7 @@ enum class SearchOutcome {
 };
 
 struct FoundPlan {
-    std::vector<ScheduledAction> actions;
+    std::vector<temporal::ScheduledAction> actions;
     double makespan = 0.0;
     double metric = 0.0;  // the task's metric, or the makespan without one
     double seconds = 0.0; // since the search began

@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-namespace plansim::search {
+namespace plansim::temporal {
 
 struct TemporalConstraint {
     int from = 0;
@@ -20,4 +20,4 @@ struct TemporalConstraint {
 std::optional<std::vector<double>> earliest_times(int nodes,
                                                   const std::vector<TemporalConstraint>& constraints);
 
-}  // namespace plansim::search
+}  // namespace plansim::temporal

@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "planning/grounding/task.hpp"
-#include "planning/search/schedule.hpp"
+#include "planning/temporal/schedule.hpp"
 
-namespace plansim::search {
+namespace plansim::temporal {
 
 using grounding::FactId;
 
@@ -188,4 +188,4 @@ private:
     bool history_valid_ = false;
 };
 
-}  // namespace plansim::search
+}  // namespace plansim::temporal

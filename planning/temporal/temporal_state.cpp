@@ -1,10 +1,10 @@
-#include "planning/search/temporal_state.hpp"
+#include "planning/temporal/temporal_state.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
-namespace plansim::search {
+namespace plansim::temporal {
 
 using grounding::ConditionSet;
 using grounding::EffectSet;
@@ -608,4 +608,4 @@ std::vector<ScheduledAction> SnapApplier::schedule(const TemporalState& s) const
     return out;
 }
 
-}  // namespace plansim::search
+}  // namespace plansim::temporal

@@ -1,8 +1,8 @@
-#include "planning/search/schedule.hpp"
+#include "planning/temporal/schedule.hpp"
 
 #include <algorithm>
 
-namespace plansim::search {
+namespace plansim::temporal {
 
 std::optional<std::vector<double>> earliest_times(int nodes,
                                                   const std::vector<TemporalConstraint>& constraints) {
@@ -39,4 +39,4 @@ std::optional<std::vector<double>> earliest_times(int nodes,
     return std::nullopt;
 }
 
-}  // namespace plansim::search
+}  // namespace plansim::temporal
