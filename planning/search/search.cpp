@@ -43,6 +43,16 @@ struct SearchSpace {
 // Why a search stopped before it finished, if it did.
 enum class Stop { None, Timeout, Memory, Cancel };
 
+// Which hill-climb to run. The defaults are the first plan's climbs; the
+// improvement phase varies the order and the steepness from climb to climb,
+// and bounds each by the best plan and by its effort.
+struct ClimbOptions {
+    bool eager_starts = false;            // rank helpful starts before ends (see rank)
+    bool steepest = false;                // to the best improving child, not the first
+    double bound = grounding::kInfinity;  // cut states that end this late
+    size_t evaluation_cap = SIZE_MAX;     // give up once the search has evaluated this many states
+};
+
 class Search {
 public:
     Search(const grounding::Task& task, const SearchLimits& limits,
@@ -60,10 +70,11 @@ public:
         // The time-aware heuristic gives more parallel plans; where its
         // hill-climbing gets stuck, FF's plain one sometimes does not (and
         // where the first climb was FF's already, it is not tried again).
-        if (!hill_climb(init, e) && stop_ == Stop::None) {
+        const ClimbOptions first_plan;
+        if (!hill_climb(init, e, first_plan) && stop_ == Stop::None) {
             heuristic_.set_time_aware(false);
             const Evaluation plain = timed ? evaluate(init) : e;
-            if (!(timed && hill_climb(init, plain)) && stop_ == Stop::None) {
+            if (!(timed && hill_climb(init, plain, first_plan)) && stop_ == Stop::None) {
                 result_.stats.used_best_first = true;
                 best_first(init, plain);
             }
@@ -135,7 +146,7 @@ private:
     // Helpful snaps and the ends of running actions: the least destructive
     // first, and among those, starts before ends (what starts while others
     // run makes a shorter plan); a seeded order among equals.
-    std::vector<Snap> preferred(const TemporalState& s, const Evaluation& e) {
+    std::vector<Snap> preferred(const TemporalState& s, const Evaluation& e, bool eager_starts) {
         std::vector<std::pair<Snap, int>> options;  // snap, conflicts
         for (size_t i = 0; i < e.helpful.size(); ++i) options.emplace_back(e.helpful[i], e.conflicts[i]);
         for (const auto& r : s.running) options.emplace_back(Snap{SnapKind::End, r.action}, 0);
@@ -148,7 +159,7 @@ private:
         std::vector<std::pair<int, Snap>> ranked;
         int destructive_starts = 0;
         for (const auto& [snap, conflicts] : options)
-            ranked.emplace_back(rank(snap, conflicts, destructive_starts), snap);
+            ranked.emplace_back(rank(snap, conflicts, eager_starts, destructive_starts), snap);
         std::stable_sort(ranked.begin(), ranked.end(),
                          [](const auto& a, const auto& b) { return a.first < b.first; });
         std::vector<Snap> out;
@@ -161,9 +172,9 @@ private:
     // destructive starts. Not all of them before the ends: when one agent is
     // wanted everywhere at once, every start that moves it looks alike, and
     // trying them all first makes each step a plateau.
-    int rank(const Snap& snap, int conflicts, int& destructive_starts) const {
+    static int rank(const Snap& snap, int conflicts, bool eager_starts, int& destructive_starts) {
         const int ending = snap.kind == SnapKind::End;
-        if (!eager_starts_) return 2 * conflicts + ending;
+        if (!eager_starts) return 2 * conflicts + ending;
         if (ending) return 2;
         if (conflicts == 0) return 0;
         return destructive_starts++ < kEagerDestructiveStarts ? 1 : 3;
@@ -171,11 +182,11 @@ private:
 
     // Enforced hill-climbing: breadth-first over helpful successors until a
     // state with a better heuristic value turns up; commit to it and repeat.
-    bool hill_climb(const TemporalState& init, const Evaluation& init_eval) {
+    bool hill_climb(const TemporalState& init, const Evaluation& init_eval, const ClimbOptions& options) {
         TemporalState current = init;
         Evaluation current_eval = init_eval;
         while (!applier_.is_goal(current)) {
-            auto next = improve_from(current, current_eval);
+            auto next = improve_from(current, current_eval, options);
             if (!next) return false;
             current = std::move(next->first);
             current_eval = std::move(next->second);
@@ -184,13 +195,14 @@ private:
     }
 
     std::optional<std::pair<TemporalState, Evaluation>> improve_from(const TemporalState& from,
-                                                                     const Evaluation& from_eval) {
+                                                                     const Evaluation& from_eval,
+                                                                     const ClimbOptions& options) {
         const int h = from_eval.value;
         std::deque<std::pair<TemporalState, std::vector<Snap>>> queue;
         std::unordered_set<size_t> seen{from.situation_hash()};
-        queue.emplace_back(from, preferred(from, from_eval));
+        queue.emplace_back(from, preferred(from, from_eval, options.eager_starts));
         // A plateau this wide is better left to best-first search.
-        const size_t give_up = std::min(result_.stats.evaluated + kPlateauLimit, evaluation_cap_);
+        const size_t give_up = std::min(result_.stats.evaluated + kPlateauLimit, options.evaluation_cap);
         // Steepest: of the improving children of `from`, the best value, then
         // the earliest finish, rather than the first found.
         std::optional<std::pair<TemporalState, Evaluation>> best;
@@ -204,18 +216,18 @@ private:
             for (const Snap& snap : snaps) {
                 if (out_of_budget()) return std::nullopt;
                 auto next = applier_.apply(state, snap);
-                if (!next || next->makespan >= climb_bound_ || !seen.insert(next->situation_hash()).second)
+                if (!next || next->makespan >= options.bound || !seen.insert(next->situation_hash()).second)
                     continue;
                 ++result_.stats.generated;
                 Evaluation e = evaluate(*next);
-                if (e.value == kDeadEnd || e.finish >= climb_bound_) continue;
+                if (e.value == kDeadEnd || e.finish >= options.bound) continue;
                 const bool improving = e.value < h || applier_.is_goal(*next);
-                if (improving && steepest_ && first_level) {
+                if (improving && options.steepest && first_level) {
                     if (better(e, best)) best.emplace(std::move(*next), std::move(e));
                     continue;
                 }
                 if (improving) return std::pair(std::move(*next), std::move(e));
-                auto more = preferred(*next, e);
+                auto more = preferred(*next, e, options.eager_starts);
                 queue.emplace_back(std::move(*next), std::move(more));
             }
             if (best) return best;
@@ -226,8 +238,10 @@ private:
     // Greedy best-first search with two open lists (all successors, and those
     // reached by helpful snaps), taken in turn as Fast Downward alternates
     // its open lists; duplicates are detected on the situation, keeping the one with
-    // the earlier makespan. With `bound`, states that cannot beat it are cut.
-    void best_first(const TemporalState& init, const Evaluation& init_eval, double bound = grounding::kInfinity) {
+    // the earlier makespan. With `bound`, states that cannot beat it are cut; it
+    // gives up once the search has evaluated `evaluation_cap` states.
+    void best_first(const TemporalState& init, const Evaluation& init_eval, double bound = grounding::kInfinity,
+                    size_t evaluation_cap = SIZE_MAX) {
         using Entry = std::tuple<int, double, size_t>;  // h, makespan, node
         const bool improving = bound < grounding::kInfinity;
         std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_all, open_helpful;
@@ -249,7 +263,7 @@ private:
         by_situation[init.situation_hash()].push_back(0);
         stored_bytes_ = state_bytes(init);
         for (size_t turn = 0; !open_all.empty() || !open_helpful.empty(); ++turn) {
-            if (out_of_budget() || result_.stats.evaluated >= evaluation_cap_) return;
+            if (out_of_budget() || result_.stats.evaluated >= evaluation_cap) return;
             auto& open = (turn % 2 && !open_helpful.empty()) || open_all.empty() ? open_helpful : open_all;
             const size_t id = std::get<2>(open.top());
             open.pop();
@@ -309,18 +323,17 @@ private:
     // below the best makespan so far.
     void improve(const TemporalState& init, const Evaluation& init_eval) {
         const size_t spent = result_.stats.evaluated;
-        evaluation_cap_ = spent + static_cast<size_t>(limits_.improvement_effort * static_cast<double>(spent)) + 300;
-        const size_t climbs_until = spent + (evaluation_cap_ - spent) / 2;
+        const size_t cap = spent + static_cast<size_t>(limits_.improvement_effort * static_cast<double>(spent)) + 300;
+        const size_t climbs_until = spent + (cap - spent) / 2;
         for (int climb = 0; climb < kMaxClimbs && stop_ == Stop::None && result_.stats.evaluated < climbs_until;
              ++climb) {
-            eager_starts_ = climb % 2 == 0;
-            steepest_ = climb % 4 >= 2;
-            climb_bound_ = best_makespan_bound();
-            hill_climb(init, init_eval);
+            hill_climb(init, init_eval,
+                       {.eager_starts = climb % 2 == 0,
+                        .steepest = climb % 4 >= 2,
+                        .bound = best_makespan_bound(),
+                        .evaluation_cap = cap});
         }
-        eager_starts_ = steepest_ = false;
-        climb_bound_ = grounding::kInfinity;
-        if (stop_ == Stop::None) best_first(init, init_eval, best_makespan_bound());
+        if (stop_ == Stop::None) best_first(init, init_eval, best_makespan_bound(), cap);
     }
 
     const grounding::Task& task_;
@@ -334,10 +347,6 @@ private:
     Stop stop_ = Stop::None;
     uint64_t checks_ = 0;
     size_t stored_bytes_ = 0;
-    size_t evaluation_cap_ = SIZE_MAX;  // set for the improvement phase
-    bool eager_starts_ = false;         // rank helpful starts before ends (see rank)
-    bool steepest_ = false;             // hill-climb to the best improving child, not the first
-    double climb_bound_ = grounding::kInfinity;  // hill-climbing cuts states this late
     double best_quality_ = 0.0, best_makespan_ = 0.0;
 };
 
