@@ -22,6 +22,7 @@
 #include "planning/plan/plan.hpp"
 #include "planning/planner/external_planner.hpp"
 #include "planning/validation/validator.hpp"
+#include "tests/planning/roads_fixture.hpp"
 
 namespace {
 
@@ -31,20 +32,11 @@ using planner::ExternalPlannerOptions;
 using planner::PlanResult;
 using planner::PlanStatus;
 using Clock = std::chrono::steady_clock;
+using test_support::kRoadsDomain;
 
 const std::string kPlansim = PLANSIM_BINARY_DIR "/planning/plansim";
 
 // Roads a-b, b-c and a-c, 5 s each: (drive a c) is the best plan for (at c).
-const char* kDomain = R"((define (domain roads)
-  (:requirements :strips :typing :durative-actions)
-  (:types place)
-  (:predicates (at ?p - place) (road ?a ?b - place))
-  (:durative-action drive
-    :parameters (?a ?b - place)
-    :duration (= ?duration 5)
-    :condition (and (at start (at ?a)) (over all (road ?a ?b)))
-    :effect (and (at start (not (at ?a))) (at end (at ?b)))))
-)";
 const char* kProblem = R"((define (problem triangle) (:domain roads)
   (:objects a b c - place)
   (:init (at a) (road a b) (road b c) (road a c))
@@ -66,7 +58,7 @@ std::string slurp(const fs::path& p) {
 class ExternalPlanner : public ::testing::Test {
 protected:
     void SetUp() override {
-        domain_ = pddl::parse_domain(kDomain, "domain.pddl");
+        domain_ = pddl::parse_domain(kRoadsDomain, "domain.pddl");
         problem_ = pddl::parse_problem(kProblem, "problem.pddl", domain_);
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
         dir_ = fs::temp_directory_path() /
@@ -83,7 +75,7 @@ protected:
         o.command_template = shell + "\n# {domain} {problem}";
         o.time_limit_s = time_limit_s;
         o.cancel = cancel;
-        return planner::solve_external(domain_, problem_, kDomain, kProblem, o);
+        return planner::solve_external(domain_, problem_, kRoadsDomain, kProblem, o);
     }
 
     // What a command writes for the test to read afterwards.
@@ -133,7 +125,7 @@ TEST(ExternalPlannerCommand, QuotingSurvivesTheShell) {
 TEST_F(ExternalPlanner, TemplateWithoutBothPlaceholdersIsRefused) {
     ExternalPlannerOptions o;
     o.command_template = "popf {domain}";
-    const PlanResult r = planner::solve_external(domain_, problem_, kDomain, kProblem, o);
+    const PlanResult r = planner::solve_external(domain_, problem_, kRoadsDomain, kProblem, o);
     EXPECT_EQ(r.status, PlanStatus::InternalError);
     EXPECT_NE(r.message.find("{problem}"), std::string::npos) << r.message;
 }
@@ -337,7 +329,7 @@ TEST_F(ExternalPlanner, FilesArePrivateAndRemoved) {
                              "; stat -c %a . > " + out_path("mode") + "; pwd > " + out_path("cwd") + "\n" +
                              prints(kDirect));
     expect_valid(r, domain_, problem_);
-    EXPECT_EQ(slurp(dir_ / "domain"), kDomain);
+    EXPECT_EQ(slurp(dir_ / "domain"), kRoadsDomain);
     EXPECT_EQ(slurp(dir_ / "problem"), kProblem);
     EXPECT_EQ(slurp(dir_ / "mode"), "700\n");
     std::string cwd = slurp(dir_ / "cwd");

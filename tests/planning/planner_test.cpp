@@ -17,6 +17,7 @@
 #include "planning/plan/plan.hpp"
 #include "planning/planner/planner.hpp"
 #include "planning/validation/validator.hpp"
+#include "tests/planning/roads_fixture.hpp"
 
 namespace {
 
@@ -25,6 +26,7 @@ using planner::PlannerOptions;
 using planner::PlanResult;
 using planner::PlanStatus;
 using Clock = std::chrono::steady_clock;
+using test_support::kRoadsDomain;
 
 // Two happenings that interfere are this far apart in a plan (POPF's and VAL's epsilon).
 constexpr double kEps = 0.001;
@@ -142,20 +144,8 @@ double value_of(const Solution& s, const std::string& fluent) {
 // Temporal structure
 // ---------------------------------------------------------------------------
 
-const char* kRoadDomain = R"(
-(define (domain roads)
-  (:requirements :strips :typing :durative-actions)
-  (:types place)
-  (:predicates (at ?p - place) (road ?a ?b - place))
-  (:durative-action drive
-    :parameters (?a ?b - place)
-    :duration (= ?duration 5)
-    :condition (and (at start (at ?a)) (over all (road ?a ?b)))
-    :effect (and (at start (not (at ?a))) (at end (at ?b)))))
-)";
-
 TEST(PlannerTemporal, SequentialChainIsScheduledBackToBack) {
-    const Model m = parse(kRoadDomain, R"(
+    const Model m = parse(kRoadsDomain, R"(
 (define (problem chain) (:domain roads)
   (:objects a b c d - place)
   (:init (at a) (road a b) (road b c) (road c d))
@@ -939,7 +929,7 @@ TEST(PlannerMetric, LinearMetricOverFluentsTakesTheCheapRoute) {
 
 // Either place will do; b cannot be reached at all.
 TEST(PlannerGoals, DisjunctiveGoal) {
-    const Model m = parse(kRoadDomain, R"(
+    const Model m = parse(kRoadsDomain, R"(
 (define (problem either) (:domain roads)
   (:objects a b c - place)
   (:init (at a) (road a c))
@@ -956,7 +946,7 @@ TEST(PlannerGoals, DisjunctiveGoal) {
 // ---------------------------------------------------------------------------
 
 TEST(PlannerUnsolvable, RelaxedUnreachableGoalIsProven) {
-    const Model m = parse(kRoadDomain, R"(
+    const Model m = parse(kRoadsDomain, R"(
 (define (problem island) (:domain roads)
   (:objects a b z - place)
   (:init (at a) (road a b) (road b a))
@@ -971,7 +961,7 @@ TEST(PlannerUnsolvable, RelaxedUnreachableGoalIsProven) {
 // Ignoring deletes, the robot can be at b and at c; really it can drive to only
 // one of them (one-way roads), and the few states are soon exhausted.
 TEST(PlannerUnsolvable, RelaxedSolvableButReallyNotIsIncomplete) {
-    const Model m = parse(kRoadDomain, R"(
+    const Model m = parse(kRoadsDomain, R"(
 (define (problem fork) (:domain roads)
   (:objects a b c - place)
   (:init (at a) (road a b) (road a c))
