@@ -34,6 +34,7 @@
 #include "planning/knowledge/knowledge_base.hpp"
 #include "planning/knowledge/problem_generator.hpp"
 #include "planning/pddl/error.hpp"
+#include "planning/pddl/model.hpp"
 #include "planning/pddl/parser.hpp"
 #include "planning/pddl/printer.hpp"
 #include "planning/pddl/sexpr.hpp"
@@ -210,18 +211,11 @@ bool reported(const std::string& file, const std::function<void()>& f) {
     return false;
 }
 
-// A domain and its problem, each error printed; nullopt when either is unusable.
-struct Model {
-    pddl::Domain domain;
-    pddl::Problem problem;
-};
-std::optional<Model> read_model(const std::string& domain_file, const std::string& problem_file) {
-    std::optional<pddl::Domain> d;
-    std::optional<pddl::Problem> p;
-    if (!reported(domain_file, [&] { d = pddl::read_domain_file(domain_file); }) ||
-        !reported(problem_file, [&] { p = pddl::read_problem_file(problem_file, *d); }))
-        return std::nullopt;
-    return Model{std::move(*d), std::move(*p)};
+// A domain and its problem, the first error printed; nullopt when either is unusable.
+std::optional<pddl::Model> read_model(const std::string& domain_file, const std::string& problem_file) {
+    std::optional<pddl::Model> m;
+    if (!reported(domain_file, [&] { m = pddl::load_model_files(domain_file, problem_file); })) return std::nullopt;
+    return m;
 }
 
 // --- check ---------------------------------------------------------------------
@@ -339,7 +333,7 @@ struct Validate {
     }
 
     int run() {
-        const std::optional<Model> m = read_model(domain, problem);
+        const std::optional<pddl::Model> m = read_model(domain, problem);
         std::optional<plan::Plan> steps;
         if (!m || !reported(plan, [&] { steps = plan::read_plan_file(plan, {.planner_output = planner_output}); }))
             return 2;
@@ -549,7 +543,7 @@ struct Generate {
     }
 
     int run() {
-        const std::optional<Model> m = read_model(domain, problem);
+        const std::optional<pddl::Model> m = read_model(domain, problem);
         if (!m) return 2;
         std::optional<knowledge::KnowledgeBase> kb;
         if (!reported(problem, [&] { kb.emplace(m->domain, m->problem); })) return 2;
@@ -604,7 +598,7 @@ struct Plan {
     }
 
     int run() {
-        const std::optional<Model> m = read_model(domain, problem);
+        const std::optional<pddl::Model> m = read_model(domain, problem);
         if (!m) return 2;
         options.anytime = !first_only;
         const planner::PlanResult r = planner::solve(m->domain, m->problem, options);
