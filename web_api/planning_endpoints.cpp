@@ -1,7 +1,7 @@
 #include "web_api/planning_endpoints.hpp"
 
 #include "planning/pddl/error.hpp"
-#include "planning/pddl/parser.hpp"
+#include "planning/pddl/model.hpp"
 #include "planning/plan/plan.hpp"
 #include "planning/planner/planner.hpp"
 #include "planning/validation/validator.hpp"
@@ -18,24 +18,14 @@ ApiError pddl_error(const std::string& item, const pddl::PddlError& e) {
                     {{"item", item}, {"line", e.where().line}, {"column", e.where().column}});
 }
 
-struct Model {
-    pddl::Domain domain;
-    pddl::Problem problem;
-};
-
-Model read_model(const JsonFields& fields, const PlanningLimits& limits) {
+pddl::Model read_model(const JsonFields& fields, const PlanningLimits& limits) {
     std::string domain_text = fields.required_string("domain", limits.max_pddl_bytes);
     std::string problem_text = fields.required_string("problem", limits.max_pddl_bytes);
-    Model m;
+    pddl::Model m;
     try {
-        m.domain = pddl::parse_domain(domain_text, "domain");
-    } catch (const pddl::PddlError& e) {
-        throw pddl_error("domain", e);
-    }
-    try {
-        m.problem = pddl::parse_problem(problem_text, "problem", m.domain);
-    } catch (const pddl::PddlError& e) {
-        throw pddl_error("problem", e);
+        m = pddl::load_model(domain_text, "domain", problem_text, "problem");
+    } catch (const pddl::ModelError& e) {
+        throw pddl_error(e.part_name(), e);
     }
     std::size_t objects = m.problem.objects.size() + m.domain.constants.size();
     if (objects > limits.max_objects)
@@ -65,7 +55,7 @@ nlohmann::json plan_endpoint(const nlohmann::json& body, const PlanningLimits& l
                              const std::atomic<bool>* cancel) {
     JsonFields fields(body, "");
     fields.refuse_unknown({"domain", "problem", "time_limit_s", "seed", "anytime"});
-    Model m = read_model(fields, limits);
+    pddl::Model m = read_model(fields, limits);
     planner::PlannerOptions options;
     options.time_limit_s = fields.number("time_limit_s", 0.001, limits.max_time_limit_s)
                                .value_or(std::min(10.0, limits.max_time_limit_s));
@@ -91,7 +81,7 @@ nlohmann::json plan_endpoint(const nlohmann::json& body, const PlanningLimits& l
 nlohmann::json validate_endpoint(const nlohmann::json& body, const PlanningLimits& limits) {
     JsonFields fields(body, "");
     fields.refuse_unknown({"domain", "problem", "plan"});
-    Model m = read_model(fields, limits);
+    pddl::Model m = read_model(fields, limits);
     std::string plan_text = fields.required_string("plan", limits.max_pddl_bytes);
     plan::Plan plan;
     try {
