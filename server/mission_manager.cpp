@@ -6,9 +6,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include "planning/pddl/error.hpp"
-#include "planning/pddl/parser.hpp"
-
 namespace plansim::server {
 
 // Each event goes to the store through the batcher; clients read events
@@ -87,49 +84,32 @@ std::shared_ptr<MissionManager::Job> MissionManager::make_job(const std::string&
     return job;
 }
 
-std::shared_ptr<const MissionManager::Model> MissionManager::world_model(const WorldEntry& world) {
+std::shared_ptr<const pddl::Model> MissionManager::world_model(const WorldEntry& world) {
     std::lock_guard lock(models_mutex_);
     auto& model = models_[world.name];
     if (model) return model;
     mission::WorldModel w = mission::load_world(world.folder);
     if (!w.domain || !w.problem) return nullptr;
-    auto m = std::make_shared<Model>();
-    m->domain = pddl::read_domain_file(w.domain->string());
-    m->problem = pddl::read_problem_file(w.problem->string(), m->domain);
-    return model = m;
+    // A world whose own PDDL is broken is the server's fault, not the
+    // client's: its ModelError is no SpecError.
+    return model = std::make_shared<const pddl::Model>(
+               pddl::load_model_files(w.domain->string(), w.problem->string()));
 }
 
 // The PDDL a spec brings or names is checked now, so a client hears of a
 // fault with its line and column at once; building the MissionRun (which
 // checks the rest) is the worker's, off the request's path.
 void MissionManager::check_model(const mission::MissionSpec& spec, const WorldEntry& world) {
-    std::shared_ptr<const Model> model;
-    if (spec.domain && spec.problem) {
-        auto own = std::make_shared<Model>();
-        try {
-            own->domain = pddl::parse_domain(*spec.domain, "domain");
-        } catch (const pddl::PddlError& e) {
-            throw mission::SpecError("domain", e.what());
-        }
-        try {
-            own->problem = pddl::parse_problem(*spec.problem, "problem", own->domain);
-        } catch (const pddl::PddlError& e) {
-            throw mission::SpecError("problem", e.what());
-        }
-        model = own;
-    } else {
-        model = world_model(world);
-        if (!model)
-            throw mission::SpecError("domain", "world " + world.name +
-                                                   " has no PDDL model: the mission must bring a domain and a problem");
-    }
-    for (std::size_t i = 0; i < spec.goals.size(); ++i) {
-        const std::string field = "goals[" + std::to_string(i) + "]";
-        try {
-            pddl::parse_goal(spec.goals[i], field, model->domain, model->problem);
-        } catch (const pddl::PddlError& e) {
-            throw mission::SpecError(field, e.what());
-        }
+    const bool own = spec.domain && spec.problem;
+    std::shared_ptr<const pddl::Model> model = own ? nullptr : world_model(world);
+    if (!own && !model)
+        throw mission::SpecError("domain", "world " + world.name +
+                                               " has no PDDL model: the mission must bring a domain and a problem");
+    try {
+        if (own) pddl::load_model(*spec.domain, "domain", *spec.problem, "problem", spec.goals);
+        else pddl::parse_goals(spec.goals, model->domain, model->problem);
+    } catch (const pddl::ModelError& e) {
+        throw mission::SpecError(e);
     }
 }
 

@@ -26,6 +26,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "planning/pddl/model.hpp"
 #include "server/mission/mission_run.hpp"
 #include "server/store/event_batcher.hpp"
 #include "server/store/mission_store.hpp"
@@ -91,15 +92,12 @@ public:
 private:
     struct Job;
     class StoreSink;
-    struct Model {  // a world's PDDL, parsed once, to check the goals of specs against
-        pddl::Domain domain;
-        pddl::Problem problem;
-    };
-
     std::shared_ptr<Job> make_job(const std::string& id, const mission::MissionSpec& spec,
                                   const WorldEntry& world);
     const WorldEntry& world_of(const mission::MissionSpec& spec) const;
-    std::shared_ptr<const Model> world_model(const WorldEntry& world);  // null: the world has none
+    // A world's PDDL, parsed once, to check the goals of specs against; null
+    // when the world has none.
+    std::shared_ptr<const pddl::Model> world_model(const WorldEntry& world);
     void check_model(const mission::MissionSpec& spec, const WorldEntry& world);
     void work(std::stop_token stop);
     void run_job(Job& job);
@@ -117,7 +115,7 @@ private:
     bool stopping_ = false;
 
     std::mutex models_mutex_;
-    std::map<std::string, std::shared_ptr<const Model>> models_;
+    std::map<std::string, std::shared_ptr<const pddl::Model>> models_;
 
     mutable std::mutex bell_mutex_;
     mutable std::condition_variable bell_cv_;

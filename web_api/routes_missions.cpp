@@ -42,18 +42,14 @@ json mission_json(const MissionRecord& r, bool live) {
                        {"snapshots", url + "/snapshots"}}}};
 }
 
-// A SpecError whose message carries "FILE:LINE:COL: " is PDDL that does not
-// parse or fit: 422 with the place; any other is a field of the wrong shape.
+// A SpecError with a place is PDDL that does not parse or fit: 422 with the
+// place; any other is a field of the wrong shape.
 ApiError spec_error(const mission::SpecError& e) {
-    static const std::regex place(R"(:(\d+):(\d+): )");
-    std::smatch m;
-    std::string message = e.what();
-    bool pddl_field = e.field() == "domain" || e.field() == "problem" || e.field().rfind("goals", 0) == 0;
-    if (pddl_field && std::regex_search(message, m, place))
-        return ApiError(422, "pddl_error", message,
+    if (const auto& where = e.where())
+        return ApiError(422, "pddl_error", e.what(),
                         {{"field", e.field()}, {"item", e.field()},
-                         {"line", std::stoi(m[1])}, {"column", std::stoi(m[2])}});
-    return ApiError(400, "invalid_field", message, {{"field", e.field()}});
+                         {"line", where->line}, {"column", where->column}});
+    return ApiError(400, "invalid_field", e.what(), {{"field", e.field()}});
 }
 
 class Missions {

@@ -6,8 +6,7 @@
 #include <sstream>
 
 #include "planning/knowledge/problem_generator.hpp"
-#include "planning/pddl/error.hpp"
-#include "planning/pddl/parser.hpp"
+#include "planning/pddl/model.hpp"
 #include "planning/pddl/printer.hpp"
 #include "planning/planner/external_planner.hpp"
 #include "planning/planner/planner.hpp"
@@ -59,23 +58,21 @@ MissionRun::MissionRun(MissionSpec spec, std::filesystem::path world_dir, std::f
     } else {
         throw SpecError("domain", "world " + world_.name + " has no PDDL model: the mission must bring a domain and a problem");
     }
-    pddl::Domain domain;
-    pddl::Problem problem;
+    pddl::Model model;
     try {
-        domain = pddl::parse_domain(domain_text, domain_file);
-    } catch (const pddl::PddlError& e) {
-        throw SpecError("domain", e.what());
+        model = pddl::load_model(domain_text, domain_file, problem_text, problem_file, spec_.goals);
+    } catch (const pddl::ModelError& e) {
+        throw SpecError(e);
     }
     try {
-        problem = pddl::parse_problem(problem_text, problem_file, domain);
-        kb_ = std::make_unique<knowledge::KnowledgeBase>(domain, problem);
+        kb_ = std::make_unique<knowledge::KnowledgeBase>(std::move(model.domain), model.problem);
     } catch (const std::exception& e) {
         throw SpecError("problem", e.what());
     }
     if (!spec_.goals.empty()) {
         kb_->clear_goals();
-        for (std::size_t i = 0; i < spec_.goals.size(); ++i) try {
-                kb_->add_goal(spec_.goals[i]);
+        for (std::size_t i = 0; i < model.goals.size(); ++i) try {
+                kb_->add_goal(model.goals[i]);
             } catch (const knowledge::KnowledgeError& e) {
                 throw SpecError("goals[" + std::to_string(i) + "]", e.what());
             }

@@ -12,17 +12,26 @@
 
 #include <nlohmann/json.hpp>
 
+#include "planning/pddl/model.hpp"
+
 namespace plansim::mission {
 
 // A spec that does not fit; field() is a JSON path such as "faults[1].at".
 class SpecError : public std::runtime_error {
 public:
-    SpecError(std::string field, const std::string& message)
-        : std::runtime_error(field + ": " + message), field_(std::move(field)) {}
+    SpecError(std::string field, const std::string& message,
+              std::optional<pddl::SourceLocation> where = std::nullopt)
+        : std::runtime_error(field + ": " + message), field_(std::move(field)), where_(std::move(where)) {}
+    // PDDL of the spec (its domain, problem or goals[i]) that does not parse.
+    explicit SpecError(const pddl::ModelError& e) : SpecError(e.part_name(), e.what(), e.where()) {}
     const std::string& field() const { return field_; }
+    // Where in the field's PDDL the fault is; none when the field is not PDDL
+    // or its fault has no place in it.
+    const std::optional<pddl::SourceLocation>& where() const { return where_; }
 
 private:
     std::string field_;
+    std::optional<pddl::SourceLocation> where_;
 };
 
 // An exogenous event in the simulated world, at sim time `at`. `args` holds the

@@ -245,7 +245,9 @@ TEST(HttpMissions, SpecErrorsNameTheField) {
     Response goal = post("/missions", {{"world", "exam_symbolic"}, {"goals", {"(visited wp1)", "(visited wp99)"}}});
     EXPECT_EQ(goal.status, 422) << goal.body;
     EXPECT_EQ(goal.json()["error"]["field"], "goals[1]");
+    EXPECT_EQ(goal.json()["error"]["item"], "goals[1]");
     EXPECT_EQ(goal.json()["error"]["line"], 1);
+    EXPECT_EQ(goal.json()["error"]["column"], 10);
     Response time = post("/missions", {{"world", "exam_symbolic"}, {"planner", {{"time_limit_s", 1e6}}}});
     EXPECT_EQ(time.status, 400);
     EXPECT_EQ(time.json()["error"]["field"], "planner.time_limit_s");

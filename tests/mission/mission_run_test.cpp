@@ -408,6 +408,9 @@ TEST(MissionRun, BadInputNamesTheField) {
     } catch (const SpecError& e) {
         EXPECT_EQ(e.field(), "goals[1]");
         EXPECT_NE(std::string(e.what()).find("wp9"), std::string::npos) << e.what();
+        ASSERT_TRUE(e.where().has_value());
+        EXPECT_EQ(e.where()->line, 1);
+        EXPECT_GT(e.where()->column, 1);
     }
     MissionSpec broken = two_spec();
     broken.domain = "(define (domain two) (:predicates (p ?x)) (:action a :parameters (?x) :precondition (q ?x)))";
@@ -417,6 +420,8 @@ TEST(MissionRun, BadInputNamesTheField) {
     } catch (const SpecError& e) {
         EXPECT_EQ(e.field(), "domain");
         EXPECT_NE(std::string(e.what()).find(":1:"), std::string::npos) << e.what();
+        ASSERT_TRUE(e.where().has_value());
+        EXPECT_EQ(e.where()->line, 1);
     }
     EXPECT_THROW(MissionRun(exam_spec(), testing::make_world("navigating", {{"controllers", {{"goto_waypoint", {{"type", "navigate"}}}}},
                                                                           {"domain", "pddl/exam_reminder/domain_distance.pddl"},
