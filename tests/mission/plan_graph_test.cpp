@@ -2,6 +2,7 @@
 // interference edges, and the JSON and DOT exports.
 #include <gtest/gtest.h>
 
+#include "planning/pddl/model.hpp"
 #include "planning/pddl/parser.hpp"
 #include "planning/plan/plan.hpp"
 #include "server/mission/plan_graph.hpp"
@@ -9,17 +10,11 @@
 namespace plansim::mission {
 namespace {
 
-struct Model {
-    pddl::Domain domain;
-    pddl::Problem problem;
-};
+using pddl::Model;
 
 Model exam_distance() {
     const std::string dir = std::string(PLANSIM_SOURCE_DIR) + "/pddl/exam_reminder/";
-    Model m;
-    m.domain = pddl::read_domain_file(dir + "domain_distance.pddl");
-    m.problem = pddl::read_problem_file(dir + "problem_distance.pddl", m.domain);
-    return m;
+    return pddl::load_model_files(dir + "domain_distance.pddl", dir + "problem_distance.pddl");
 }
 
 const PlanEdge* find_edge(const PlanGraph& g, std::size_t from, std::size_t to) {

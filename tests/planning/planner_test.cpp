@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-#include "planning/pddl/parser.hpp"
+#include "planning/pddl/model.hpp"
 #include "planning/plan/plan.hpp"
 #include "planning/planner/planner.hpp"
 #include "planning/validation/validator.hpp"
@@ -26,27 +26,19 @@ using planner::PlannerOptions;
 using planner::PlanResult;
 using planner::PlanStatus;
 using Clock = std::chrono::steady_clock;
+using pddl::Model;
 using test_support::kRoadsDomain;
 
 // Two happenings that interfere are this far apart in a plan (POPF's and VAL's epsilon).
 constexpr double kEps = 0.001;
 
-struct Model {
-    pddl::Domain domain;
-    pddl::Problem problem;
-};
-
 Model parse(const std::string& domain, const std::string& problem) {
-    Model m{pddl::parse_domain(domain, "domain.pddl"), {}};
-    m.problem = pddl::parse_problem(problem, "problem.pddl", m.domain);
-    return m;
+    return pddl::load_model(domain, "domain.pddl", problem, "problem.pddl");
 }
 
 Model read_scenario(const std::string& domain_file, const std::string& problem_file) {
     const std::string dir = PLANSIM_SOURCE_DIR "/pddl/exam_reminder/";
-    Model m{pddl::read_domain_file(dir + domain_file), {}};
-    m.problem = pddl::read_problem_file(dir + problem_file, m.domain);
-    return m;
+    return pddl::load_model_files(dir + domain_file, dir + problem_file);
 }
 
 // Small problems: the anytime phase exhausts its bounded search long before
