@@ -1,7 +1,7 @@
 #include "web_api/planning_endpoints.hpp"
 
 #include "planning/pddl/error.hpp"
-#include "planning/pddl/parser.hpp"
+#include "planning/pddl/model.hpp"
 #include "planning/plan/plan.hpp"
 #include "planning/planner/planner.hpp"
 #include "planning/validation/validator.hpp"
@@ -19,24 +19,14 @@ ApiError pddl_error(const std::string& item, const pddl::PddlError& e) {
                     {{"item", item}, {"line", e.where().line}, {"column", e.where().column}});
 }
 
-struct Model {
-    pddl::Domain domain;
-    pddl::Problem problem;
-};
-
-Model read_model(sim::ObjectReader& fields, const PlanningLimits& limits) {
+pddl::Model read_model(sim::ObjectReader& fields, const PlanningLimits& limits) {
     std::string domain_text = bounded_string(fields, "domain", limits.max_pddl_bytes);
     std::string problem_text = bounded_string(fields, "problem", limits.max_pddl_bytes);
-    Model m;
+    pddl::Model m;
     try {
-        m.domain = pddl::parse_domain(domain_text, "domain");
-    } catch (const pddl::PddlError& e) {
-        throw pddl_error("domain", e);
-    }
-    try {
-        m.problem = pddl::parse_problem(problem_text, "problem", m.domain);
-    } catch (const pddl::PddlError& e) {
-        throw pddl_error("problem", e);
+        m = pddl::load_model(domain_text, "domain", problem_text, "problem");
+    } catch (const pddl::ModelError& e) {
+        throw pddl_error(e.part_name(), e);
     }
     std::size_t objects = m.problem.objects.size() + m.domain.constants.size();
     if (objects > limits.max_objects)
@@ -58,7 +48,7 @@ nlohmann::json step_json(const plan::PlanStep& step) {
 nlohmann::json plan_endpoint(const nlohmann::json& body, const PlanningLimits& limits,
                              const std::atomic<bool>* cancel) {
     sim::ObjectReader fields(body, "");
-    Model m = read_model(fields, limits);
+    pddl::Model m = read_model(fields, limits);
     planner::PlannerOptions options;
     options.time_limit_s = fields.number("time_limit_s", 0.001, limits.max_time_limit_s)
                                .value_or(std::min(10.0, limits.max_time_limit_s));
@@ -84,7 +74,7 @@ nlohmann::json plan_endpoint(const nlohmann::json& body, const PlanningLimits& l
 
 nlohmann::json validate_endpoint(const nlohmann::json& body, const PlanningLimits& limits) {
     sim::ObjectReader fields(body, "");
-    Model m = read_model(fields, limits);
+    pddl::Model m = read_model(fields, limits);
     std::string plan_text = bounded_string(fields, "plan", limits.max_pddl_bytes);
     fields.finish();
     plan::Plan plan;
