@@ -1,5 +1,4 @@
 #include <fstream>
-#include <regex>
 
 #include "server/mission_manager.hpp"
 #include "web_api/error.hpp"
