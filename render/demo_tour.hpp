@@ -10,31 +10,31 @@
 namespace plansim::render {
 
 class DemoTour {
- public:
-  // Throws std::invalid_argument when the scene has fewer than two waypoints.
-  explicit DemoTour(const SceneDescription& scene, double speed = 1.0, double speak_s = 4.0);
+public:
+    // Throws std::invalid_argument when the scene has fewer than two waypoints.
+    explicit DemoTour(const SceneDescription& scene, double speed = 1.0, double speak_s = 4.0);
 
-  double duration() const { return duration_; }
-  FrameState frame(double t) const;
-  HudState hud(double t, double playback_speed) const;
+    double duration() const { return duration_; }
+    FrameState frame(double t) const;
+    HudState hud(double t, double playback_speed) const;
 
- private:
-  struct Leg {
-    Pose2 from;
-    Pose2 to;
-    std::string from_name, to_name, to_label;
-    double start = 0;
-    double arrive = 0;  // driving ends, speaking starts
-    double end = 0;
-  };
-  const Leg& leg_at(double t) const;
-  Pose2 pose_at(double t) const;
-  double distance_at(double t) const;
+private:
+    struct Leg {
+        Pose2 from;
+        Pose2 to;
+        std::string from_name, to_name, to_label;
+        double start = 0;
+        double arrive = 0;  // driving ends, speaking starts
+        double end = 0;
+    };
+    const Leg& leg_at(double t) const;
+    Pose2 pose_at(double t) const;
+    double distance_at(double t) const;
 
-  std::vector<Leg> legs_;
-  std::string robot_;
-  double speed_;
-  double duration_ = 0;
+    std::vector<Leg> legs_;
+    std::string robot_;
+    double speed_;
+    double duration_ = 0;
 };
 
 }  // namespace plansim::render

@@ -5,5 +5,5 @@
 #ifndef GL_GLEXT_PROTOTYPES
 #define GL_GLEXT_PROTOTYPES 1
 #endif
-#include <GL/osmesa.h>
 #include <GL/glext.h>
+#include <GL/osmesa.h>

@@ -25,85 +25,87 @@
 namespace plansim::render {
 
 struct RecorderOptions {
-  // Frame size and antialiasing. No MSAA by default: on llvmpipe 4x MSAA more
-  // than doubles a frame's CPU time (its resolve alone is ~2.7 ms at 640x480)
-  // and keeps a 2-core machine under 60 frames/s; the grid is antialiased in
-  // the shader and labels and HUD by OpenCV either way. Set 4 for nicer edges.
-  RenderOptions render{640, 480, 0};
-  std::string camera = "overview";  // overview, follow, or a camera of the world
-  bool hud = true;
-  double fps = 10;                  // video frames per second
-  double playback_speed = 4;        // sim seconds per video second
-  std::filesystem::path video;      // empty: no video; the extension follows the codec
-  VideoCodec codec = VideoCodec::h264_mp4;
-  std::filesystem::path snapshot_dir;  // where snapshot_NNNN.png files go
-  double snapshot_every_s = 0;      // sim seconds between periodic snapshots (on disk once finish() returns); 0: on request only
-  std::size_t queue_frames = 8;     // frames in flight between the threads
+    // Frame size and antialiasing. No MSAA by default: on llvmpipe 4x MSAA more
+    // than doubles a frame's CPU time (its resolve alone is ~2.7 ms at 640x480)
+    // and keeps a 2-core machine under 60 frames/s; the grid is antialiased in
+    // the shader and labels and HUD by OpenCV either way. Set 4 for nicer edges.
+    RenderOptions render{640, 480, 0};
+    std::string camera = "overview";  // overview, follow, or a camera of the world
+    bool hud = true;
+    double fps = 10;              // video frames per second
+    double playback_speed = 4;    // sim seconds per video second
+    std::filesystem::path video;  // empty: no video; the extension follows the codec
+    VideoCodec codec = VideoCodec::h264_mp4;
+    std::filesystem::path snapshot_dir;  // where snapshot_NNNN.png files go
+    double snapshot_every_s =
+        0;  // sim seconds between periodic snapshots (on disk once finish() returns); 0: on request only
+    std::size_t queue_frames = 8;  // frames in flight between the threads
 };
 
 struct SnapshotRecord {
-  std::filesystem::path path;
-  double sim_time = 0;
+    std::filesystem::path path;
+    double sim_time = 0;
 };
 
 struct RecordingSummary {
-  std::filesystem::path video;  // empty when no video was asked for
-  VideoCodec codec = VideoCodec::h264_mp4;
-  long frames = 0;
-  double video_seconds = 0;
-  std::vector<SnapshotRecord> snapshots;
+    std::filesystem::path video;  // empty when no video was asked for
+    VideoCodec codec = VideoCodec::h264_mp4;
+    long frames = 0;
+    double video_seconds = 0;
+    std::vector<SnapshotRecord> snapshots;
 };
 
 class MissionRecorder {
- public:
-  // Validates the options (camera name, sizes, rates: std::invalid_argument),
-  // opens the video and loads the scene on the render thread (mesh or codec
-  // failures: std::runtime_error), before returning.
-  MissionRecorder(SceneDescription scene, RecorderOptions options);
-  ~MissionRecorder();
-  MissionRecorder(const MissionRecorder&) = delete;
-  MissionRecorder& operator=(const MissionRecorder&) = delete;
+public:
+    // Validates the options (camera name, sizes, rates: std::invalid_argument),
+    // opens the video and loads the scene on the render thread (mesh or codec
+    // failures: std::runtime_error), before returning.
+    MissionRecorder(SceneDescription scene, RecorderOptions options);
+    ~MissionRecorder();
+    MissionRecorder(const MissionRecorder&) = delete;
+    MissionRecorder& operator=(const MissionRecorder&) = delete;
 
-  // Sim time must not go backwards. Blocks when the pipeline is full. An
-  // error of the render or encoder thread is rethrown here.
-  void observe(double sim_time, const FrameState& frame, const HudState& hud);
-  // A PNG of this state now (into snapshot_dir), written before it returns.
-  SnapshotRecord snapshot(double sim_time, const FrameState& frame, const HudState& hud);
-  // Renders the last observed state if the video has not shown it, closes the
-  // video and stops the threads. Idempotent.
-  RecordingSummary finish();
+    // Sim time must not go backwards. Blocks when the pipeline is full. An
+    // error of the render or encoder thread is rethrown here.
+    void observe(double sim_time, const FrameState& frame, const HudState& hud);
+    // A PNG of this state now (into snapshot_dir), written before it returns.
+    SnapshotRecord snapshot(double sim_time, const FrameState& frame, const HudState& hud);
+    // Renders the last observed state if the video has not shown it, closes the
+    // video and stops the threads. Idempotent.
+    RecordingSummary finish();
 
- private:
-  struct RenderJob;
-  struct EncodeJob;
-  struct Observed;
+private:
+    struct RenderJob;
+    struct EncodeJob;
+    struct Observed;
 
-  void render_loop(SceneDescription scene, std::promise<void> ready);
-  void encode_loop();
-  void submit(double sim_time, const FrameState& frame, const HudState& hud, int video_frames,
-              std::optional<SnapshotRecord> snapshot, std::shared_ptr<std::promise<void>> written = nullptr);
-  SnapshotRecord next_snapshot(double sim_time);
-  void fail(std::exception_ptr error);
-  void rethrow_failure();
+    void render_loop(SceneDescription scene, std::promise<void> ready);
+    void encode_loop();
+    void submit(double sim_time, const FrameState& frame, const HudState& hud, int video_frames,
+                std::optional<SnapshotRecord> snapshot,
+                std::shared_ptr<std::promise<void>> written = nullptr);
+    SnapshotRecord next_snapshot(double sim_time);
+    void fail(std::exception_ptr error);
+    void rethrow_failure();
 
-  RecorderOptions options_;
-  std::unique_ptr<VideoWriter> video_;
-  std::unique_ptr<BoundedQueue<RenderJob>> render_queue_;
-  std::unique_ptr<BoundedQueue<EncodeJob>> encode_queue_;
-  std::thread render_thread_;
-  std::thread encode_thread_;
+    RecorderOptions options_;
+    std::unique_ptr<VideoWriter> video_;
+    std::unique_ptr<BoundedQueue<RenderJob>> render_queue_;
+    std::unique_ptr<BoundedQueue<EncodeJob>> encode_queue_;
+    std::thread render_thread_;
+    std::thread encode_thread_;
 
-  // The caller's side: which frame and snapshot come next.
-  std::unique_ptr<Observed> last_;
-  double start_time_ = 0;
-  long next_frame_ = 0;
-  long next_periodic_snapshot_ = 0;
-  bool last_shown_ = true;
-  bool finished_ = false;
-  RecordingSummary summary_;
+    // The caller's side: which frame and snapshot come next.
+    std::unique_ptr<Observed> last_;
+    double start_time_ = 0;
+    long next_frame_ = 0;
+    long next_periodic_snapshot_ = 0;
+    bool last_shown_ = true;
+    bool finished_ = false;
+    RecordingSummary summary_;
 
-  std::mutex failure_mutex_;
-  std::exception_ptr failure_;
+    std::mutex failure_mutex_;
+    std::exception_ptr failure_;
 };
 
 }  // namespace plansim::render

@@ -84,260 +84,275 @@ constexpr float kWheelWidth = 0.07f;
 glm::vec2 to_glm(Vec2 v) { return {float(v.x), float(v.y)}; }
 
 glm::mat4 placed(Vec2 center, double yaw, glm::vec3 size, float z_bottom) {
-  glm::mat4 m = glm::translate(glm::mat4(1), glm::vec3(to_glm(center), z_bottom + size.z / 2));
-  m = glm::rotate(m, float(yaw), glm::vec3(0, 0, 1));
-  return glm::scale(m, size);
+    glm::mat4 m = glm::translate(glm::mat4(1), glm::vec3(to_glm(center), z_bottom + size.z / 2));
+    m = glm::rotate(m, float(yaw), glm::vec3(0, 0, 1));
+    return glm::scale(m, size);
 }
 
 unsigned compile(GLenum kind, const char* source) {
-  const unsigned shader = glCreateShader(kind);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[1024];
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    throw std::runtime_error(std::string("scene shader does not compile: ") + log);
-  }
-  return shader;
+    const unsigned shader = glCreateShader(kind);
+    glShaderSource(shader, 1, &source, nullptr);
+    glCompileShader(shader);
+    GLint ok = 0;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[1024];
+        glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+        throw std::runtime_error(std::string("scene shader does not compile: ") + log);
+    }
+    return shader;
 }
 
 void add_robot(TriangleBatch& batch, const FrameState& frame) {
-  const Pose2& pose = frame.robot;
-  const glm::vec2 at(float(pose.x), float(pose.y));
-  batch.add_ring(at, kBodyRadius + 0.12f, kBodyRadius + 0.26f, 0.02f, palette::robot_halo);
-  glm::mat4 base = glm::translate(glm::mat4(1), glm::vec3(at, 0));
-  base = glm::rotate(base, float(pose.yaw), glm::vec3(0, 0, 1));
-  batch.add_cylinder(glm::scale(glm::translate(base, {0, 0, 0.04f}), {kBodyRadius, kBodyRadius, kBodyHeight}),
-                     palette::robot_body, 32);
-  batch.add_cylinder(glm::scale(glm::translate(base, {0, 0, 0.04f + kBodyHeight}), {kBodyRadius * 0.9f, kBodyRadius * 0.9f, 0.03f}),
-                     palette::robot_top, 32);
-  // The heading: a bar from the centre to the front edge, on top.
-  batch.add_box(glm::scale(glm::translate(base, {kBodyRadius * 0.45f, 0, 0.08f + kBodyHeight}),
-                           {kBodyRadius * 0.95f, 0.08f, 0.04f}),
-                palette::robot_heading);
-  for (float side : {1.0f, -1.0f}) {
-    const double angle = side > 0 ? frame.left_wheel_angle : frame.right_wheel_angle;
-    glm::mat4 hub = glm::translate(base, {0, side * (kBodyRadius + kWheelWidth / 2 + 0.01f), kWheelRadius});
-    hub = glm::rotate(hub, float(M_PI / 2), glm::vec3(1, 0, 0));  // the cylinder's axis along the axle
-    batch.add_cylinder(glm::scale(glm::translate(hub, {0, 0, -kWheelWidth / 2}), {kWheelRadius, kWheelRadius, kWheelWidth}),
-                       palette::wheel, 20);
-    // A spoke on the outer face shows the wheel turning.
-    glm::mat4 spoke = glm::rotate(hub, float(angle), glm::vec3(0, 0, 1));
-    batch.add_box(glm::scale(glm::translate(spoke, {0, 0, side * (kWheelWidth / 2 + 0.005f)}),
-                             {kWheelRadius * 1.7f, 0.025f, 0.01f}),
-                  palette::spoke);
-  }
+    const Pose2& pose = frame.robot;
+    const glm::vec2 at(float(pose.x), float(pose.y));
+    batch.add_ring(at, kBodyRadius + 0.12f, kBodyRadius + 0.26f, 0.02f, palette::robot_halo);
+    glm::mat4 base = glm::translate(glm::mat4(1), glm::vec3(at, 0));
+    base = glm::rotate(base, float(pose.yaw), glm::vec3(0, 0, 1));
+    batch.add_cylinder(
+        glm::scale(glm::translate(base, {0, 0, 0.04f}), {kBodyRadius, kBodyRadius, kBodyHeight}),
+        palette::robot_body, 32);
+    batch.add_cylinder(glm::scale(glm::translate(base, {0, 0, 0.04f + kBodyHeight}),
+                                  {kBodyRadius * 0.9f, kBodyRadius * 0.9f, 0.03f}),
+                       palette::robot_top, 32);
+    // The heading: a bar from the centre to the front edge, on top.
+    batch.add_box(glm::scale(glm::translate(base, {kBodyRadius * 0.45f, 0, 0.08f + kBodyHeight}),
+                             {kBodyRadius * 0.95f, 0.08f, 0.04f}),
+                  palette::robot_heading);
+    for (float side : {1.0f, -1.0f}) {
+        const double angle = side > 0 ? frame.left_wheel_angle : frame.right_wheel_angle;
+        glm::mat4 hub =
+            glm::translate(base, {0, side * (kBodyRadius + kWheelWidth / 2 + 0.01f), kWheelRadius});
+        hub = glm::rotate(hub, float(M_PI / 2), glm::vec3(1, 0, 0));  // the cylinder's axis along the axle
+        batch.add_cylinder(glm::scale(glm::translate(hub, {0, 0, -kWheelWidth / 2}),
+                                      {kWheelRadius, kWheelRadius, kWheelWidth}),
+                           palette::wheel, 20);
+        // A spoke on the outer face shows the wheel turning.
+        glm::mat4 spoke = glm::rotate(hub, float(angle), glm::vec3(0, 0, 1));
+        batch.add_box(glm::scale(glm::translate(spoke, {0, 0, side * (kWheelWidth / 2 + 0.005f)}),
+                                 {kWheelRadius * 1.7f, 0.025f, 0.01f}),
+                      palette::spoke);
+    }
 }
 
 }  // namespace
 
 struct SceneRenderer::Gpu {
-  unsigned program = 0;
-  int view_projection = -1;
-  int grid = -1;
-  GpuMesh floor;
-  GpuMesh statics;
-  GpuMesh dynamics;
-  TriangleBatch dynamic_batch;
-  unsigned draw_fbo = 0, draw_color = 0, draw_depth = 0;
-  unsigned resolve_fbo = 0, resolve_color = 0;
+    unsigned program = 0;
+    int view_projection = -1;
+    int grid = -1;
+    GpuMesh floor;
+    GpuMesh statics;
+    GpuMesh dynamics;
+    TriangleBatch dynamic_batch;
+    unsigned draw_fbo = 0, draw_color = 0, draw_depth = 0;
+    unsigned resolve_fbo = 0, resolve_color = 0;
 
-  ~Gpu() {
-    glDeleteProgram(program);
-    glDeleteRenderbuffers(1, &draw_color);
-    glDeleteRenderbuffers(1, &draw_depth);
-    glDeleteRenderbuffers(1, &resolve_color);
-    glDeleteFramebuffers(1, &draw_fbo);
-    glDeleteFramebuffers(1, &resolve_fbo);
-  }
+    ~Gpu() {
+        glDeleteProgram(program);
+        glDeleteRenderbuffers(1, &draw_color);
+        glDeleteRenderbuffers(1, &draw_depth);
+        glDeleteRenderbuffers(1, &resolve_color);
+        glDeleteFramebuffers(1, &draw_fbo);
+        glDeleteFramebuffers(1, &resolve_fbo);
+    }
 };
 
 SceneRenderer::SceneRenderer(const SceneDescription& scene, const RenderOptions& options)
     : scene_(scene), options_(options), gpu_(std::make_unique<Gpu>()) {
-  if (options.width < 16 || options.height < 16 || options.width > 4096 || options.height > 4096)
-    throw std::invalid_argument("render size " + std::to_string(options.width) + "x" +
-                                std::to_string(options.height) + ": width and height must be 16..4096");
-  Gpu& g = *gpu_;
-  const unsigned vs = compile(GL_VERTEX_SHADER, kVertexShader), fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  g.program = glCreateProgram();
-  glAttachShader(g.program, vs);
-  glAttachShader(g.program, fs);
-  glLinkProgram(g.program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  g.view_projection = glGetUniformLocation(g.program, "view_projection");
-  g.grid = glGetUniformLocation(g.program, "grid");
+    if (options.width < 16 || options.height < 16 || options.width > 4096 || options.height > 4096)
+        throw std::invalid_argument("render size " + std::to_string(options.width) + "x" +
+                                    std::to_string(options.height) + ": width and height must be 16..4096");
+    Gpu& g = *gpu_;
+    const unsigned vs = compile(GL_VERTEX_SHADER, kVertexShader),
+                   fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+    g.program = glCreateProgram();
+    glAttachShader(g.program, vs);
+    glAttachShader(g.program, fs);
+    glLinkProgram(g.program);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    g.view_projection = glGetUniformLocation(g.program, "view_projection");
+    g.grid = glGetUniformLocation(g.program, "grid");
 
-  // Multisampled drawing, resolved into a plain buffer to read back.
-  GLint max_samples = 0;
-  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-  const int samples = std::clamp(options.msaa_samples, 0, int(max_samples));
-  glGenFramebuffers(1, &g.draw_fbo);
-  glGenRenderbuffers(1, &g.draw_color);
-  glGenRenderbuffers(1, &g.draw_depth);
-  glBindRenderbuffer(GL_RENDERBUFFER, g.draw_color);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, options.width, options.height);
-  glBindRenderbuffer(GL_RENDERBUFFER, g.draw_depth);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, options.width, options.height);
-  glBindFramebuffer(GL_FRAMEBUFFER, g.draw_fbo);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.draw_color);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.draw_depth);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("OpenGL: the multisampled framebuffer is incomplete");
-  glGenFramebuffers(1, &g.resolve_fbo);
-  glGenRenderbuffers(1, &g.resolve_color);
-  glBindRenderbuffer(GL_RENDERBUFFER, g.resolve_color);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, options.width, options.height);
-  glBindFramebuffer(GL_FRAMEBUFFER, g.resolve_fbo);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.resolve_color);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("OpenGL: the resolve framebuffer is incomplete");
+    // Multisampled drawing, resolved into a plain buffer to read back.
+    GLint max_samples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    const int samples = std::clamp(options.msaa_samples, 0, int(max_samples));
+    glGenFramebuffers(1, &g.draw_fbo);
+    glGenRenderbuffers(1, &g.draw_color);
+    glGenRenderbuffers(1, &g.draw_depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, g.draw_color);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, options.width, options.height);
+    glBindRenderbuffer(GL_RENDERBUFFER, g.draw_depth);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, options.width,
+                                     options.height);
+    glBindFramebuffer(GL_FRAMEBUFFER, g.draw_fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.draw_color);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.draw_depth);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("OpenGL: the multisampled framebuffer is incomplete");
+    glGenFramebuffers(1, &g.resolve_fbo);
+    glGenRenderbuffers(1, &g.resolve_color);
+    glBindRenderbuffer(GL_RENDERBUFFER, g.resolve_color);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, options.width, options.height);
+    glBindFramebuffer(GL_FRAMEBUFFER, g.resolve_fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.resolve_color);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("OpenGL: the resolve framebuffer is incomplete");
 
-  TriangleBatch batch;
-  const float margin = 2;
-  const Vec2 lo = scene.bounds_min, hi = scene.bounds_max;
-  batch.add_box(placed({(lo.x + hi.x) / 2, (lo.y + hi.y) / 2}, 0,
-                       {float(hi.x - lo.x) + 2 * margin, float(hi.y - lo.y) + 2 * margin, 0.02f}, -0.04f),
-                palette::floor);
-  g.floor.upload(batch.vertices());
+    TriangleBatch batch;
+    const float margin = 2;
+    const Vec2 lo = scene.bounds_min, hi = scene.bounds_max;
+    batch.add_box(placed({(lo.x + hi.x) / 2, (lo.y + hi.y) / 2}, 0,
+                         {float(hi.x - lo.x) + 2 * margin, float(hi.y - lo.y) + 2 * margin, 0.02f}, -0.04f),
+                  palette::floor);
+    g.floor.upload(batch.vertices());
 
-  batch.clear();
-  for (const auto& mesh : scene.meshes) append_mesh_file(mesh.file, batch);
-  for (std::size_t i = 0; i < scene.rooms.size(); ++i) {
-    const Room& room = scene.rooms[i];
-    batch.add_box(placed({(room.min.x + room.max.x) / 2, (room.min.y + room.max.y) / 2}, 0,
-                         {float(room.max.x - room.min.x), float(room.max.y - room.min.y), 0.01f}, 0.0f),
-                  palette::rooms[i % std::size(palette::rooms)]);
-  }
-  for (const auto& wp : scene.waypoints) {
-    const glm::vec2 at(float(wp.pose.x), float(wp.pose.y));
-    batch.add_ring(at, 0.30f, 0.42f, 0.025f, palette::waypoint);
-    batch.add_box(placed({wp.pose.x + 0.18 * std::cos(wp.pose.yaw), wp.pose.y + 0.18 * std::sin(wp.pose.yaw)},
-                         wp.pose.yaw, {0.30f, 0.08f, 0.01f}, 0.02f),
-                  palette::waypoint);
-  }
-  g.statics.upload(batch.vertices());
+    batch.clear();
+    for (const auto& mesh : scene.meshes) append_mesh_file(mesh.file, batch);
+    for (std::size_t i = 0; i < scene.rooms.size(); ++i) {
+        const Room& room = scene.rooms[i];
+        batch.add_box(placed({(room.min.x + room.max.x) / 2, (room.min.y + room.max.y) / 2}, 0,
+                             {float(room.max.x - room.min.x), float(room.max.y - room.min.y), 0.01f}, 0.0f),
+                      palette::rooms[i % std::size(palette::rooms)]);
+    }
+    for (const auto& wp : scene.waypoints) {
+        const glm::vec2 at(float(wp.pose.x), float(wp.pose.y));
+        batch.add_ring(at, 0.30f, 0.42f, 0.025f, palette::waypoint);
+        batch.add_box(
+            placed({wp.pose.x + 0.18 * std::cos(wp.pose.yaw), wp.pose.y + 0.18 * std::sin(wp.pose.yaw)},
+                   wp.pose.yaw, {0.30f, 0.08f, 0.01f}, 0.02f),
+            palette::waypoint);
+    }
+    g.statics.upload(batch.vertices());
 
-  glEnable(GL_DEPTH_TEST);
-  glEnable(GL_MULTISAMPLE);
-  glDisable(GL_CULL_FACE);  // meshes from other tools do not always wind consistently
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_MULTISAMPLE);
+    glDisable(GL_CULL_FACE);  // meshes from other tools do not always wind consistently
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 SceneRenderer::~SceneRenderer() = default;
 
 cv::Mat SceneRenderer::render(const FrameState& frame, const Camera& camera) {
-  Gpu& g = *gpu_;
-  const int w = options_.width, h = options_.height;
-  const View view = camera.view(frame, double(w) / h);
-  const glm::mat4 view_projection = view.projection * view.view;
+    Gpu& g = *gpu_;
+    const int w = options_.width, h = options_.height;
+    const View view = camera.view(frame, double(w) / h);
+    const glm::mat4 view_projection = view.projection * view.view;
 
-  TriangleBatch& batch = g.dynamic_batch;
-  batch.clear();
-  std::vector<glm::vec2> line;
-  for (const auto& p : frame.trail) line.push_back(to_glm(p));
-  batch.add_ribbon(line, 0.10f, 0.035f, palette::trail);
-  line.clear();
-  for (const auto& p : frame.planned_path) line.push_back(to_glm(p));
-  batch.add_ribbon(line, 0.16f, 0.045f, palette::path);
-  if (!line.empty()) batch.add_ring(line.back(), 0.18f, 0.30f, 0.05f, palette::path);
-  for (const auto& o : frame.obstacles)
-    batch.add_box(placed(o.center, o.yaw, {float(o.size.x), float(o.size.y), float(o.size.z)}, 0), palette::obstacle);
-  for (const auto& name : frame.closed_doors)
-    for (const auto& door : scene_.doors)
-      if (door.name == name) batch.add_box(placed(door.center, door.yaw, {float(door.width), 0.15f, 2.1f}, 0), palette::barrier);
-  for (const auto& name : frame.blocked_corridors)
-    for (const auto& corridor : scene_.corridors)
-      if (corridor.name == name)  // a barrier across the corridor, perpendicular to its run
-        batch.add_box(placed(corridor.center, corridor.yaw + M_PI / 2, {float(corridor.width), 0.3f, 1.2f}, 0),
-                      palette::barrier);
-  add_robot(batch, frame);
-  g.dynamics.upload(batch.vertices());
+    TriangleBatch& batch = g.dynamic_batch;
+    batch.clear();
+    std::vector<glm::vec2> line;
+    for (const auto& p : frame.trail) line.push_back(to_glm(p));
+    batch.add_ribbon(line, 0.10f, 0.035f, palette::trail);
+    line.clear();
+    for (const auto& p : frame.planned_path) line.push_back(to_glm(p));
+    batch.add_ribbon(line, 0.16f, 0.045f, palette::path);
+    if (!line.empty()) batch.add_ring(line.back(), 0.18f, 0.30f, 0.05f, palette::path);
+    for (const auto& o : frame.obstacles)
+        batch.add_box(placed(o.center, o.yaw, {float(o.size.x), float(o.size.y), float(o.size.z)}, 0),
+                      palette::obstacle);
+    for (const auto& name : frame.closed_doors)
+        for (const auto& door : scene_.doors)
+            if (door.name == name)
+                batch.add_box(placed(door.center, door.yaw, {float(door.width), 0.15f, 2.1f}, 0),
+                              palette::barrier);
+    for (const auto& name : frame.blocked_corridors)
+        for (const auto& corridor : scene_.corridors)
+            if (corridor.name == name)  // a barrier across the corridor, perpendicular to its run
+                batch.add_box(
+                    placed(corridor.center, corridor.yaw + M_PI / 2, {float(corridor.width), 0.3f, 1.2f}, 0),
+                    palette::barrier);
+    add_robot(batch, frame);
+    g.dynamics.upload(batch.vertices());
 
-  glBindFramebuffer(GL_FRAMEBUFFER, g.draw_fbo);
-  glViewport(0, 0, w, h);
-  glClearColor(palette::background.r, palette::background.g, palette::background.b, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glUseProgram(g.program);
-  // Drawn upside down, so that GL's bottom-up rows read back as the image's
-  // top-down ones with no flip pass; the mirror turns the winding round.
-  const glm::mat4 mirrored = glm::scale(glm::mat4(1), glm::vec3(1, -1, 1)) * view_projection;
-  glFrontFace(GL_CW);
-  glUniformMatrix4fv(g.view_projection, 1, GL_FALSE, glm::value_ptr(mirrored));
-  // Near to far, so the depth test rejects what is hidden before it is shaded:
-  // the campus's own floor hides most of the grid floor beneath it.
-  glUniform1i(g.grid, 0);
-  g.dynamics.draw();
-  g.statics.draw();
-  glUniform1i(g.grid, 1);
-  g.floor.draw();
+    glBindFramebuffer(GL_FRAMEBUFFER, g.draw_fbo);
+    glViewport(0, 0, w, h);
+    glClearColor(palette::background.r, palette::background.g, palette::background.b, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glUseProgram(g.program);
+    // Drawn upside down, so that GL's bottom-up rows read back as the image's
+    // top-down ones with no flip pass; the mirror turns the winding round.
+    const glm::mat4 mirrored = glm::scale(glm::mat4(1), glm::vec3(1, -1, 1)) * view_projection;
+    glFrontFace(GL_CW);
+    glUniformMatrix4fv(g.view_projection, 1, GL_FALSE, glm::value_ptr(mirrored));
+    // Near to far, so the depth test rejects what is hidden before it is shaded:
+    // the campus's own floor hides most of the grid floor beneath it.
+    glUniform1i(g.grid, 0);
+    g.dynamics.draw();
+    g.statics.draw();
+    glUniform1i(g.grid, 1);
+    g.floor.draw();
 
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.draw_fbo);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g.resolve_fbo);
-  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.resolve_fbo);
-  cv::Mat image(h, w, CV_8UC3);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_BGR, GL_UNSIGNED_BYTE, image.data);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (const GLenum error = glGetError(); error != GL_NO_ERROR)
-    throw std::runtime_error("OpenGL error " + std::to_string(error) + " while rendering a frame");
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, g.draw_fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g.resolve_fbo);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, g.resolve_fbo);
+    cv::Mat image(h, w, CV_8UC3);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_BGR, GL_UNSIGNED_BYTE, image.data);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (const GLenum error = glGetError(); error != GL_NO_ERROR)
+        throw std::runtime_error("OpenGL error " + std::to_string(error) + " while rendering a frame");
 
-  draw_labels(image, frame, view_projection);
-  return image;
+    draw_labels(image, frame, view_projection);
+    return image;
 }
 
-void SceneRenderer::draw_labels(cv::Mat& image, const FrameState& frame, const glm::mat4& view_projection) const {
-  const double scale = image.rows / 480.0;
-  auto to_pixel = [&](double x, double y, double z, cv::Point& pixel) {
-    const glm::vec4 clip = view_projection * glm::vec4(float(x), float(y), float(z), 1);
-    if (clip.w <= 0.01f) return false;
-    const glm::vec3 ndc = glm::vec3(clip) / clip.w;
-    if (std::abs(ndc.x) > 1.2f || std::abs(ndc.y) > 1.2f || ndc.z > 1) return false;
-    pixel = {int(std::lround((ndc.x * 0.5 + 0.5) * image.cols)), int(std::lround((0.5 - ndc.y * 0.5) * image.rows))};
-    return true;
-  };
-  // Labels are placed in order, each moved below its anchor when it would
-  // cover one already placed (the dock beside the lobby's waypoint).
-  std::vector<cv::Rect> placed_labels;
-  auto place = [&](const std::string& text, cv::Point anchor, const TextStyle& style, int above, int below) {
-    const cv::Size size = text_size(text, style);
-    for (int offset : {above, below}) {
-      const cv::Point origin = anchor + cv::Point(-size.width / 2, offset);
-      const cv::Rect box(origin.x, origin.y - size.height, size.width, size.height + 2);
-      const bool free = std::none_of(placed_labels.begin(), placed_labels.end(),
-                                     [&](const cv::Rect& other) { return (box & other).area() > 0; });
-      if (free || offset == below) {
-        draw_text(image, text, origin, style);
-        placed_labels.push_back(box);
-        return;
-      }
+void SceneRenderer::draw_labels(cv::Mat& image, const FrameState& frame,
+                                const glm::mat4& view_projection) const {
+    const double scale = image.rows / 480.0;
+    auto to_pixel = [&](double x, double y, double z, cv::Point& pixel) {
+        const glm::vec4 clip = view_projection * glm::vec4(float(x), float(y), float(z), 1);
+        if (clip.w <= 0.01f) return false;
+        const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+        if (std::abs(ndc.x) > 1.2f || std::abs(ndc.y) > 1.2f || ndc.z > 1) return false;
+        pixel = {int(std::lround((ndc.x * 0.5 + 0.5) * image.cols)),
+                 int(std::lround((0.5 - ndc.y * 0.5) * image.rows))};
+        return true;
+    };
+    // Labels are placed in order, each moved below its anchor when it would
+    // cover one already placed (the dock beside the lobby's waypoint).
+    std::vector<cv::Rect> placed_labels;
+    auto place = [&](const std::string& text, cv::Point anchor, const TextStyle& style, int above,
+                     int below) {
+        const cv::Size size = text_size(text, style);
+        for (int offset : {above, below}) {
+            const cv::Point origin = anchor + cv::Point(-size.width / 2, offset);
+            const cv::Rect box(origin.x, origin.y - size.height, size.width, size.height + 2);
+            const bool free = std::none_of(placed_labels.begin(), placed_labels.end(),
+                                           [&](const cv::Rect& other) { return (box & other).area() > 0; });
+            if (free || offset == below) {
+                draw_text(image, text, origin, style);
+                placed_labels.push_back(box);
+                return;
+            }
+        }
+    };
+    const TextStyle waypoint_style{0.42 * scale, cv::Scalar(255, 255, 255), 1, true};
+    for (const auto& wp : scene_.waypoints) {
+        cv::Point at;
+        if (!to_pixel(wp.pose.x, wp.pose.y, 0.05, at)) continue;
+        // A room's own label names it; its waypoint then needs only its name.
+        const bool in_room = std::any_of(scene_.rooms.begin(), scene_.rooms.end(),
+                                         [&](const Room& r) { return r.waypoint == wp.name; });
+        const bool same = std::equal(wp.label.begin(), wp.label.end(), wp.name.begin(), wp.name.end(),
+                                     [](char a, char b) { return std::tolower(a) == std::tolower(b); });
+        const std::string text = in_room || same ? (same ? wp.label : wp.name) : wp.name + " " + wp.label;
+        place(text, at, waypoint_style, int(-12 * scale), int(26 * scale));
     }
-  };
-  const TextStyle waypoint_style{0.42 * scale, cv::Scalar(255, 255, 255), 1, true};
-  for (const auto& wp : scene_.waypoints) {
+    const TextStyle room_style{0.40 * scale, cv::Scalar(70, 60, 50), 1, false};
+    for (const auto& room : scene_.rooms) {
+        cv::Point at;
+        // Along the room's south wall, clear of the waypoint near its middle.
+        if (to_pixel((room.min.x + room.max.x) / 2, room.min.y + 0.5, 0.02, at))
+            place(room.label, at, room_style, 0, int(-14 * scale));
+    }
+    const TextStyle robot_style{0.45 * scale, cv::Scalar(40, 220, 255), 1, true};
     cv::Point at;
-    if (!to_pixel(wp.pose.x, wp.pose.y, 0.05, at)) continue;
-    // A room's own label names it; its waypoint then needs only its name.
-    const bool in_room = std::any_of(scene_.rooms.begin(), scene_.rooms.end(), [&](const Room& r) { return r.waypoint == wp.name; });
-    const bool same = std::equal(wp.label.begin(), wp.label.end(), wp.name.begin(), wp.name.end(),
-                                 [](char a, char b) { return std::tolower(a) == std::tolower(b); });
-    const std::string text = in_room || same ? (same ? wp.label : wp.name) : wp.name + " " + wp.label;
-    place(text, at, waypoint_style, int(-12 * scale), int(26 * scale));
-  }
-  const TextStyle room_style{0.40 * scale, cv::Scalar(70, 60, 50), 1, false};
-  for (const auto& room : scene_.rooms) {
-    cv::Point at;
-    // Along the room's south wall, clear of the waypoint near its middle.
-    if (to_pixel((room.min.x + room.max.x) / 2, room.min.y + 0.5, 0.02, at))
-      place(room.label, at, room_style, 0, int(-14 * scale));
-  }
-  const TextStyle robot_style{0.45 * scale, cv::Scalar(40, 220, 255), 1, true};
-  cv::Point at;
-  if (to_pixel(frame.robot.x, frame.robot.y, kBodyHeight + 0.1, at))
-    draw_text(image, scene_.robot_name, at + cv::Point(int(14 * scale), int(18 * scale)), robot_style);
+    if (to_pixel(frame.robot.x, frame.robot.y, kBodyHeight + 0.1, at))
+        draw_text(image, scene_.robot_name, at + cv::Point(int(14 * scale), int(18 * scale)), robot_style);
 }
 
 }  // namespace plansim::render

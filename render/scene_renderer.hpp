@@ -17,31 +17,30 @@
 namespace plansim::render {
 
 struct RenderOptions {
-  int width = 640;
-  int height = 480;
-  int msaa_samples = 4;  // 0 or 1: no antialiasing
+    int width = 640;
+    int height = 480;
+    int msaa_samples = 4;  // 0 or 1: no antialiasing
 };
 
 class SceneRenderer {
- public:
-  // Uploads the static scene (reads the mesh files). Throws std::runtime_error
-  // on an unreadable mesh, std::invalid_argument on a bad size.
-  SceneRenderer(const SceneDescription& scene, const RenderOptions& options);
-  ~SceneRenderer();
-  SceneRenderer(const SceneRenderer&) = delete;
-  SceneRenderer& operator=(const SceneRenderer&) = delete;
+public:
+    // Uploads the static scene (reads the mesh files). Throws std::runtime_error
+    // on an unreadable mesh, std::invalid_argument on a bad size.
+    SceneRenderer(const SceneDescription& scene, const RenderOptions& options);
+    ~SceneRenderer();
+    SceneRenderer(const SceneRenderer&) = delete;
+    SceneRenderer& operator=(const SceneRenderer&) = delete;
 
-  // The frame as BGR 8-bit, top row first, labels drawn.
-  cv::Mat render(const FrameState& frame, const Camera& camera);
+    // The frame as BGR 8-bit, top row first, labels drawn.
+    cv::Mat render(const FrameState& frame, const Camera& camera);
 
+private:
+    struct Gpu;
+    void draw_labels(cv::Mat& image, const FrameState& frame, const glm::mat4& view_projection) const;
 
- private:
-  struct Gpu;
-  void draw_labels(cv::Mat& image, const FrameState& frame, const glm::mat4& view_projection) const;
-
-  SceneDescription scene_;
-  RenderOptions options_;
-  std::unique_ptr<Gpu> gpu_;
+    SceneDescription scene_;
+    RenderOptions options_;
+    std::unique_ptr<Gpu> gpu_;
 };
 
 }  // namespace plansim::render

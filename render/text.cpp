@@ -8,14 +8,15 @@ constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 }
 
 void draw_text(cv::Mat& image, const std::string& text, cv::Point origin, const TextStyle& style) {
-  if (style.outline)
-    cv::putText(image, text, origin, kFont, style.scale, cv::Scalar(20, 20, 20), style.thickness + 2, cv::LINE_AA);
-  cv::putText(image, text, origin, kFont, style.scale, style.color, style.thickness, cv::LINE_AA);
+    if (style.outline)
+        cv::putText(image, text, origin, kFont, style.scale, cv::Scalar(20, 20, 20), style.thickness + 2,
+                    cv::LINE_AA);
+    cv::putText(image, text, origin, kFont, style.scale, style.color, style.thickness, cv::LINE_AA);
 }
 
 cv::Size text_size(const std::string& text, const TextStyle& style) {
-  int baseline = 0;
-  return cv::getTextSize(text, kFont, style.scale, style.thickness + (style.outline ? 2 : 0), &baseline);
+    int baseline = 0;
+    return cv::getTextSize(text, kFont, style.scale, style.thickness + (style.outline ? 2 : 0), &baseline);
 }
 
 }  // namespace plansim::render

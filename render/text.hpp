@@ -9,10 +9,10 @@
 namespace plansim::render {
 
 struct TextStyle {
-  double scale = 0.45;
-  cv::Scalar color{255, 255, 255};
-  int thickness = 1;
-  bool outline = true;
+    double scale = 0.45;
+    cv::Scalar color{255, 255, 255};
+    int thickness = 1;
+    bool outline = true;
 };
 
 // `origin` is the baseline's left end, as in cv::putText.

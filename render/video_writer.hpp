@@ -17,37 +17,37 @@ namespace plansim::render {
 enum class VideoCodec { h264_mp4, vp8_webm };
 
 struct VideoOptions {
-  int width = 640;
-  int height = 480;
-  double fps = 10;
-  VideoCodec codec = VideoCodec::h264_mp4;
-  bool fallback = true;  // h264_mp4 unavailable: write VP8 WebM beside it instead
+    int width = 640;
+    int height = 480;
+    double fps = 10;
+    VideoCodec codec = VideoCodec::h264_mp4;
+    bool fallback = true;  // h264_mp4 unavailable: write VP8 WebM beside it instead
 };
 
 class VideoWriter {
- public:
-  // Opens `path` (its extension is replaced by .mp4 or .webm to match the
-  // codec). Throws std::runtime_error when no codec can be opened.
-  VideoWriter(const std::filesystem::path& path, const VideoOptions& options);
-  ~VideoWriter();
-  VideoWriter(const VideoWriter&) = delete;
-  VideoWriter& operator=(const VideoWriter&) = delete;
+public:
+    // Opens `path` (its extension is replaced by .mp4 or .webm to match the
+    // codec). Throws std::runtime_error when no codec can be opened.
+    VideoWriter(const std::filesystem::path& path, const VideoOptions& options);
+    ~VideoWriter();
+    VideoWriter(const VideoWriter&) = delete;
+    VideoWriter& operator=(const VideoWriter&) = delete;
 
-  // A BGR 8-bit frame of the opened size; throws std::invalid_argument otherwise.
-  void write(const cv::Mat& frame);
-  // Flushes and closes the file; write() after close() throws.
-  void close();
+    // A BGR 8-bit frame of the opened size; throws std::invalid_argument otherwise.
+    void write(const cv::Mat& frame);
+    // Flushes and closes the file; write() after close() throws.
+    void close();
 
-  const std::filesystem::path& path() const { return path_; }
-  VideoCodec codec() const { return codec_; }
-  long frames() const { return frames_; }
+    const std::filesystem::path& path() const { return path_; }
+    VideoCodec codec() const { return codec_; }
+    long frames() const { return frames_; }
 
- private:
-  std::unique_ptr<cv::VideoWriter> writer_;
-  std::filesystem::path path_;
-  VideoCodec codec_;
-  cv::Size size_;
-  long frames_ = 0;
+private:
+    std::unique_ptr<cv::VideoWriter> writer_;
+    std::filesystem::path path_;
+    VideoCodec codec_;
+    cv::Size size_;
+    long frames_ = 0;
 };
 
 }  // namespace plansim::render

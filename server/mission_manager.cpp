@@ -1,10 +1,10 @@
 #include "server/mission_manager.hpp"
 
-#include <algorithm>
-
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
+
+#include <algorithm>
 
 #include <spdlog/spdlog.h>
 
@@ -43,8 +43,7 @@ struct MissionManager::Job {
     bool interrupted = false;  // stopped by shutdown, not by a client
 };
 
-MissionManager::MissionManager(MissionStore& store, const WorldCatalog& worlds,
-                               ManagerOptions options)
+MissionManager::MissionManager(MissionStore& store, const WorldCatalog& worlds, ManagerOptions options)
     : store_(store), worlds_(worlds), options_(options), events_(store, [this] { ring(); }) {
     int interrupted = store_.mark_unfinished_interrupted();
     if (interrupted > 0)
@@ -71,8 +70,8 @@ const WorldEntry& MissionManager::world_of(const mission::MissionSpec& spec) con
     if (!world) {
         std::string known;
         for (const auto* w : worlds_.all()) known += (known.empty() ? "" : ", ") + w->name;
-        throw mission::SpecError("world", "unknown world '" + spec.world + "' (known: " +
-                                              (known.empty() ? "none" : known) + ")");
+        throw mission::SpecError(
+            "world", "unknown world '" + spec.world + "' (known: " + (known.empty() ? "none" : known) + ")");
     }
     return *world;
 }
@@ -107,11 +106,14 @@ void MissionManager::check_model(const mission::MissionSpec& spec, const WorldEn
     const bool own = spec.domain && spec.problem;
     std::shared_ptr<const pddl::Model> model = own ? nullptr : world_model(world);
     if (!own && !model)
-        throw mission::SpecError("domain", "world " + world.name +
-                                               " has no PDDL model: the mission must bring a domain and a problem");
+        throw mission::SpecError(
+            "domain",
+            "world " + world.name + " has no PDDL model: the mission must bring a domain and a problem");
     try {
-        if (own) pddl::load_model(*spec.domain, "domain", *spec.problem, "problem", spec.goals);
-        else pddl::parse_goals(spec.goals, model->domain, model->problem);
+        if (own)
+            pddl::load_model(*spec.domain, "domain", *spec.problem, "problem", spec.goals);
+        else
+            pddl::parse_goals(spec.goals, model->domain, model->problem);
     } catch (const pddl::ModelError& e) {
         throw mission::SpecError(e);
     }
@@ -185,8 +187,7 @@ MissionManager::CancelResult MissionManager::cancel(const std::string& id) {
     if (it == jobs_.end()) {
         auto record = store_.get(id);
         if (!record) return CancelResult::not_found;
-        return is_final_status(record->status) ? CancelResult::already_finished
-                                               : CancelResult::stopping;
+        return is_final_status(record->status) ? CancelResult::already_finished : CancelResult::stopping;
     }
     if (it->second->running) {
         it->second->stop.request_stop();
@@ -286,8 +287,7 @@ std::uint64_t MissionManager::generation() const {
     return generation_;
 }
 
-std::uint64_t MissionManager::wait_for_change(std::uint64_t seen,
-                                              std::chrono::milliseconds timeout) const {
+std::uint64_t MissionManager::wait_for_change(std::uint64_t seen, std::chrono::milliseconds timeout) const {
     std::unique_lock lock(bell_mutex_);
     bell_cv_.wait_for(lock, timeout, [&] { return generation_ != seen; });
     return generation_;

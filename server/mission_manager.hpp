@@ -36,8 +36,8 @@ namespace plansim::server {
 
 struct ManagerOptions {
     std::size_t workers = 1;
-    std::size_t queue_capacity = 64;   // missions waiting for a worker
-    double max_planner_time_s = 60;    // a spec may not ask for more
+    std::size_t queue_capacity = 64;  // missions waiting for a worker
+    double max_planner_time_s = 60;   // a spec may not ask for more
     // planner.command runs a client's shell command line: off unless the
     // operator allows it.
     bool allow_planner_command = false;

@@ -16,8 +16,7 @@ namespace plansim::web_api {
 bool is_loopback(const std::string& host) {
     if (host == "localhost" || host == "::1") return true;
     in_addr addr{};
-    return inet_pton(AF_INET, host.c_str(), &addr) == 1 &&
-           (ntohl(addr.s_addr) >> 24) == 127;
+    return inet_pton(AF_INET, host.c_str(), &addr) == 1 && (ntohl(addr.s_addr) >> 24) == 127;
 }
 
 namespace {
@@ -26,8 +25,7 @@ namespace {
 bool same_secret(const std::string& given, const std::string& token) {
     if (given.size() != token.size()) return false;
     unsigned char diff = 0;
-    for (std::size_t i = 0; i < token.size(); ++i)
-        diff |= static_cast<unsigned char>(given[i] ^ token[i]);
+    for (std::size_t i = 0; i < token.size(); ++i) diff |= static_cast<unsigned char>(given[i] ^ token[i]);
     return diff == 0;
 }
 
@@ -96,35 +94,35 @@ struct ApiServer::Impl {
         });
         // Statuses cpp-httplib sets itself (404 without a route, 413, 400 on a
         // bad request line) arrive here with no body: give them ours.
-        http.set_error_handler(httplib::Server::HandlerWithResponse(
-            [this](const httplib::Request& req, httplib::Response& res) {
-            if (!res.body.empty() || res.status == 204)
-                return httplib::Server::HandlerResponse::Unhandled;
+        http.set_error_handler(httplib::Server::HandlerWithResponse([this](const httplib::Request& req,
+                                                                           httplib::Response& res) {
+            if (!res.body.empty() || res.status == 204) return httplib::Server::HandlerResponse::Unhandled;
             if (res.status == 404) {
                 std::string allowed = router.allowed_methods(req.path);
                 if (!allowed.empty()) {
                     res.set_header("Allow", allowed);
-                    send_json(res, 405, error_body("method_not_allowed",
-                                                   req.method + " is not allowed on " + req.path +
-                                                       " (allowed: " + allowed + ")"));
+                    send_json(res, 405,
+                              error_body("method_not_allowed", req.method + " is not allowed on " + req.path +
+                                                                   " (allowed: " + allowed + ")"));
                 } else {
                     send_json(res, 404, error_body("not_found", "no resource at " + req.path));
                 }
             } else if (res.status == 413) {
-                send_json(res, 413, error_body("too_large",
-                                               "the body is over the limit of " +
-                                                   std::to_string(options.max_body_bytes) + " bytes",
-                                               {{"limit", options.max_body_bytes}}));
+                send_json(res, 413,
+                          error_body("too_large",
+                                     "the body is over the limit of " +
+                                         std::to_string(options.max_body_bytes) + " bytes",
+                                     {{"limit", options.max_body_bytes}}));
             } else {
-                send_json(res, res.status, error_body("http_" + std::to_string(res.status),
-                                                      "the request could not be served"));
+                send_json(
+                    res, res.status,
+                    error_body("http_" + std::to_string(res.status), "the request could not be served"));
             }
             return httplib::Server::HandlerResponse::Handled;
         }));
-        http.set_exception_handler(
-            [](const httplib::Request&, httplib::Response& res, std::exception_ptr e) {
-                send_exception(res, e);
-            });
+        http.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr e) {
+            send_exception(res, e);
+        });
         http.set_logger([](const httplib::Request& req, const httplib::Response& res) {
             if (res.status >= 500 && res.status != 503)  // 503 is back-pressure, not a fault
                 spdlog::warn("{} {} -> {}", req.method, req.path, res.status);
@@ -154,10 +152,11 @@ ApiServer::~ApiServer() = default;
 int ApiServer::bind() {
     const auto& o = impl_->options;
     int port = o.port;
-    if (port == 0) port = impl_->http.bind_to_any_port(o.host);
-    else if (!impl_->http.bind_to_port(o.host, port)) port = -1;
-    if (port < 0)
-        throw std::runtime_error("cannot bind " + o.host + ":" + std::to_string(o.port));
+    if (port == 0)
+        port = impl_->http.bind_to_any_port(o.host);
+    else if (!impl_->http.bind_to_port(o.host, port))
+        port = -1;
+    if (port < 0) throw std::runtime_error("cannot bind " + o.host + ":" + std::to_string(o.port));
     impl_->http.widen_backlog();
     return port;
 }

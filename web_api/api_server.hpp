@@ -15,18 +15,18 @@
 namespace plansim::server {
 class WorldCatalog;
 class MissionManager;
-}
+}  // namespace plansim::server
 
 namespace plansim::web_api {
 
 struct ApiOptions {
     std::string host = "127.0.0.1";
-    int port = 8080;                 // 0: any free port (bound_port() says which)
-    std::string token;               // empty: no authentication (loopback only)
-    std::string cors_origin;         // empty: no CORS headers
+    int port = 8080;          // 0: any free port (bound_port() says which)
+    std::string token;        // empty: no authentication (loopback only)
+    std::string cors_origin;  // empty: no CORS headers
     std::size_t max_body_bytes = 5 << 20;
-    std::size_t http_threads = 64;   // each keep-alive connection holds one while open
-    std::size_t max_streams = 32;    // live event streams at once
+    std::size_t http_threads = 64;  // each keep-alive connection holds one while open
+    std::size_t max_streams = 32;   // live event streams at once
     PlanningLimits planning;
     std::size_t max_concurrent_plans = 2;  // POST /plan searches running at once
 };
@@ -37,8 +37,7 @@ bool is_loopback(const std::string& host);
 class ApiServer {
 public:
     // Throws std::invalid_argument when a non-loopback host has no token.
-    ApiServer(ApiOptions options, const server::WorldCatalog& worlds,
-              server::MissionManager& missions);
+    ApiServer(ApiOptions options, const server::WorldCatalog& worlds, server::MissionManager& missions);
     ~ApiServer();
 
     // Binds the socket (throws std::runtime_error when it cannot); returns the port.

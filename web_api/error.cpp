@@ -20,9 +20,7 @@ ApiError ApiError::not_found(const std::string& what) {
     return ApiError(404, "not_found", what + " not found");
 }
 
-ApiError ApiError::conflict(const std::string& message) {
-    return ApiError(409, "conflict", message);
-}
+ApiError ApiError::conflict(const std::string& message) { return ApiError(409, "conflict", message); }
 
 ApiError ApiError::busy(int status, const std::string& message, int retry_after_s) {
     return ApiError(status, status == 429 ? "too_many_requests" : "unavailable", message,

@@ -15,7 +15,9 @@ class ApiError : public std::runtime_error {
 public:
     ApiError(int status, std::string code, const std::string& message,
              nlohmann::json details = nlohmann::json::object())
-        : std::runtime_error(message), status_(status), code_(std::move(code)),
+        : std::runtime_error(message),
+          status_(status),
+          code_(std::move(code)),
           details_(std::move(details)) {}
 
     int status() const { return status_; }

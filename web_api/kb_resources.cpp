@@ -39,13 +39,17 @@ json texts(const std::vector<T>& items) {
 }
 
 json conditions(const knowledge::ConditionSet& c) {
-    return {{"positive", texts(c.positive)}, {"negative", texts(c.negative)},
-            {"comparisons", texts(c.comparisons)}, {"other", texts(c.other)}};
+    return {{"positive", texts(c.positive)},
+            {"negative", texts(c.negative)},
+            {"comparisons", texts(c.comparisons)},
+            {"other", texts(c.other)}};
 }
 
 json effects(const knowledge::EffectSet& e) {
-    return {{"add", texts(e.add)}, {"del", texts(e.del)},
-            {"numeric", texts(e.numeric)}, {"other", texts(e.other)}};
+    return {{"add", texts(e.add)},
+            {"del", texts(e.del)},
+            {"numeric", texts(e.numeric)},
+            {"other", texts(e.other)}};
 }
 
 template <class Decl>
@@ -56,14 +60,12 @@ json declarations(const std::vector<Decl>& decls) {
 }
 
 std::string metric_text(const pddl::Metric& m) {
-    return std::string("(") + (m.minimize ? "minimize " : "maximize ") +
-           pddl::to_pddl(m.expression) + ")";
+    return std::string("(") + (m.minimize ? "minimize " : "maximize ") + pddl::to_pddl(m.expression) + ")";
 }
 
 }  // namespace
 
-json kb_read(const knowledge::KnowledgeBase& kb, const std::string& resource,
-             const std::string& filter) {
+json kb_read(const knowledge::KnowledgeBase& kb, const std::string& resource, const std::string& filter) {
     return guarded([&]() -> json {
         if (resource == "domain")
             return {{"name", kb.domain_name()}, {"requirements", kb.domain().requirements}};
@@ -133,11 +135,12 @@ json kb_query(const knowledge::KnowledgeBase& kb, const json& body) {
 
 json kb_update(knowledge::KnowledgeBase& kb, KbItem item, bool add, const std::string& text) {
     return guarded([&]() -> json {
-        if (item == KbItem::fact) add ? kb.add_fact(text) : kb.remove_fact(text);
-        else add ? kb.add_goal(text) : kb.remove_goal(text);
+        if (item == KbItem::fact)
+            add ? kb.add_fact(text) : kb.remove_fact(text);
+        else
+            add ? kb.add_goal(text) : kb.remove_goal(text);
         std::string what = item == KbItem::fact ? "fact" : "goal";
-        return {{"revision", kb.revision()},
-                {"update", (add ? "add " : "remove ") + what + " " + text}};
+        return {{"revision", kb.revision()}, {"update", (add ? "add " : "remove ") + what + " " + text}};
     });
 }
 

@@ -26,7 +26,6 @@ nlohmann::json kb_query(const knowledge::KnowledgeBase& kb, const nlohmann::json
 
 enum class KbItem { fact, goal };
 // Adds or removes one fact or goal; returns {"revision", "update"}.
-nlohmann::json kb_update(knowledge::KnowledgeBase& kb, KbItem item, bool add,
-                         const std::string& text);
+nlohmann::json kb_update(knowledge::KnowledgeBase& kb, KbItem item, bool add, const std::string& text);
 
 }  // namespace plansim::web_api

@@ -14,8 +14,8 @@ namespace {
 
 ApiError pddl_error(const std::string& item, const pddl::PddlError& e) {
     return ApiError(422, "pddl_error",
-                    item + ":" + std::to_string(e.where().line) + ":" +
-                        std::to_string(e.where().column) + ": " + e.message(),
+                    item + ":" + std::to_string(e.where().line) + ":" + std::to_string(e.where().column) +
+                        ": " + e.message(),
                     {{"item", item}, {"line", e.where().line}, {"column", e.where().column}});
 }
 
@@ -84,17 +84,10 @@ nlohmann::json validate_endpoint(const nlohmann::json& body, const PlanningLimit
         throw pddl_error("plan", e);
     }
     validation::ValidationResult r = validation::validate(m.domain, m.problem, plan);
-    auto or_null = [](const auto& opt) {
-        return opt ? nlohmann::json(*opt) : nlohmann::json(nullptr);
-    };
-    return {{"valid", r.valid},
-            {"makespan", r.makespan},
-            {"metric", or_null(r.metric)},
-            {"reason", r.reason},
-            {"step", or_null(r.step)},
-            {"time", or_null(r.time)},
-            {"action", r.action},
-            {"condition", r.condition}};
+    auto or_null = [](const auto& opt) { return opt ? nlohmann::json(*opt) : nlohmann::json(nullptr); };
+    return {{"valid", r.valid},   {"makespan", r.makespan},  {"metric", or_null(r.metric)},
+            {"reason", r.reason}, {"step", or_null(r.step)}, {"time", or_null(r.time)},
+            {"action", r.action}, {"condition", r.condition}};
 }
 
 }  // namespace plansim::web_api

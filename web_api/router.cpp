@@ -11,8 +11,7 @@ void send_json(httplib::Response& res, int status, const nlohmann::json& body) {
     res.status = status;
     // Replace invalid UTF-8 instead of throwing: a PDDL message may quote
     // whatever bytes a client sent.
-    res.set_content(body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
-                    "application/json");
+    res.set_content(body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), "application/json");
 }
 
 void send_exception(httplib::Response& res, std::exception_ptr error) {
@@ -43,9 +42,12 @@ void Router::add(const std::string& method, const std::string& pattern, Handler 
             send_exception(res, std::current_exception());
         }
     };
-    if (method == "GET") http_.Get(pattern, wrapped);
-    else if (method == "POST") http_.Post(pattern, wrapped);
-    else if (method == "DELETE") http_.Delete(pattern, wrapped);
+    if (method == "GET")
+        http_.Get(pattern, wrapped);
+    else if (method == "POST")
+        http_.Post(pattern, wrapped);
+    else if (method == "DELETE")
+        http_.Delete(pattern, wrapped);
 }
 
 std::string Router::allowed_methods(const std::string& path) const {

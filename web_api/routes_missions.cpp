@@ -31,23 +31,24 @@ json mission_json(const MissionRecord& r, bool live) {
             {"sim_duration", r.sim_duration},
             {"replans", r.replans},
             {"live", live},
-            {"links", {{"self", url},
-                       {"cancel", url + "/cancel"},
-                       {"events", url + "/events"},
-                       {"plans", url + "/plans"},
-                       {"kb", url + "/kb/domain"},
-                       {"faults", url + "/faults"},
-                       {"video", url + "/video"},
-                       {"snapshots", url + "/snapshots"}}}};
+            {"links",
+             {{"self", url},
+              {"cancel", url + "/cancel"},
+              {"events", url + "/events"},
+              {"plans", url + "/plans"},
+              {"kb", url + "/kb/domain"},
+              {"faults", url + "/faults"},
+              {"video", url + "/video"},
+              {"snapshots", url + "/snapshots"}}}};
 }
 
 // A SpecError with a place is PDDL that does not parse or fit: 422 with the
 // place; any other is a field of the wrong shape.
 ApiError spec_error(const mission::SpecError& e) {
     if (const auto& where = e.where())
-        return ApiError(422, "pddl_error", e.what(),
-                        {{"field", e.field()}, {"item", e.field()},
-                         {"line", where->line}, {"column", where->column}});
+        return ApiError(
+            422, "pddl_error", e.what(),
+            {{"field", e.field()}, {"item", e.field()}, {"line", where->line}, {"column", where->column}});
     return ApiError(400, "invalid_field", e.what(), {{"field", e.field()}});
 }
 
@@ -180,7 +181,8 @@ void add_mission_resources(Router& router, std::shared_ptr<Missions> ms) {
                    std::string id = req.matches[1];
                    auto run = ms->manager().live(id);
                    std::vector<json> plans;
-                   if (run) plans = run->plans();
+                   if (run)
+                       plans = run->plans();
                    else {
                        ms->record(id);
                        plans = ms->manager().store().plans(id);
@@ -205,8 +207,11 @@ void add_mission_resources(Router& router, std::shared_ptr<Missions> ms) {
 }
 
 std::string sse_frame(const server::StoredEvent& e) {
-    json j = {{"seq", e.seq}, {"sim_time", e.sim_time}, {"wall_time", e.wall_time},
-              {"type", e.type}, {"data", e.data}};
+    json j = {{"seq", e.seq},
+              {"sim_time", e.sim_time},
+              {"wall_time", e.wall_time},
+              {"type", e.type},
+              {"data", e.data}};
     return "id: " + std::to_string(e.seq) + "\nevent: " + e.type + "\ndata: " + j.dump() + "\n\n";
 }
 
@@ -215,13 +220,13 @@ void add_event_routes(Router& router, std::shared_ptr<Missions> ms) {
                                                                  httplib::Response& res) {
         std::string id = req.matches[1];
         ms->record(id);
-        std::int64_t after = query_integer("after", req.get_param_value("after"), req.has_param("after"),
-                                           -1, -1, std::numeric_limits<std::int64_t>::max());
+        std::int64_t after = query_integer("after", req.get_param_value("after"), req.has_param("after"), -1,
+                                           -1, std::numeric_limits<std::int64_t>::max());
         bool stream = req.get_header_value("Accept").find("text/event-stream") != std::string::npos ||
                       req.get_param_value("stream") == "true" || req.get_param_value("stream") == "1";
         if (!stream) {
-            std::int64_t limit = query_integer("limit", req.get_param_value("limit"), req.has_param("limit"),
-                                               1000, 1, 10000);
+            std::int64_t limit =
+                query_integer("limit", req.get_param_value("limit"), req.has_param("limit"), 1000, 1, 10000);
             // The status first: a mission's events are all stored before it
             // is marked final, so a final status read before the events
             // means the page holds the last of them. Read after, it could
@@ -230,12 +235,16 @@ void add_event_routes(Router& router, std::shared_ptr<Missions> ms) {
             auto events = ms->manager().store().events(id, after, limit);
             json list = json::array();
             for (const auto& e : events)
-                list.push_back({{"seq", e.seq}, {"sim_time", e.sim_time}, {"wall_time", e.wall_time},
-                                {"type", e.type}, {"data", e.data}});
+                list.push_back({{"seq", e.seq},
+                                {"sim_time", e.sim_time},
+                                {"wall_time", e.wall_time},
+                                {"type", e.type},
+                                {"data", e.data}});
             bool finished = final_status && static_cast<std::int64_t>(events.size()) < limit;
-            send_json(res, 200, {{"events", list},
-                                 {"next_after", events.empty() ? after : events.back().seq},
-                                 {"finished", finished}});
+            send_json(res, 200,
+                      {{"events", list},
+                       {"next_after", events.empty() ? after : events.back().seq},
+                       {"finished", finished}});
             return;
         }
         if (req.has_header("Last-Event-ID"))
@@ -272,8 +281,8 @@ void add_event_routes(Router& router, std::shared_ptr<Missions> ms) {
                 }
                 if (final_before || ms->ctx().stopping) {
                     // Every event was stored before the end was: nothing more will come.
-                    std::string end = "event: end\ndata: " +
-                                      json({{"status", ms->record(id).status}}).dump() + "\n\n";
+                    std::string end =
+                        "event: end\ndata: " + json({{"status", ms->record(id).status}}).dump() + "\n\n";
                     sink.write(end.data(), end.size());
                     sink.done();
                     return true;
@@ -292,17 +301,18 @@ void add_event_routes(Router& router, std::shared_ptr<Missions> ms) {
 
 void add_kb_routes(Router& router, std::shared_ptr<Missions> ms) {
     const std::string base = std::string("/missions/") + kId + "/kb/";
-    router.get(base + "(domain|types|predicates|functions|operators|instances|propositions|fluents|goals|metric)",
-               [ms](const httplib::Request& req, httplib::Response& res) {
-                   auto run = ms->live(req.matches[1]);
-                   std::string resource = req.matches[2];
-                   std::string filter;
-                   for (const char* p : {"type", "predicate", "function"})
-                       if (req.has_param(p)) filter = req.get_param_value(p);
-                   send_json(res, 200, run->with_knowledge_base([&](const knowledge::KnowledgeBase& kb) {
-                       return kb_read(kb, resource, filter);
-                   }));
-               });
+    router.get(
+        base + "(domain|types|predicates|functions|operators|instances|propositions|fluents|goals|metric)",
+        [ms](const httplib::Request& req, httplib::Response& res) {
+            auto run = ms->live(req.matches[1]);
+            std::string resource = req.matches[2];
+            std::string filter;
+            for (const char* p : {"type", "predicate", "function"})
+                if (req.has_param(p)) filter = req.get_param_value(p);
+            send_json(res, 200, run->with_knowledge_base([&](const knowledge::KnowledgeBase& kb) {
+                return kb_read(kb, resource, filter);
+            }));
+        });
     router.get(base + "operators/([^/]+)", [ms](const httplib::Request& req, httplib::Response& res) {
         auto run = ms->live(req.matches[1]);
         std::string name = req.matches[2];
@@ -317,8 +327,8 @@ void add_kb_routes(Router& router, std::shared_ptr<Missions> ms) {
             return kb_query(kb, body);
         }));
     });
-    for (auto [path, item, field] : {std::tuple{"facts", KbItem::fact, "fact"},
-                                     std::tuple{"goals", KbItem::goal, "goal"}}) {
+    for (auto [path, item, field] :
+         {std::tuple{"facts", KbItem::fact, "fact"}, std::tuple{"goals", KbItem::goal, "goal"}}) {
         auto text_of = [field](const httplib::Request& req) {
             if (req.has_param(field)) return req.get_param_value(field);
             json body = json_body(req);
@@ -357,7 +367,9 @@ void add_artifact_routes(Router& router, std::shared_ptr<Missions> ms) {
         json list = json::array();
         auto all = ms->artifacts(id, "");
         for (std::size_t n = 0; n < all.size(); ++n)
-            list.push_back({{"n", n}, {"kind", all[n].kind}, {"name", all[n].path.filename().string()},
+            list.push_back({{"n", n},
+                            {"kind", all[n].kind},
+                            {"name", all[n].path.filename().string()},
                             {"sim_time", all[n].sim_time},
                             {"url", "/missions/" + id + "/artifacts/" + std::to_string(n)}});
         send_json(res, 200, {{"artifacts", list}});
@@ -370,15 +382,15 @@ void add_artifact_routes(Router& router, std::shared_ptr<Missions> ms) {
         static const std::map<std::string, std::string> types = {
             {"video", "video/mp4"}, {"snapshot", "image/png"}, {"audio", "audio/wav"}};
         auto type = types.find(all[n].kind);
-        serve_file(res, ms->artifact_file(id, all[n]),
-                   type == types.end() ? "text/plain" : type->second);
+        serve_file(res, ms->artifact_file(id, all[n]), type == types.end() ? "text/plain" : type->second);
     });
     router.get(base + "/snapshots", [ms](const httplib::Request& req, httplib::Response& res) {
         std::string id = req.matches[1];
         json list = json::array();
         auto shots = ms->artifacts(id, "snapshot");
         for (std::size_t n = 0; n < shots.size(); ++n)
-            list.push_back({{"n", n}, {"sim_time", shots[n].sim_time},
+            list.push_back({{"n", n},
+                            {"sim_time", shots[n].sim_time},
                             {"url", "/missions/" + id + "/snapshots/" + std::to_string(n)}});
         send_json(res, 200, {{"snapshots", list}});
     });
@@ -401,8 +413,10 @@ void add_artifact_routes(Router& router, std::shared_ptr<Missions> ms) {
         }
         auto shots = ms->artifacts(id, "snapshot");
         std::size_t n = shots.size() - 1;
-        send_json(res, 201, {{"n", n}, {"sim_time", shots.back().sim_time},
-                             {"url", "/missions/" + id + "/snapshots/" + std::to_string(n)}});
+        send_json(res, 201,
+                  {{"n", n},
+                   {"sim_time", shots.back().sim_time},
+                   {"url", "/missions/" + id + "/snapshots/" + std::to_string(n)}});
     });
 }
 

@@ -2,10 +2,10 @@
 
 #include "server/mission_manager.hpp"
 #include "server/world_catalog.hpp"
+#include "web_api/error.hpp"
 #include "web_api/openapi.hpp"
 #include "web_api/planning_endpoints.hpp"
 #include "web_api/request_json.hpp"
-#include "web_api/error.hpp"
 #include "web_api/routes.hpp"
 
 namespace plansim::web_api {
@@ -19,12 +19,13 @@ void add_service_routes(Router& router, RouteContext& ctx) {
     router.get("/health", [&ctx, started](const httplib::Request&, httplib::Response& res) {
         double uptime = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         auto load = ctx.missions.load();
-        send_json(res, 200, {{"status", ctx.stopping ? "stopping" : "ok"},
-                             {"version", "0.1.0"},
-                             {"uptime_s", uptime},
-                             {"queued", load.queued},
-                             {"running", load.running},
-                             {"workers", load.workers}});
+        send_json(res, 200,
+                  {{"status", ctx.stopping ? "stopping" : "ok"},
+                   {"version", "0.1.0"},
+                   {"uptime_s", uptime},
+                   {"queued", load.queued},
+                   {"running", load.running},
+                   {"workers", load.workers}});
     });
     router.get("/openapi.json", [](const httplib::Request&, httplib::Response& res) {
         res.set_content(std::string(openapi_document()), "application/json");

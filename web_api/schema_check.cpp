@@ -95,8 +95,7 @@ void OpenApiDocument::check_into(const nlohmann::json& schema_in, const nlohmann
                          s["type"].get<std::string>() + " expected");
         return;
     }
-    if (s.contains("enum") &&
-        std::find(s["enum"].begin(), s["enum"].end(), v) == s["enum"].end())
+    if (s.contains("enum") && std::find(s["enum"].begin(), s["enum"].end(), v) == s["enum"].end())
         faults.push_back(where + ": " + v.dump() + " is not one of " + s["enum"].dump());
     if (v.is_number()) {
         if (s.contains("minimum") && v.get<double>() < s["minimum"].get<double>())
@@ -125,9 +124,8 @@ void OpenApiDocument::check_into(const nlohmann::json& schema_in, const nlohmann
     }
 }
 
-std::vector<std::string> OpenApiDocument::check_response(const std::string& method,
-                                                         const std::string& path, int status,
-                                                         const std::string& media_type,
+std::vector<std::string> OpenApiDocument::check_response(const std::string& method, const std::string& path,
+                                                         int status, const std::string& media_type,
                                                          const nlohmann::json& body) const {
     std::string templ = match_path(path);
     if (templ.empty()) return {path + ": no such path in the document"};
@@ -138,18 +136,18 @@ std::vector<std::string> OpenApiDocument::check_response(const std::string& meth
     const auto& responses = item[m]["responses"];
     std::string code = std::to_string(status);
     const nlohmann::json* response = nullptr;
-    if (responses.contains(code)) response = &responses[code];
-    else if (responses.contains("default")) response = &responses["default"];
-    if (!response)
-        return {method + " " + templ + ": status " + code + " is not documented"};
+    if (responses.contains(code))
+        response = &responses[code];
+    else if (responses.contains("default"))
+        response = &responses["default"];
+    if (!response) return {method + " " + templ + ": status " + code + " is not documented"};
     const nlohmann::json& r = resolve(*response);
     if (!r.contains("content")) {
         if (body.is_null()) return {};
         return {method + " " + templ + " " + code + ": documents no body"};
     }
     if (!r["content"].contains(media_type))
-        return {method + " " + templ + " " + code + ": media type " + media_type +
-                " is not documented"};
+        return {method + " " + templ + " " + code + ": media type " + media_type + " is not documented"};
     const auto& content = r["content"][media_type];
     if (!content.contains("schema") || media_type != "application/json") return {};
     std::vector<std::string> faults;

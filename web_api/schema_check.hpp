@@ -23,9 +23,8 @@ public:
     // The faults of `body` against the response schema of (method, path,
     // status, media type): empty when it conforms. An undocumented operation,
     // status or media type is itself a fault.
-    std::vector<std::string> check_response(const std::string& method, const std::string& path,
-                                            int status, const std::string& media_type,
-                                            const nlohmann::json& body) const;
+    std::vector<std::string> check_response(const std::string& method, const std::string& path, int status,
+                                            const std::string& media_type, const nlohmann::json& body) const;
 
     // The faults of `value` against `schema` (which may be a $ref).
     std::vector<std::string> check(const nlohmann::json& schema, const nlohmann::json& value) const;
@@ -33,8 +32,8 @@ public:
     const nlohmann::json& json() const { return doc_; }
 
 private:
-    void check_into(const nlohmann::json& schema, const nlohmann::json& value,
-                    const std::string& where, std::vector<std::string>& faults) const;
+    void check_into(const nlohmann::json& schema, const nlohmann::json& value, const std::string& where,
+                    std::vector<std::string>& faults) const;
     const nlohmann::json& resolve(const nlohmann::json& schema) const;
 
     nlohmann::json doc_;

@@ -17,8 +17,6 @@
 // Each subcommand is a struct with `add` (declare it and its options) and
 // `run` (do it, return the exit code); main() lists them in `commands` and
 // runs the one given.
-#include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -30,6 +28,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "planning/knowledge/knowledge_base.hpp"
 #include "planning/knowledge/problem_generator.hpp"
@@ -61,8 +61,8 @@ std::optional<std::string> read_text(const std::string& path) {
 // What a PDDL file defines, read from its first (define ...) without parsing it whole.
 struct Header {
     enum class Kind { Unknown, Domain, Problem } kind = Kind::Unknown;
-    std::string name;         // the domain's or the problem's
-    std::string domain_name;  // a problem's (:domain NAME), "" when absent
+    std::string name;                   // the domain's or the problem's
+    std::string domain_name;            // a problem's (:domain NAME), "" when absent
     pddl::SourceLocation domain_where;  // where (:domain NAME) is, else the define
 };
 
@@ -125,7 +125,8 @@ std::optional<std::string> domain_beside(const std::string& problem, const std::
     std::error_code ec;
     for (const auto& entry : fs::directory_iterator(dir, ec)) {
         const std::string name = entry.path().filename().string();
-        if (name.rfind("domain", 0) == 0 && entry.path().extension() == ".pddl") others.push_back(entry.path());
+        if (name.rfind("domain", 0) == 0 && entry.path().extension() == ".pddl")
+            others.push_back(entry.path());
     }
     std::sort(others.begin(), others.end());
     candidates.insert(candidates.end(), others.begin(), others.end());
@@ -186,11 +187,11 @@ const pddl::Domain* domain_for(Domains& domains, const std::string& problem, con
     if (!file && !given.empty()) file = given.front();
     if (!file) file = domain_beside(problem, h.domain_name);
     if (!file) {
-        std::cerr << pddl::PddlError(h.domain_where,
-                                     "a problem needs its domain" +
-                                         (h.domain_name.empty() ? std::string()
-                                                                : " '" + h.domain_name + "'") +
-                                         ": name its file on the command line or put domain.pddl beside it")
+        std::cerr << pddl::PddlError(
+                         h.domain_where,
+                         "a problem needs its domain" +
+                             (h.domain_name.empty() ? std::string() : " '" + h.domain_name + "'") +
+                             ": name its file on the command line or put domain.pddl beside it")
                          .what()
                   << "\n";
         return nullptr;
@@ -214,7 +215,8 @@ bool reported(const std::string& file, const std::function<void()>& f) {
 // A domain and its problem, the first error printed; nullopt when either is unusable.
 std::optional<pddl::Model> read_model(const std::string& domain_file, const std::string& problem_file) {
     std::optional<pddl::Model> m;
-    if (!reported(domain_file, [&] { m = pddl::load_model_files(domain_file, problem_file); })) return std::nullopt;
+    if (!reported(domain_file, [&] { m = pddl::load_model_files(domain_file, problem_file); }))
+        return std::nullopt;
     return m;
 }
 
@@ -224,9 +226,11 @@ struct Check {
     std::vector<std::string> files;
 
     CLI::App* add(CLI::App& app) {
-        auto* cmd = app.add_subcommand("check", "Parse PDDL domains and problems and report the first error of each");
-        cmd->add_option("FILE", files, "Domain and problem files. A problem is read with the domain given among "
-                                       "FILE... that it names (else the first), or else the one beside it")
+        auto* cmd =
+            app.add_subcommand("check", "Parse PDDL domains and problems and report the first error of each");
+        cmd->add_option("FILE", files,
+                        "Domain and problem files. A problem is read with the domain given among "
+                        "FILE... that it names (else the first), or else the one beside it")
             ->required();
         cmd->footer("Exit 0 when every file parses; 1 otherwise, with FILE:LINE:COL: message on stderr.");
         return cmd;
@@ -295,13 +299,13 @@ struct Print {
             std::cout << pddl::to_pddl(*d);
             return 0;
         }
-        const pddl::Domain* d = domain_for(domains, file, *h, domain.empty() ? std::vector<std::string>{}
-                                                                             : std::vector<std::string>{domain});
+        const pddl::Domain* d =
+            domain_for(domains, file, *h,
+                       domain.empty() ? std::vector<std::string>{} : std::vector<std::string>{domain});
         if (!d) return 1;
         return reported(file, [&] { std::cout << pddl::to_pddl(pddl::read_problem_file(file, *d)); }) ? 0 : 1;
     }
 };
-
 
 // --- validate ------------------------------------------------------------------
 
@@ -317,25 +321,31 @@ struct Validate {
     bool planner_output = false;
 
     CLI::App* add(CLI::App& app) {
-        auto* cmd = app.add_subcommand("validate", "Check a timed plan against a domain and problem (PDDL 2.1 semantics, as VAL)");
+        auto* cmd = app.add_subcommand(
+            "validate", "Check a timed plan against a domain and problem (PDDL 2.1 semantics, as VAL)");
         cmd->add_option("DOMAIN", domain, "The domain file")->required();
         cmd->add_option("PROBLEM", problem, "The problem file")->required();
-        cmd->add_option("PLAN", plan, "The plan: 'TIME: (action args) [DURATION]' lines, as POPF and the IPC write them")
+        cmd->add_option("PLAN", plan,
+                        "The plan: 'TIME: (action args) [DURATION]' lines, as POPF and the IPC write them")
             ->required();
-        cmd->add_option("-t,--tolerance", tolerance, "As VAL's -t: happenings closer than this are mutually exclusive")
+        cmd->add_option("-t,--tolerance", tolerance,
+                        "As VAL's -t: happenings closer than this are mutually exclusive")
             ->capture_default_str()
             ->check(CLI::PositiveNumber);
         cmd->add_flag("--planner-output", planner_output,
                       "PLAN is a planner's whole output (POPF's): skip other lines, take the last plan");
-        cmd->footer("First line on stdout: 'valid makespan=X' (then 'metric=Y' when the problem has a metric) or "
-                    "'invalid: REASON'.\nExit 0 valid, 1 invalid, 2 unusable input (FILE:LINE:COL: message on stderr).");
+        cmd->footer(
+            "First line on stdout: 'valid makespan=X' (then 'metric=Y' when the problem has a metric) or "
+            "'invalid: REASON'.\nExit 0 valid, 1 invalid, 2 unusable input (FILE:LINE:COL: message on "
+            "stderr).");
         return cmd;
     }
 
     int run() {
         const std::optional<pddl::Model> m = read_model(domain, problem);
         std::optional<plan::Plan> steps;
-        if (!m || !reported(plan, [&] { steps = plan::read_plan_file(plan, {.planner_output = planner_output}); }))
+        if (!m ||
+            !reported(plan, [&] { steps = plan::read_plan_file(plan, {.planner_output = planner_output}); }))
             return 2;
         const validation::ValidationResult r =
             validation::validate(m->domain, m->problem, *steps, {.tolerance = tolerance});
@@ -398,7 +408,8 @@ public:
         if (op == "add-fact" || op == "remove-fact") {
             want(1);
             pddl::Atom fact = fact_of(e.items[1], kb);
-            return op == "add-fact" ? Update::add_fact(std::move(fact)) : Update::remove_fact(std::move(fact));
+            return op == "add-fact" ? Update::add_fact(std::move(fact))
+                                    : Update::remove_fact(std::move(fact));
         }
         if (op == "set-fluent") {
             want(2);
@@ -411,7 +422,8 @@ public:
         if (op == "add-goal" || op == "remove-goal") {
             want(1);
             pddl::Condition goal = pddl::parse_goal(alone(e.items[1]), file_, kb.domain(), kb.problem());
-            return op == "add-goal" ? Update::add_goal(std::move(goal)) : Update::remove_goal(std::move(goal));
+            return op == "add-goal" ? Update::add_goal(std::move(goal))
+                                    : Update::remove_goal(std::move(goal));
         }
         if (op == "set-metric") {
             want(2);
@@ -438,8 +450,9 @@ public:
         }
         if (op == "clear-facts" || op == "clear-goals" || op == "clear") {
             want(0);
-            return op == "clear" ? Update::clear_all() : op == "clear-goals" ? Update::clear_goals()
-                                                                              : Update::clear_facts();
+            return op == "clear"         ? Update::clear_all()
+                   : op == "clear-goals" ? Update::clear_goals()
+                                         : Update::clear_facts();
         }
         fail(e.items[0], "unknown update '" + op + "'; see 'plansim generate --help'");
     }
@@ -456,7 +469,8 @@ private:
     }
 
     std::size_t offset(const pddl::SourceLocation& w) const {
-        const std::size_t line = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(w.line, 1)), 1, lines_.size());
+        const std::size_t line =
+            std::clamp<std::size_t>(static_cast<std::size_t>(std::max(w.line, 1)), 1, lines_.size());
         return std::min(lines_[line - 1] + static_cast<std::size_t>(std::max(w.column, 1)) - 1, text_.size());
     }
 
@@ -490,7 +504,8 @@ private:
         if (!e.is_list || e.items.empty()) fail(e, "expected a fluent such as (distance wp0 wp1)");
         pddl::Atom a;
         a.name = symbol(e.items[0], "a function name");
-        for (std::size_t i = 1; i < e.items.size(); ++i) a.args.push_back({symbol(e.items[i], "an object name")});
+        for (std::size_t i = 1; i < e.items.size(); ++i)
+            a.args.push_back({symbol(e.items[i], "an object name")});
         return a;
     }
 
@@ -531,14 +546,17 @@ struct Generate {
 
     CLI::App* add(CLI::App& app) {
         auto* cmd = app.add_subcommand(
-            "generate", "Load a problem into a knowledge base, apply updates, and print the problem generated from it");
+            "generate",
+            "Load a problem into a knowledge base, apply updates, and print the problem generated from it");
         cmd->add_option("DOMAIN", domain, "The domain file")->required();
         cmd->add_option("PROBLEM", problem, "The problem file")->required();
         cmd->add_option("UPDATE", updates, "Knowledge-base updates, applied in order (see below)");
-        cmd->add_flag("--all-goals", all_goals, "Keep the goals that already hold (default: only the open ones, as for a re-plan)");
-        cmd->footer(std::string(kUpdateHelp) +
-                    "\nExit 0 with the problem on stdout; 1 when an update is malformed or rejected (nothing is "
-                    "printed); 2 when the domain or problem is unusable.");
+        cmd->add_flag("--all-goals", all_goals,
+                      "Keep the goals that already hold (default: only the open ones, as for a re-plan)");
+        cmd->footer(
+            std::string(kUpdateHelp) +
+            "\nExit 0 with the problem on stdout; 1 when an update is malformed or rejected (nothing is "
+            "printed); 2 when the domain or problem is unusable.");
         return cmd;
     }
 
@@ -554,8 +572,9 @@ struct Generate {
                     try {
                         kb->update(reader.read(e, *kb));
                     } catch (const knowledge::KnowledgeError& err) {
-                        std::cerr << pddl::PddlError(e.where, std::string(knowledge::code_name(err.code())) + ": " +
-                                                                  err.what() + " in " + reader.text_of(e))
+                        std::cerr << pddl::PddlError(e.where, std::string(knowledge::code_name(err.code())) +
+                                                                  ": " + err.what() + " in " +
+                                                                  reader.text_of(e))
                                          .what()
                                   << "\n";
                         return 1;
@@ -581,7 +600,8 @@ struct Plan {
     bool first_only = false;
 
     CLI::App* add(CLI::App& app) {
-        auto* cmd = app.add_subcommand("plan", "Find a temporal plan with the built-in planner (every plan is validated)");
+        auto* cmd = app.add_subcommand(
+            "plan", "Find a temporal plan with the built-in planner (every plan is validated)");
         cmd->add_option("DOMAIN", domain, "The domain file")->required();
         cmd->add_option("PROBLEM", problem, "The problem file")->required();
         cmd->add_option("--time-limit", options.time_limit_s, "Wall-clock seconds for grounding and search")
@@ -589,11 +609,13 @@ struct Plan {
             ->check(CLI::PositiveNumber);
         cmd->add_option("--seed", options.seed, "Seed of the search's tie-breaking: same seed, same plan")
             ->capture_default_str();
-        cmd->add_option("--memory-limit", options.memory_limit_mb, "Megabytes the search may keep")->capture_default_str();
+        cmd->add_option("--memory-limit", options.memory_limit_mb, "Megabytes the search may keep")
+            ->capture_default_str();
         cmd->add_flag("--first", first_only, "Stop at the first plan instead of looking for a shorter one");
-        cmd->footer("The plan on stdout as POPF prints it ('0.000: (action args)  [duration]'), statistics as ';' "
-                    "lines before it.\nExit 0 solved, 1 proven or found unsolvable, 3 time-out (or memory "
-                    "limit), 2 unusable input (also a PDDL feature the planner does not support).");
+        cmd->footer(
+            "The plan on stdout as POPF prints it ('0.000: (action args)  [duration]'), statistics as ';' "
+            "lines before it.\nExit 0 solved, 1 proven or found unsolvable, 3 time-out (or memory "
+            "limit), 2 unusable input (also a PDDL feature the planner does not support).");
         return cmd;
     }
 
@@ -611,9 +633,7 @@ struct Plan {
             case planner::PlanStatus::UnsupportedProblem:  // unusable to this planner
                 std::cerr << "plansim: " << r.message << "\n";
                 return 2;
-            case planner::PlanStatus::InternalError:
-                std::cerr << "plansim: " << r.message << "\n";
-                return 3;
+            case planner::PlanStatus::InternalError: std::cerr << "plansim: " << r.message << "\n"; return 3;
             default: return 3;  // time-out, memory limit, cancelled
         }
     }
@@ -622,7 +642,8 @@ struct Plan {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"plansim: plan, read, write, check and validate PDDL 2.1 temporal domains, problems and plans"};
+    CLI::App app{
+        "plansim: plan, read, write, check and validate PDDL 2.1 temporal domains, problems and plans"};
     app.require_subcommand(1);
     app.footer("Run 'plansim SUBCOMMAND --help' for a subcommand's arguments.");
 
@@ -644,7 +665,8 @@ int main(int argc, char** argv) {
     if (argc > 1 && argv[1][0] != '-') {
         const auto known = app.get_subcommands([&](CLI::App* sub) { return sub->get_name() == argv[1]; });
         if (known.empty()) {
-            std::cerr << "plansim: no subcommand '" << argv[1] << "'\nRun with --help for more information.\n";
+            std::cerr << "plansim: no subcommand '" << argv[1]
+                      << "'\nRun with --help for more information.\n";
             return 2;
         }
     }

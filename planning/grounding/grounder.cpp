@@ -97,8 +97,8 @@ Dnf dnf_or(Dnf a, const Dnf& b) {
     if (is_true(a) || is_true(b)) return dnf_true();
     a.insert(a.end(), b.begin(), b.end());
     if (a.size() > kMaxDisjuncts)
-        throw UnsupportedFeature("disjunctive condition with more than " +
-                                 std::to_string(kMaxDisjuncts) + " disjuncts after grounding");
+        throw UnsupportedFeature("disjunctive condition with more than " + std::to_string(kMaxDisjuncts) +
+                                 " disjuncts after grounding");
     return a;
 }
 
@@ -111,8 +111,7 @@ Dnf dnf_and(const Dnf& a, const Dnf& b) {
             out.push_back(std::move(c));
             if (out.size() > kMaxDisjuncts)
                 throw UnsupportedFeature("disjunctive condition with more than " +
-                                         std::to_string(kMaxDisjuncts) +
-                                         " disjuncts after grounding");
+                                         std::to_string(kMaxDisjuncts) + " disjuncts after grounding");
         }
     return out;
 }
@@ -151,8 +150,7 @@ public:
             stats->actions = task_.actions.size();
             stats->pruned_static = pruned_;
             stats->rounds = rounds_;
-            stats->seconds =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
         return std::move(task_);
     }
@@ -197,8 +195,7 @@ private:
         std::function<void(const Effect&)> visit = [&](const Effect& e) {
             if (e.kind == Effect::Kind::Add || e.kind == Effect::Kind::Delete)
                 fluent_predicates_[predicate_index_.at(e.atom.name)] = true;
-            if (e.kind == Effect::Kind::Numeric)
-                fluent_functions_[function_index_.at(e.target.name)] = true;
+            if (e.kind == Effect::Kind::Numeric) fluent_functions_[function_index_.at(e.target.name)] = true;
             for (const auto& c : e.children) visit(c);
         };
         for (const auto& s : schemas_) visit(*s.effect);
@@ -224,9 +221,7 @@ private:
         return it->second;
     }
 
-    Tuple atom_tuple(const pddl::Atom& a) const {
-        return ground_tuple(a, predicate_index_.at(a.name), {});
-    }
+    Tuple atom_tuple(const pddl::Atom& a) const { return ground_tuple(a, predicate_index_.at(a.name), {}); }
 
     void index_initial_state() {
         for (const auto& a : problem_.init) {
@@ -246,8 +241,7 @@ private:
         std::function<void(const Condition&)> visit = [&](const Condition& c) {
             if (c.kind == Condition::Kind::And)
                 for (const auto& x : c.children) visit(x);
-            if (c.kind == Condition::Kind::Timed && c.time != pddl::TimeSpec::AtEnd)
-                visit(c.children[0]);
+            if (c.kind == Condition::Kind::Timed && c.time != pddl::TimeSpec::AtEnd) visit(c.children[0]);
             if (c.kind == Condition::Kind::Atom) add_prune_atom(s, c.atom, out);
         };
         visit(*s.condition);
@@ -277,8 +271,7 @@ private:
         Tuple t{p.predicate};
         for (size_t i = 0; i < p.slot_param.size(); ++i)
             t.push_back(p.slot_param[i] >= 0 ? binding[p.slot_param[i]] : p.slot_object[i]);
-        return fluent_predicates_[p.predicate] ? reachable_.count(t) != 0
-                                               : static_true_.count(t) != 0;
+        return fluent_predicates_[p.predicate] ? reachable_.count(t) != 0 : static_true_.count(t) != 0;
     }
 
     // The order to bind a schema's parameters in: greedily the one that
@@ -357,8 +350,7 @@ private:
 
     Scope scope_of(const Schema& s, const std::vector<int>& binding) const {
         Scope scope;
-        for (size_t i = 0; i < binding.size(); ++i)
-            scope.emplace_back((*s.parameters)[i].name, binding[i]);
+        for (size_t i = 0; i < binding.size(); ++i) scope.emplace_back((*s.parameters)[i].name, binding[i]);
         return scope;
     }
 
@@ -367,12 +359,12 @@ private:
         bool grew = false;
         switch (e.kind) {
             case Effect::Kind::Add:
-                grew = reachable_.insert(ground_tuple(e.atom, predicate_index_.at(e.atom.name), scope)).second;
+                grew =
+                    reachable_.insert(ground_tuple(e.atom, predicate_index_.at(e.atom.name), scope)).second;
                 break;
             case Effect::Kind::Forall:
-                for_each_quantified(e.variables, scope, [&] {
-                    grew |= add_relaxed_effects(e.children[0], scope);
-                });
+                for_each_quantified(e.variables, scope,
+                                    [&] { grew |= add_relaxed_effects(e.children[0], scope); });
                 break;
             default:
                 for (const auto& c : e.children) grew |= add_relaxed_effects(c, scope);
@@ -535,8 +527,7 @@ private:
 
     Dnf ground_atom_condition(const pddl::Atom& a, const Scope& scope, bool negated, int time) {
         Tuple t = ground_tuple(a, predicate_index_.at(a.name), scope);
-        if (!fluent_predicates_[t[0]])
-            return (static_true_.count(t) != 0) != negated ? dnf_true() : Dnf{};
+        if (!fluent_predicates_[t[0]]) return (static_true_.count(t) != 0) != negated ? dnf_true() : Dnf{};
         auto it = fact_ids_.find(t);
         if (it == fact_ids_.end()) return negated ? dnf_true() : Dnf{};  // never true
         mentioned_.emplace_back(time, it->second);
@@ -556,8 +547,7 @@ private:
             l.time = time;
             l.numeric = true;
             l.condition = {op, *lhs, *rhs};
-            if (lhs->is_constant() && rhs->is_constant())
-                return l.condition.holds({}) ? dnf_true() : Dnf{};
+            if (lhs->is_constant() && rhs->is_constant()) return l.condition.holds({}) ? dnf_true() : Dnf{};
             return Dnf{Clause{l}};
         };
         if (!negated) return make(c.comparison);
@@ -595,7 +585,8 @@ private:
                 return;
             case K::Timed: return ground_effect(e.children[0], scope, to_time(e.time), out);
             case K::Add:
-                target.adds.push_back(fact_ids_.at(ground_tuple(e.atom, predicate_index_.at(e.atom.name), scope)));
+                target.adds.push_back(
+                    fact_ids_.at(ground_tuple(e.atom, predicate_index_.at(e.atom.name), scope)));
                 return;
             case K::Delete: {
                 auto it = fact_ids_.find(ground_tuple(e.atom, predicate_index_.at(e.atom.name), scope));
@@ -673,7 +664,9 @@ private:
         base.end_effects = std::move(effects.end);
         base.effects_use_duration = uses_duration(base.start_effects) || uses_duration(base.end_effects);
         for (const auto& [time, fact] : mentioned_)
-            (time == kOverAll ? base.invariant_reads : time == kEnd ? base.end_reads : base.start_reads)
+            (time == kOverAll ? base.invariant_reads
+             : time == kEnd   ? base.end_reads
+                              : base.start_reads)
                 .push_back(fact);
         for (const auto& clause : condition) {
             GroundAction a = base;

@@ -28,7 +28,6 @@ struct GroundingStats {
 
 // Throws UnsupportedFeature. A goal that is statically false gives a Task whose
 // goal contains a fact no action adds (search then proves it unsolvable).
-Task ground(const pddl::Domain& domain, const pddl::Problem& problem,
-            GroundingStats* stats = nullptr);
+Task ground(const pddl::Domain& domain, const pddl::Problem& problem, GroundingStats* stats = nullptr);
 
 }  // namespace plansim::grounding

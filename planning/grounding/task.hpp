@@ -62,9 +62,7 @@ struct EffectSet {
     std::vector<FactId> adds, deletes;
     std::vector<NumericEffect> numeric;
     std::vector<ConditionalEffect> conditional;
-    bool empty() const {
-        return adds.empty() && deletes.empty() && numeric.empty() && conditional.empty();
-    }
+    bool empty() const { return adds.empty() && deletes.empty() && numeric.empty() && conditional.empty(); }
 };
 
 struct DurationBound {
@@ -73,8 +71,8 @@ struct DurationBound {
 };
 
 struct GroundAction {
-    std::string schema;              // the PDDL operator's name
-    std::vector<std::string> args;   // its objects
+    std::string schema;             // the PDDL operator's name
+    std::vector<std::string> args;  // its objects
     bool durative = false;
     ConditionSet at_start, over_all, at_end;  // instantaneous actions use at_start only
     EffectSet start_effects, end_effects;     // instantaneous actions use start_effects only
@@ -102,15 +100,15 @@ struct TimedLiteral {
 
 struct Metric {
     bool minimize = true;
-    Expr expression;          // total-time appears as the variable total_time_var
+    Expr expression;  // total-time appears as the variable total_time_var
     bool uses_total_time = false;
 };
 
 struct Task {
-    std::vector<pddl::Atom> facts;           // FactId -> atom
-    std::vector<pddl::Atom> variables;       // VarId -> fluent head
+    std::vector<pddl::Atom> facts;      // FactId -> atom
+    std::vector<pddl::Atom> variables;  // VarId -> fluent head
     std::vector<FactId> initial_facts;
-    std::vector<double> initial_values;      // VarId -> value (NaN: undefined)
+    std::vector<double> initial_values;  // VarId -> value (NaN: undefined)
     std::vector<GroundAction> actions;
     std::vector<TimedLiteral> timed_literals;  // sorted by time
     ConditionSet goal;

@@ -44,7 +44,8 @@ void RelaxedPlanHeuristic::build() {
     };
     for (int i = 0; i < actions_; ++i) {
         const auto& a = task_.actions[i];
-        min_duration_.push_back(a.durative && a.duration.min.is_constant() ? std::max(0.0, a.duration.min.value) : 0.0);
+        min_duration_.push_back(
+            a.durative && a.duration.min.is_constant() ? std::max(0.0, a.duration.min.value) : 0.0);
         RelaxedAction start;
         start_of_.push_back(static_cast<int>(relaxed_.size()));
         start.snap = {a.durative ? SnapKind::Start : SnapKind::Instant, i};
@@ -126,7 +127,8 @@ int RelaxedPlanHeuristic::add_long_supports() {
         const double d = fixed_duration(a);
         if (std::isnan(d)) continue;
         for (int f : a.start_effects.adds)
-            if (std::find(a.end_effects.deletes.begin(), a.end_effects.deletes.end(), f) != a.end_effects.deletes.end())
+            if (std::find(a.end_effects.deletes.begin(), a.end_effects.deletes.end(), f) !=
+                a.end_effects.deletes.end())
                 windows[f].emplace_back(i, d);
     }
     std::map<std::pair<int, double>, int> ids;  // (fact, needed length) -> synthetic fact
@@ -151,8 +153,9 @@ int RelaxedPlanHeuristic::add_long_supports() {
             const auto& adds = relaxed_[r].adds;
             if (std::find(adds.begin(), adds.end(), support.fact) == adds.end()) continue;
             const auto& shorts = support.short_windows;
-            const bool short_window = relaxed_[r].snap.kind == SnapKind::Start &&
-                                      std::find(shorts.begin(), shorts.end(), relaxed_[r].snap.index) != shorts.end();
+            const bool short_window =
+                relaxed_[r].snap.kind == SnapKind::Start &&
+                std::find(shorts.begin(), shorts.end(), relaxed_[r].snap.index) != shorts.end();
             if (!short_window) relaxed_[r].adds.push_back(support.id);
         }
     return static_cast<int>(long_supports_.size());
@@ -267,10 +270,11 @@ void RelaxedPlanHeuristic::reach_long_support(const LongSupport& support, const 
         return;
     }
     if (fact_layer_[support.fact] != 0) return;
-    const bool held_by_short = std::any_of(s.running.begin(), s.running.end(), [&](const temporal::RunningAction& r) {
-        return std::find(support.short_windows.begin(), support.short_windows.end(), r.action) !=
-               support.short_windows.end();
-    });
+    const bool held_by_short =
+        std::any_of(s.running.begin(), s.running.end(), [&](const temporal::RunningAction& r) {
+            return std::find(support.short_windows.begin(), support.short_windows.end(), r.action) !=
+                   support.short_windows.end();
+        });
     if (!held_by_short) reach_fact(support.id, 0, -1, fact_time_[support.fact]);
 }
 
@@ -281,7 +285,8 @@ void RelaxedPlanHeuristic::set_available_times(const temporal::TemporalState& s)
     constexpr int kLookBack = 256;
     dated_.assign(facts_, 0);
     int walked = 0;
-    for (const temporal::Happening* h = s.last.get(); h && walked < kLookBack; h = h->previous.get(), ++walked)
+    for (const temporal::Happening* h = s.last.get(); h && walked < kLookBack;
+         h = h->previous.get(), ++walked)
         for (grounding::FactId f : h->interactions.added)
             if (!dated_[f]) {
                 dated_[f] = 1;
@@ -350,8 +355,7 @@ bool RelaxedPlanHeuristic::goal_reached() const {
 bool RelaxedPlanHeuristic::expand() {
     std::vector<int>& ready = ready_;
     ready.clear();
-    for (int r : unconditional_)
-        (numeric_ok(relaxed_[r]) ? ready : waiting_).push_back(r);
+    for (int r : unconditional_) (numeric_ok(relaxed_[r]) ? ready : waiting_).push_back(r);
     while (true) {
         for (int f : frontier_)
             for (int r : consumers_.of(f))
@@ -437,7 +441,8 @@ void RelaxedPlanHeuristic::fire(int r) {
     const bool starts = a.snap.kind == SnapKind::Start;
     for (int f : adds_.of(r)) {
         const bool ends_later = starts && f == started(a.snap.index);
-        reach_fact(f, action_layer_[r] + 1, r, start + (ends_later ? min_duration_[a.snap.index] : temporal::kEpsilon));
+        reach_fact(f, action_layer_[r] + 1, r,
+                   start + (ends_later ? min_duration_[a.snap.index] : temporal::kEpsilon));
     }
     if (a.numeric_effects.empty() || !apply_numeric(a, r)) return;
     std::vector<int> now_ok;

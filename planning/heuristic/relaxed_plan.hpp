@@ -86,8 +86,7 @@ private:
     void need_fact(int fact, int at_most);
     void rank_helpful(Evaluation& out);
     void include(int relaxed_action, int at_most, const temporal::TemporalState& s);
-    void support_numeric(const grounding::NumericCondition& c, const temporal::TemporalState& s,
-                         int at_most);
+    void support_numeric(const grounding::NumericCondition& c, const temporal::TemporalState& s, int at_most);
 
     int started(int action) const { return facts_ + action; }
     int ended(int action) const { return facts_ + actions_ + action; }
@@ -95,7 +94,7 @@ private:
     const grounding::Task& task_;
     int facts_ = 0, actions_ = 0;
     std::vector<RelaxedAction> relaxed_;
-    std::vector<int> start_of_;  // action -> its start (or instant) relaxed action
+    std::vector<int> start_of_;         // action -> its start (or instant) relaxed action
     std::vector<double> min_duration_;  // action -> a lower bound of its duration
     bool time_aware_ = true;
     std::vector<LongSupport> long_supports_;
@@ -119,10 +118,10 @@ private:
     private:
         std::vector<int> data_, start_;
     };
-    FlatLists consumers_;  // relaxed fact -> actions needing it
-    FlatLists adds_;       // relaxed action -> facts it adds
-    std::vector<int> initial_unmet_;           // relaxed action -> number of preconditions
-    std::vector<int> unconditional_;           // relaxed actions without preconditions
+    FlatLists consumers_;             // relaxed fact -> actions needing it
+    FlatLists adds_;                  // relaxed action -> facts it adds
+    std::vector<int> initial_unmet_;  // relaxed action -> number of preconditions
+    std::vector<int> unconditional_;  // relaxed actions without preconditions
     // Relaxed facts with one achiever (an action's start, most goals): no
     // other can have them sooner, so the time-ordered graph settles them as
     // soon as that achiever fires instead of queueing them.
@@ -132,16 +131,16 @@ private:
     std::vector<int> fact_layer_, fact_achiever_, unmet_, action_layer_;
     std::vector<double> fact_time_;  // earliest time a fact can hold, on the state's schedule
     std::vector<char> dated_;        // fact -> its time was read off the plan
-    struct Event {  // a fact an achiever can make hold at a time
+    struct Event {                   // a fact an achiever can make hold at a time
         double time;
         int fact, achiever, layer;
         auto operator<=>(const Event&) const = default;
     };
-    std::vector<Event> events_;      // a min-heap on time
+    std::vector<Event> events_;         // a min-heap on time
     std::vector<double> pending_time_;  // fact -> its soonest event so far
-    struct Ready {  // of a relaxed action's facts, those settled so far
-        double time = 0.0;  // the latest time
-        int layer = 0;      // the latest layer
+    struct Ready {                      // of a relaxed action's facts, those settled so far
+        double time = 0.0;              // the latest time
+        int layer = 0;                  // the latest layer
     };
     std::vector<Ready> readiness_;
     double finish_time_ = 0.0;
@@ -157,7 +156,7 @@ private:
     // Per extraction.
     std::vector<std::vector<int>> goals_;  // layer -> facts to achieve there
     std::vector<char> in_plan_;
-    std::vector<int> needed_by_;  // fact -> relaxed-plan actions that need it
+    std::vector<int> needed_by_;    // fact -> relaxed-plan actions that need it
     std::vector<int> achieved_at_;  // fact -> earliest layer a chosen action adds it
     std::vector<int> plan_;
 };

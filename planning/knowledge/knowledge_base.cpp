@@ -159,8 +159,7 @@ std::string Change::describe() const {
 
 KnowledgeBase::KnowledgeBase(pddl::Domain domain) : domain_(std::move(domain)) {}
 
-KnowledgeBase::KnowledgeBase(pddl::Domain domain, const pddl::Problem& problem)
-    : domain_(std::move(domain)) {
+KnowledgeBase::KnowledgeBase(pddl::Domain domain, const pddl::Problem& problem) : domain_(std::move(domain)) {
     model_.problem_name = problem.name;
     model_.requirements = problem.requirements;
     // The problem goes in as updates, so that it is checked exactly as later
@@ -222,8 +221,7 @@ public:
             case K::Timed: return conditions(c.children.at(0), c.time);
             case K::Atom: return at(time).positive.push_back(c.atom);
             case K::Not:
-                if (c.children.at(0).kind == K::Atom)
-                    return at(time).negative.push_back(c.children[0].atom);
+                if (c.children.at(0).kind == K::Atom) return at(time).negative.push_back(c.children[0].atom);
                 break;
             case K::Compare: return at(time).comparisons.push_back(c);
             default: break;
@@ -340,14 +338,12 @@ Selector selector(const Name& name, const std::vector<Name>& args) {
 void check_arity(const Selector& s, size_t arity) {
     if (s.args.size() > arity)
         throw KnowledgeError(Code::WrongArity, "'" + s.name + "' takes " + std::to_string(arity) +
-                                                   " argument(s), not " +
-                                                   std::to_string(s.args.size()));
+                                                   " argument(s), not " + std::to_string(s.args.size()));
 }
 
 }  // namespace
 
-std::vector<Atom> KnowledgeBase::propositions(const Name& predicate,
-                                              const std::vector<Name>& args) const {
+std::vector<Atom> KnowledgeBase::propositions(const Name& predicate, const std::vector<Name>& args) const {
     const Selector s = selector(predicate, args);
     if (!s.name.empty()) {
         const auto* p = domain_.find_predicate(s.name);
@@ -456,8 +452,7 @@ namespace {
 
 // The parser checks names against a problem; only its objects matter here.
 template <class Parse>
-auto parse_against(const pddl::Domain& domain, std::vector<pddl::TypedName> objects,
-                   Parse&& parse) {
+auto parse_against(const pddl::Domain& domain, std::vector<pddl::TypedName> objects, Parse&& parse) {
     pddl::Problem scope;
     scope.domain_name = domain.name;
     scope.objects = std::move(objects);
@@ -526,9 +521,7 @@ void KnowledgeBase::add_fact(const Atom& fact) { update(Update::add_fact(fact));
 void KnowledgeBase::add_fact(std::string_view text) { add_fact(parse_fact(text)); }
 void KnowledgeBase::remove_fact(const Atom& fact) { update(Update::remove_fact(fact)); }
 void KnowledgeBase::remove_fact(std::string_view text) { remove_fact(parse_fact(text)); }
-void KnowledgeBase::set_fluent(const Atom& head, double value) {
-    update(Update::set_fluent(head, value));
-}
+void KnowledgeBase::set_fluent(const Atom& head, double value) { update(Update::set_fluent(head, value)); }
 void KnowledgeBase::remove_fluent(const Atom& head) { update(Update::remove_fluent(head)); }
 void KnowledgeBase::add_goal(const Condition& goal) { update(Update::add_goal(goal)); }
 void KnowledgeBase::add_goal(std::string_view text) { add_goal(parse_condition(text)); }
@@ -550,8 +543,7 @@ void KnowledgeBase::apply(const state::Changes& changes) {
     std::vector<Update> updates;
     for (const auto& a : changes.deletes) updates.push_back(Update::remove_fact(a));
     for (const auto& a : changes.adds) updates.push_back(Update::add_fact(a));
-    for (const auto& n : changes.numeric)
-        updates.push_back(Update::set_fluent(n.fluent, n.value, n.op));
+    for (const auto& n : changes.numeric) updates.push_back(Update::set_fluent(n.fluent, n.value, n.op));
     update_array(updates);
 }
 

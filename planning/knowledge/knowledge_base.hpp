@@ -45,13 +45,12 @@ public:
         UnknownOperator,
         UnknownObject,
         WrongArity,
-        WrongType,          // an object of the wrong type for its slot
+        WrongType,  // an object of the wrong type for its slot
         DuplicateInstance,
-        NotGround,          // a variable where an object is required
-        Invalid,            // anything else: bad name, non-finite number, undefined fluent...
+        NotGround,  // a variable where an object is required
+        Invalid,    // anything else: bad name, non-finite number, undefined fluent...
     };
-    KnowledgeError(Code code, const std::string& message)
-        : std::runtime_error(message), code_(code) {}
+    KnowledgeError(Code code, const std::string& message) : std::runtime_error(message), code_(code) {}
     Code code() const { return code_; }
 
 private:
@@ -72,10 +71,10 @@ struct TypeInfo {  // GetDomainTypeService: a type and its direct supertypes
 // The conditions of one time point of an operator, split as ROSPlan's
 // DomainOperator message splits them, plus the parts ROSPlan drops.
 struct ConditionSet {
-    std::vector<pddl::Atom> positive;           // simple conditions
-    std::vector<pddl::Atom> negative;           // (not (p ...))
-    std::vector<pddl::Condition> comparisons;   // numeric comparisons
-    std::vector<pddl::Condition> other;         // or, imply, quantifiers, equality
+    std::vector<pddl::Atom> positive;          // simple conditions
+    std::vector<pddl::Atom> negative;          // (not (p ...))
+    std::vector<pddl::Condition> comparisons;  // numeric comparisons
+    std::vector<pddl::Condition> other;        // or, imply, quantifiers, equality
     bool empty() const {
         return positive.empty() && negative.empty() && comparisons.empty() && other.empty();
     }
@@ -113,31 +112,36 @@ struct QueryResult {
 // One update of KnowledgeUpdateService(Array). Build it with the factories.
 struct Update {
     enum class Kind {
-        AddInstance, RemoveInstance,
-        AddFact, RemoveFact,
-        SetFluent, RemoveFluent,
-        AddGoal, RemoveGoal,
-        SetMetric, RemoveMetric,
-        AddTimedLiteral, RemoveTimedLiteral,
+        AddInstance,
+        RemoveInstance,
+        AddFact,
+        RemoveFact,
+        SetFluent,
+        RemoveFluent,
+        AddGoal,
+        RemoveGoal,
+        SetMetric,
+        RemoveMetric,
+        AddTimedLiteral,
+        RemoveTimedLiteral,
         ClearFacts,  // facts, fluents and timed literals
         ClearGoals,
-        ClearAll,    // everything but the domain: ROSPlan's clear service
+        ClearAll,  // everything but the domain: ROSPlan's clear service
     };
     Kind kind = Kind::AddFact;
-    pddl::TypedName instance;                   // instances (types used when adding)
-    pddl::Atom atom;                            // a fact, or a fluent's head
-    pddl::AssignOp op = pddl::AssignOp::Assign; // SetFluent
-    double value = 0.0;                         // SetFluent
-    pddl::Condition goal;                       // goals (an And adds/removes each conjunct)
-    pddl::Metric metric;                        // SetMetric
-    pddl::TimedLiteral timed;                   // timed literals
+    pddl::TypedName instance;                    // instances (types used when adding)
+    pddl::Atom atom;                             // a fact, or a fluent's head
+    pddl::AssignOp op = pddl::AssignOp::Assign;  // SetFluent
+    double value = 0.0;                          // SetFluent
+    pddl::Condition goal;                        // goals (an And adds/removes each conjunct)
+    pddl::Metric metric;                         // SetMetric
+    pddl::TimedLiteral timed;                    // timed literals
 
     static Update add_instance(Name name, Name type);
     static Update remove_instance(Name name);
     static Update add_fact(pddl::Atom fact);
     static Update remove_fact(pddl::Atom fact);
-    static Update set_fluent(pddl::Atom head, double value,
-                             pddl::AssignOp op = pddl::AssignOp::Assign);
+    static Update set_fluent(pddl::Atom head, double value, pddl::AssignOp op = pddl::AssignOp::Assign);
     static Update remove_fluent(pddl::Atom head);
     static Update add_goal(pddl::Condition goal);
     static Update remove_goal(pddl::Condition goal);
@@ -154,20 +158,26 @@ struct Update {
 // holds already) or more (removing an instance) of them.
 struct Change {
     enum class Kind {
-        InstanceAdded, InstanceRemoved,
-        FactAdded, FactRemoved,
-        FluentSet, FluentRemoved,
-        GoalAdded, GoalRemoved,
-        MetricSet, MetricRemoved,
-        TimedLiteralAdded, TimedLiteralRemoved,
+        InstanceAdded,
+        InstanceRemoved,
+        FactAdded,
+        FactRemoved,
+        FluentSet,
+        FluentRemoved,
+        GoalAdded,
+        GoalRemoved,
+        MetricSet,
+        MetricRemoved,
+        TimedLiteralAdded,
+        TimedLiteralRemoved,
     };
     Kind kind = Kind::FactAdded;
-    pddl::TypedName instance;  // instances
-    pddl::Atom atom;           // facts, fluents (head)
-    double value = 0.0;        // FluentSet: the new value
-    pddl::Condition goal;      // goals
-    pddl::Metric metric;       // MetricSet
-    pddl::TimedLiteral timed;  // timed literals
+    pddl::TypedName instance;    // instances
+    pddl::Atom atom;             // facts, fluents (head)
+    double value = 0.0;          // FluentSet: the new value
+    pddl::Condition goal;        // goals
+    pddl::Metric metric;         // MetricSet
+    pddl::TimedLiteral timed;    // timed literals
     std::uint64_t revision = 0;  // the knowledge base's revision once this change is made
 
     // One line for logs, the HUD and events: "fact added (robot_at kenny wp1)".
@@ -186,7 +196,7 @@ struct Model {
     std::vector<pddl::TypedName> objects;  // declaration order; domain constants not listed
     std::map<Name, size_t> object_index;   // name -> position in objects
     state::State state;
-    std::vector<pddl::Condition> goals;    // conjuncts, in order
+    std::vector<pddl::Condition> goals;  // conjuncts, in order
     std::optional<pddl::Metric> metric;
     std::vector<pddl::TimedLiteral> timed;
     std::uint64_t revision = 0;

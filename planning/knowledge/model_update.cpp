@@ -59,14 +59,12 @@ std::vector<Condition> conjuncts(const Condition& c) {
 }
 
 bool mentions(const Atom& a, const Name& object) {
-    return std::any_of(a.args.begin(), a.args.end(),
-                       [&](const pddl::Term& t) { return t.name == object; });
+    return std::any_of(a.args.begin(), a.args.end(), [&](const pddl::Term& t) { return t.name == object; });
 }
 
 bool mentions(const NumericExpr& e, const Name& object) {
-    return mentions(e.head, object) ||
-           std::any_of(e.children.begin(), e.children.end(),
-                       [&](const NumericExpr& x) { return mentions(x, object); });
+    return mentions(e.head, object) || std::any_of(e.children.begin(), e.children.end(),
+                                                   [&](const NumericExpr& x) { return mentions(x, object); });
 }
 
 bool mentions(const Condition& c, const Name& object) {
@@ -100,23 +98,20 @@ void Checker::type(const Name& t) const {
 void Checker::term(const pddl::Term& t, const Scope& scope, const std::string& context) const {
     if (t.is_variable()) {
         if (!scope.count(t.name))
-            throw KnowledgeError(Code::NotGround,
-                                 "variable " + t.name + " is not bound in " + context);
+            throw KnowledgeError(Code::NotGround, "variable " + t.name + " is not bound in " + context);
         return;
     }
     if (!object(t.name))
-        throw KnowledgeError(Code::UnknownObject,
-                             "unknown object '" + t.name + "' in " + context);
+        throw KnowledgeError(Code::UnknownObject, "unknown object '" + t.name + "' in " + context);
 }
 
 void Checker::arguments(const Atom& a, const std::vector<pddl::TypedName>& parameters,
                         const Scope& scope) const {
     const std::string context = pddl::to_pddl(a);
     if (a.args.size() != parameters.size())
-        throw KnowledgeError(Code::WrongArity,
-                             "'" + a.name + "' takes " + std::to_string(parameters.size()) +
-                                 " argument(s), not " + std::to_string(a.args.size()) +
-                                 ", in " + context);
+        throw KnowledgeError(Code::WrongArity, "'" + a.name + "' takes " + std::to_string(parameters.size()) +
+                                                   " argument(s), not " + std::to_string(a.args.size()) +
+                                                   ", in " + context);
     for (size_t i = 0; i < a.args.size(); ++i) {
         term(a.args[i], scope, context);
         // A bound variable's type was checked where the goal was parsed; an
@@ -124,9 +119,9 @@ void Checker::arguments(const Atom& a, const std::vector<pddl::TypedName>& param
         if (a.args[i].is_variable()) continue;
         const pddl::TypedName* o = object(a.args[i].name);
         if (!domain_.fits(o->types, parameters[i].types))
-            throw KnowledgeError(Code::WrongType,
-                                 "'" + o->name + "' is a " + type_text(o->types) + ", not a " +
-                                     type_text(parameters[i].types) + ", in " + context);
+            throw KnowledgeError(Code::WrongType, "'" + o->name + "' is a " + type_text(o->types) +
+                                                      ", not a " + type_text(parameters[i].types) + ", in " +
+                                                      context);
     }
 }
 
@@ -146,17 +141,13 @@ void Checker::expression(const NumericExpr& e, const Scope& scope, bool total_ti
     using K = NumericExpr::Kind;
     switch (e.kind) {
         case K::Number:
-            if (!std::isfinite(e.value))
-                throw KnowledgeError(Code::Invalid, "a number must be finite");
+            if (!std::isfinite(e.value)) throw KnowledgeError(Code::Invalid, "a number must be finite");
             return;
-        case K::Duration:
-            throw KnowledgeError(Code::Invalid, "?duration belongs in a durative action");
+        case K::Duration: throw KnowledgeError(Code::Invalid, "?duration belongs in a durative action");
         case K::Fluent: {
             if (total_time && e.head.name == "total-time" && e.head.args.empty()) return;
             const pddl::FunctionDecl* f = domain_.find_function(e.head.name);
-            if (!f)
-                throw KnowledgeError(Code::UnknownFunction,
-                                     "unknown function '" + e.head.name + "'");
+            if (!f) throw KnowledgeError(Code::UnknownFunction, "unknown function '" + e.head.name + "'");
             arguments(e.head, f->parameters, scope);
             return;
         }
@@ -170,9 +161,7 @@ void Checker::condition(const Condition& c, const Scope& scope) const {
     switch (c.kind) {
         case K::Atom: {
             const pddl::PredicateDecl* p = domain_.find_predicate(c.atom.name);
-            if (!p)
-                throw KnowledgeError(Code::UnknownPredicate,
-                                     "unknown predicate '" + c.atom.name + "'");
+            if (!p) throw KnowledgeError(Code::UnknownPredicate, "unknown predicate '" + c.atom.name + "'");
             arguments(c.atom, p->parameters, scope);
             return;
         }
@@ -193,9 +182,8 @@ void Checker::condition(const Condition& c, const Scope& scope) const {
             return;
         }
         case K::Timed:
-            throw KnowledgeError(Code::Invalid,
-                                 "at start / over all / at end belong in an action, not in " +
-                                     pddl::to_pddl(c));
+            throw KnowledgeError(Code::Invalid, "at start / over all / at end belong in an action, not in " +
+                                                    pddl::to_pddl(c));
         default:  // And, Or, Not, Imply
             for (const auto& child : c.children) condition(child, scope);
     }
@@ -302,8 +290,7 @@ void Mutator::add_instance(const pddl::TypedName& inst) {
     for (const auto& t : inst.types) check_.type(t);
     if (const pddl::TypedName* old = check_.object(inst.name))
         throw KnowledgeError(Code::DuplicateInstance,
-                             "duplicate instance '" + inst.name + "' (already a " +
-                                 type_text(old->types) +
+                             "duplicate instance '" + inst.name + "' (already a " + type_text(old->types) +
                                  (model_.object_index.count(inst.name) ? ")" : ", a domain constant)"));
     model_.object_index[inst.name] = model_.objects.size();
     model_.objects.push_back(inst);
@@ -474,8 +461,7 @@ void Mutator::clear_goals() {
 
 }  // namespace
 
-void apply_update(const pddl::Domain& domain, Model& model, const Update& u,
-                  std::vector<Change>& changes) {
+void apply_update(const pddl::Domain& domain, Model& model, const Update& u, std::vector<Change>& changes) {
     Mutator(domain, model, changes).apply(u);
 }
 

@@ -56,7 +56,6 @@ private:
 // Checks `u` against `model` as it is and applies it there, appending the
 // changes it made (each with the model's new revision) to `changes`. On a
 // KnowledgeError `model` may be half-updated: callers work on a copy.
-void apply_update(const pddl::Domain& domain, Model& model, const Update& u,
-                  std::vector<Change>& changes);
+void apply_update(const pddl::Domain& domain, Model& model, const Update& u, std::vector<Change>& changes);
 
 }  // namespace plansim::knowledge::detail

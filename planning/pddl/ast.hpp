@@ -53,8 +53,11 @@ struct NumericExpr {
         Number,    // value
         Fluent,    // head: a function applied to terms (total-time is one too)
         Duration,  // ?duration
-        Add, Subtract, Multiply, Divide,  // children: two operands
-        Negate,    // children: one operand
+        Add,
+        Subtract,
+        Multiply,
+        Divide,  // children: two operands
+        Negate,  // children: one operand
     };
     Kind kind = Kind::Number;
     double value = 0.0;
@@ -75,12 +78,16 @@ enum class TimeSpec { AtStart, OverAll, AtEnd };
 // everywhere else no Timed node appears.
 struct Condition {
     enum class Kind {
-        And, Or, Not, Imply,  // children (Imply: antecedent, consequent)
-        Exists, Forall,       // variables, children: one body
-        Atom,                 // atom
-        Equality,             // atom.args: the two terms of (= t1 t2)
-        Compare,              // comparison over the two expressions
-        Timed,                // time, children: one body
+        And,
+        Or,
+        Not,
+        Imply,  // children (Imply: antecedent, consequent)
+        Exists,
+        Forall,    // variables, children: one body
+        Atom,      // atom
+        Equality,  // atom.args: the two terms of (= t1 t2)
+        Compare,   // comparison over the two expressions
+        Timed,     // time, children: one body
     };
     Kind kind = Kind::And;  // an empty And is the trivially true condition
     pddl::Atom atom;
@@ -98,13 +105,13 @@ enum class AssignOp { Assign, Increase, Decrease, ScaleUp, ScaleDown };
 
 struct Effect {
     enum class Kind {
-        And,     // children
-        Add,     // atom
-        Delete,  // atom
-        Forall,  // variables, children: one body
-        When,    // condition, children: one body
-        Numeric, // op applied to fluent `target` with `value`
-        Timed,   // time (AtStart or AtEnd), children: one body
+        And,      // children
+        Add,      // atom
+        Delete,   // atom
+        Forall,   // variables, children: one body
+        When,     // condition, children: one body
+        Numeric,  // op applied to fluent `target` with `value`
+        Timed,    // time (AtStart or AtEnd), children: one body
     };
     Kind kind = Kind::And;  // an empty And is no effect
     Atom atom;
@@ -112,7 +119,7 @@ struct Effect {
     std::vector<Condition> condition;  // When: exactly one
     AssignOp op = AssignOp::Assign;
     Atom target;
-    std::vector<NumericExpr> value;    // Numeric: exactly one
+    std::vector<NumericExpr> value;  // Numeric: exactly one
     TimeSpec time = TimeSpec::AtStart;
     std::vector<Effect> children;
 
@@ -147,8 +154,8 @@ struct Action {
     Effect effect;
     SourceLocation location;
     bool operator==(const Action& o) const {
-        return name == o.name && parameters == o.parameters &&
-               precondition == o.precondition && effect == o.effect;
+        return name == o.name && parameters == o.parameters && precondition == o.precondition &&
+               effect == o.effect;
     }
 };
 
@@ -199,9 +206,8 @@ struct Domain {
 
     bool operator==(const Domain& o) const {
         return name == o.name && requirements == o.requirements && types == o.types &&
-               constants == o.constants && predicates == o.predicates &&
-               functions == o.functions && actions == o.actions &&
-               durative_actions == o.durative_actions;
+               constants == o.constants && predicates == o.predicates && functions == o.functions &&
+               actions == o.actions && durative_actions == o.durative_actions;
     }
 };
 
@@ -241,10 +247,9 @@ struct Problem {
     const TypedName* find_object(const Name& n) const;
 
     bool operator==(const Problem& o) const {
-        return name == o.name && domain_name == o.domain_name &&
-               requirements == o.requirements && objects == o.objects && init == o.init &&
-               init_fluents == o.init_fluents && timed_literals == o.timed_literals &&
-               goal == o.goal && metric == o.metric;
+        return name == o.name && domain_name == o.domain_name && requirements == o.requirements &&
+               objects == o.objects && init == o.init && init_fluents == o.init_fluents &&
+               timed_literals == o.timed_literals && goal == o.goal && metric == o.metric;
     }
 };
 

@@ -11,7 +11,8 @@ namespace plansim::pddl {
 class PddlError : public std::runtime_error {
 public:
     PddlError(SourceLocation where, std::string message)
-        : std::runtime_error(format(where, message)), where_(std::move(where)),
+        : std::runtime_error(format(where, message)),
+          where_(std::move(where)),
           message_(std::move(message)) {}
 
     const SourceLocation& where() const { return where_; }
@@ -20,8 +21,8 @@ public:
 
 private:
     static std::string format(const SourceLocation& w, const std::string& m) {
-        return (w.file.empty() ? std::string("<input>") : w.file) + ":" +
-               std::to_string(w.line) + ":" + std::to_string(w.column) + ": " + m;
+        return (w.file.empty() ? std::string("<input>") : w.file) + ":" + std::to_string(w.line) + ":" +
+               std::to_string(w.column) + ": " + m;
     }
     SourceLocation where_;
     std::string message_;

@@ -32,7 +32,8 @@ Model load_model(std::string_view domain_text, const std::string& domain_file, s
                  const std::string& problem_file, const std::vector<std::string>& goals) {
     Model m;
     m.domain = in_part(ModelPart::Domain, [&] { return parse_domain(domain_text, domain_file); });
-    m.problem = in_part(ModelPart::Problem, [&] { return parse_problem(problem_text, problem_file, m.domain); });
+    m.problem =
+        in_part(ModelPart::Problem, [&] { return parse_problem(problem_text, problem_file, m.domain); });
     m.goals = parse_goals(goals, m.domain, m.problem);
     return m;
 }

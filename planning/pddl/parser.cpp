@@ -27,9 +27,7 @@ constexpr int kMaxExpressionDepth = 4096;
 // ---------------------------------------------------------------------------
 // Small helpers over the s-expression tree
 
-[[noreturn]] void fail(const SourceLocation& at, const std::string& message) {
-    throw PddlError(at, message);
-}
+[[noreturn]] void fail(const SourceLocation& at, const std::string& message) { throw PddlError(at, message); }
 [[noreturn]] void fail(const SExpr& at, const std::string& message) { throw PddlError(at.where, message); }
 
 // A name as a message shows it; one from hostile input may be megabytes long.
@@ -59,8 +57,7 @@ const SExpr& item_at(const SExpr& list, size_t i, const std::string& expected) {
 
 void expect_end(const SExpr& list, size_t n, const std::string& closing) {
     if (list.items.size() > n)
-        fail(list.items[n],
-             "expected ')' to close " + closing + " but found " + describe(list.items[n]));
+        fail(list.items[n], "expected ')' to close " + closing + " but found " + describe(list.items[n]));
 }
 
 const SExpr& expect_list(const SExpr& e, const std::string& expected) {
@@ -291,7 +288,7 @@ struct Vocabulary {
     std::unordered_map<Name, const PredicateDecl*> predicates;
     std::unordered_map<Name, const FunctionDecl*> functions;
     std::unordered_map<Name, const std::vector<Name>*> objects;  // name -> its types
-    const char* object_word = "constant";  // "object" in a problem
+    const char* object_word = "constant";                        // "object" in a problem
 
     explicit Vocabulary(const Domain& d) : domain(d) {
         for (const PredicateDecl& p : d.predicates) predicates.emplace(p.name, &p);
@@ -361,8 +358,8 @@ private:
     Term term(const SExpr& e, const Slot* slot);
     Term variable_term(const SExpr& e, const Slot* slot);
     Term object_term(const SExpr& e, const Slot* slot);
-    std::vector<Term> arguments(const SExpr& e, const std::vector<TypedName>& params,
-                                const Name& owner, const char* what);
+    std::vector<Term> arguments(const SExpr& e, const std::vector<TypedName>& params, const Name& owner,
+                                const char* what);
     std::vector<TypedName> push_variables(const SExpr& e);
 
     const Vocabulary& vocab_;
@@ -384,8 +381,10 @@ Condition BodyReader::condition(const SExpr& e, Ctx ctx) {
     if (is_timed_form(e)) return timed_condition(e, ctx);
     if (h == "forall") return quantified(e, Condition::Kind::Forall, ctx);
     if (ctx == Ctx::DurativeTop)
-        fail(e, "expected (at start ...), (over all ...) or (at end ...) around each condition of a "
-                "durative action but found " + describe(e));
+        fail(e,
+             "expected (at start ...), (over all ...) or (at end ...) around each condition of a "
+             "durative action but found " +
+                 describe(e));
     if (h == "or") return conjunction(e, Condition::Kind::Or, ctx);
     if (h == "not") return negation(e, ctx);
     if (h == "imply") return implication(e, ctx);
@@ -482,8 +481,7 @@ Condition BodyReader::comparison(const SExpr& e, Comparison cmp) {
 // ---- effects ----
 
 Effect BodyReader::effect(const SExpr& e, Ctx ctx) {
-    if (e.is_symbol())
-        fail(e, "expected an effect such as (p ?x) or (not (p ?x)) but found " + describe(e));
+    if (e.is_symbol()) fail(e, "expected an effect such as (p ?x) or (not (p ?x)) but found " + describe(e));
     if (e.items.empty()) return Effect{};  // "()": no effect
     const SExpr& head = e.items[0];
     if (head.is_list) fail(head, "expected a predicate name or 'and', 'not'... but found a list");
@@ -493,8 +491,10 @@ Effect BodyReader::effect(const SExpr& e, Ctx ctx) {
     if (h == "when") return when_effect(e, ctx);
     if (is_timed_form(e)) return timed_effect(e, ctx);
     if (ctx == Ctx::DurativeTop)
-        fail(e, "expected (at start ...) or (at end ...) around each effect of a durative action "
-                "but found " + describe(e));
+        fail(e,
+             "expected (at start ...) or (at end ...) around each effect of a durative action "
+             "but found " +
+                 describe(e));
     if (h == "not") return delete_effect(e);
     if (auto op = assign_op_of(h)) return numeric_effect(e, *op);
     if (h == "or" || h == "imply" || h == "exists" || comparison_of(h))
@@ -590,8 +590,8 @@ void BodyReader::duration(const SExpr& e, std::optional<TimeSpec> time,
     }
     const std::optional<Comparison> cmp = comparison_of(h);
     if (!cmp || *cmp == Comparison::Less || *cmp == Comparison::Greater)
-        fail(e, "expected (= ?duration ...), (<= ?duration ...) or (>= ?duration ...) but found " +
-                    describe(e));
+        fail(e,
+             "expected (= ?duration ...), (<= ?duration ...) or (>= ?duration ...) but found " + describe(e));
     const SExpr& var = item_at(e, 1, "?duration");
     if (!var.is_symbol("?duration")) fail(var, "expected ?duration but found " + describe(var));
     DurationConstraint dc;
@@ -670,8 +670,8 @@ NumericExpr BodyReader::arithmetic(const SExpr& e, int& depth) {
         NumericExpr rhs = numeric(e.items[i], rhs_depth);
         depth = std::max(depth, rhs_depth) + 1;
         if (depth > kMaxExpressionDepth)
-            fail(e.items[i], "numeric expression nested deeper than " +
-                                 std::to_string(kMaxExpressionDepth) + " operations");
+            fail(e.items[i], "numeric expression nested deeper than " + std::to_string(kMaxExpressionDepth) +
+                                 " operations");
         first = operation(kind, std::move(first), std::move(rhs));
     }
     return first;
@@ -684,8 +684,7 @@ std::vector<Term> BodyReader::arguments(const SExpr& e, const std::vector<TypedN
     const size_t given = e.is_list ? e.items.size() - 1 : 0;
     if (given != params.size())
         fail(e, std::string(what) + " " + in_quotes(owner) + " takes " + std::to_string(params.size()) +
-                    (params.size() == 1 ? " argument" : " arguments") + ", got " +
-                    std::to_string(given));
+                    (params.size() == 1 ? " argument" : " arguments") + ", got " + std::to_string(given));
     std::vector<Term> args;
     args.reserve(given);
     for (size_t i = 0; i < given; ++i) {
@@ -718,8 +717,8 @@ Atom BodyReader::fluent_head(const SExpr& e) {
 
 Term BodyReader::term(const SExpr& e, const Slot* slot) {
     if (e.is_list)
-        fail(e, std::string("expected a variable or ") + (ground_only_ ? "an " : "a ") +
-                    vocab_.object_word + " name but found " + describe(e));
+        fail(e, std::string("expected a variable or ") + (ground_only_ ? "an " : "a ") + vocab_.object_word +
+                    " name but found " + describe(e));
     if (e.atom[0] == '?') return variable_term(e, slot);
     return object_term(e, slot);
 }
@@ -736,12 +735,11 @@ bool compatible(const Domain& d, const std::vector<Name>& a, const std::vector<N
 // subtype slots.
 Term BodyReader::variable_term(const SExpr& e, const Slot* slot) {
     if (ground_only_) fail(e, "expected an object but found the variable " + shortened(e.atom));
-    auto it = std::find_if(scope_.rbegin(), scope_.rend(),
-                           [&](const TypedName& v) { return v.name == e.atom; });
+    auto it =
+        std::find_if(scope_.rbegin(), scope_.rend(), [&](const TypedName& v) { return v.name == e.atom; });
     if (it == scope_.rend()) fail(e, "undeclared variable " + shortened(e.atom));
     if (slot && !compatible(vocab_.domain, it->types, slot->parameter.types))
-        fail(e, "variable " + e.atom + " - " + type_text(it->types) + " cannot fill " +
-                    slot_text(*slot));
+        fail(e, "variable " + e.atom + " - " + type_text(it->types) + " cannot fill " + slot_text(*slot));
     return Term{e.atom};
 }
 
@@ -772,8 +770,8 @@ const SExpr& single_definition(const std::vector<SExpr>& top, const std::string&
     expect_name(item_at(header, 1, "a " + kind + " name"), "a " + kind + " name");
     expect_end(header, 2, "(" + kind + " NAME)");
     if (top.size() > 1)
-        fail(top[1], "expected the end of the file after the " + kind + " definition but found " +
-                         describe(top[1]));
+        fail(top[1],
+             "expected the end of the file after the " + kind + " definition but found " + describe(top[1]));
     return def;
 }
 
@@ -804,7 +802,9 @@ private:
         if (std::find(once_.begin(), once_.end(), key) == once_.end())
             fail(s.items[0], "unknown section " + in_quotes(key) + "; expected " + hint);
         auto [it, fresh] = single_.emplace(key, &s);
-        if (!fresh) fail(s.items[0], "duplicate section " + in_quotes(key) + " (first at " + at_line(*it->second) + ")");
+        if (!fresh)
+            fail(s.items[0],
+                 "duplicate section " + in_quotes(key) + " (first at " + at_line(*it->second) + ")");
     }
     static void reject_unsupported(const SExpr& key) {
         static const std::map<std::string_view, const char*> unsupported = {
@@ -823,7 +823,8 @@ private:
 };
 
 // Action fields (:parameters X :precondition Y ...) by keyword.
-std::map<std::string, const SExpr*> read_fields(const SExpr& action, std::initializer_list<std::string_view> keys,
+std::map<std::string, const SExpr*> read_fields(const SExpr& action,
+                                                std::initializer_list<std::string_view> keys,
                                                 const std::string& hint) {
     std::map<std::string, const SExpr*> fields;
     for (size_t i = 2; i < action.items.size(); i += 2) {
@@ -886,8 +887,7 @@ private:
     std::unordered_map<Name, const SExpr*> types_, predicates_, functions_, actions_;
 };
 
-void DomainParser::claim(std::unordered_map<Name, const SExpr*>& seen, const SExpr& name,
-                         const char* what) {
+void DomainParser::claim(std::unordered_map<Name, const SExpr*>& seen, const SExpr& name, const char* what) {
     auto [it, fresh] = seen.emplace(name.atom, &name);
     if (!fresh)
         fail(name, std::string(what) + " " + in_quotes(name.atom) + " declared twice (first at " +
@@ -1030,8 +1030,7 @@ void DomainParser::read_durative_action(const SExpr& section, const Vocabulary& 
     body.allow_duration(true);
     if (const SExpr* c = field(fields, ":condition"))
         a.condition = body.condition(*c, BodyReader::Ctx::DurativeTop);
-    if (const SExpr* e = field(fields, ":effect"))
-        a.effect = body.effect(*e, BodyReader::Ctx::DurativeTop);
+    if (const SExpr* e = field(fields, ":effect")) a.effect = body.effect(*e, BodyReader::Ctx::DurativeTop);
     domain_.durative_actions.push_back(std::move(a));
 }
 
@@ -1048,9 +1047,7 @@ Vocabulary problem_vocabulary(const Domain& domain, const Problem& problem) {
 
 class ProblemParser {
 public:
-    ProblemParser(const Domain& domain, const std::string& file) : domain_(domain) {
-        problem_.file = file;
-    }
+    ProblemParser(const Domain& domain, const std::string& file) : domain_(domain) { problem_.file = file; }
 
     Problem run(const std::vector<SExpr>& top) {
         const SExpr& def = single_definition(top, problem_.file, "problem");
@@ -1065,7 +1062,8 @@ public:
         const Vocabulary vocab = problem_vocabulary(domain_, problem_);
         if (const SExpr* i = s.find(":init")) read_init(*i, vocab);
         const SExpr* goal = s.find(":goal");
-        if (!goal) fail(def.end, "expected (:goal ...) in problem " + in_quotes(problem_.name) + " but found ')'");
+        if (!goal)
+            fail(def.end, "expected (:goal ...) in problem " + in_quotes(problem_.name) + " but found ')'");
         read_goal(*goal, vocab);
         if (const SExpr* m = s.find(":metric")) read_metric(*m, vocab);
         return std::move(problem_);
@@ -1192,7 +1190,8 @@ std::string read_text(const std::string& path) {
 const SExpr& single_expression(const std::vector<SExpr>& top, const std::string& file,
                                const std::string& what) {
     if (top.empty()) fail(SourceLocation{file, 1, 1}, "expected " + what + " but found nothing");
-    if (top.size() > 1) fail(top[1], "expected the end of the text after " + what + " but found " + describe(top[1]));
+    if (top.size() > 1)
+        fail(top[1], "expected the end of the text after " + what + " but found " + describe(top[1]));
     return top[0];
 }
 
@@ -1202,7 +1201,8 @@ bool parse_number(std::string_view text, double& value) {
     std::string_view s = text;
     const bool plus = !s.empty() && s[0] == '+';  // from_chars takes no '+'
     if (plus) s.remove_prefix(1);
-    if (s.empty() || !(std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '.' || (s[0] == '-' && !plus)))
+    if (s.empty() ||
+        !(std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '.' || (s[0] == '-' && !plus)))
         return false;
     double v = 0.0;
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);

@@ -28,8 +28,7 @@ Condition parse_goal(std::string_view text, const std::string& file, const Domai
                      const Problem& problem);
 
 // One ground fact, such as "(robot_at kenny wp0)", checked the same way.
-Atom parse_fact(std::string_view text, const std::string& file, const Domain& domain,
-                const Problem& problem);
+Atom parse_fact(std::string_view text, const std::string& file, const Domain& domain, const Problem& problem);
 
 // Reads `text` as one finite PDDL number ("10", "-2.5", "1e3"), as the parser
 // does; other readers (the plan format) share it. False when `text` is anything

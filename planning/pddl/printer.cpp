@@ -130,11 +130,10 @@ public:
             case Condition::Kind::Equality:
                 return "(= " + c.atom.args.at(0).name + " " + c.atom.args.at(1).name + ")";
             case Condition::Kind::Compare:
-                return std::string("(") + comparison_text(c.comparison) + " " +
-                       to_pddl(c.operands.at(0)) + " " + to_pddl(c.operands.at(1)) + ")";
+                return std::string("(") + comparison_text(c.comparison) + " " + to_pddl(c.operands.at(0)) +
+                       " " + to_pddl(c.operands.at(1)) + ")";
             case Condition::Kind::Timed:
-                return std::string("(") + time_text(c.time) + " " +
-                       condition(c.children.at(0), indent) + ")";
+                return std::string("(") + time_text(c.time) + " " + condition(c.children.at(0), indent) + ")";
         }
         return "()";
     }
@@ -204,16 +203,15 @@ std::string declaration(const Name& name, const std::vector<TypedName>& params) 
 std::string action_text(const Action& a) {
     Writer w(true);
     return "  (:action " + a.name + "\n    :parameters (" + to_pddl(a.parameters) + ")" +
-           "\n    :precondition " + w.condition(a.precondition, 4) +
-           "\n    :effect " + w.effect(a.effect, 4) + ")\n";
+           "\n    :precondition " + w.condition(a.precondition, 4) + "\n    :effect " +
+           w.effect(a.effect, 4) + ")\n";
 }
 
 std::string durative_action_text(const DurativeAction& a) {
     Writer w(true);
     return "  (:durative-action " + a.name + "\n    :parameters (" + to_pddl(a.parameters) + ")" +
-           "\n    :duration " + duration_text(a.duration) +
-           "\n    :condition " + w.condition(a.condition, 4) +
-           "\n    :effect " + w.effect(a.effect, 4) + ")\n";
+           "\n    :duration " + duration_text(a.duration) + "\n    :condition " +
+           w.condition(a.condition, 4) + "\n    :effect " + w.effect(a.effect, 4) + ")\n";
 }
 
 std::vector<std::string> type_lines(const std::vector<TypeDecl>& types) {

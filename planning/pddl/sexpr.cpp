@@ -20,8 +20,7 @@ public:
             const char c = text_[pos_];
             if (c == '(') {
                 if (static_cast<int>(open.size()) >= kMaxNesting)
-                    throw PddlError(here(), "nesting deeper than " + std::to_string(kMaxNesting) +
-                                                " levels");
+                    throw PddlError(here(), "nesting deeper than " + std::to_string(kMaxNesting) + " levels");
                 SExpr list;
                 list.is_list = true;
                 list.where = here();
@@ -36,14 +35,12 @@ public:
                 (open.empty() ? top : open.back().items).push_back(std::move(done));
             } else {
                 SExpr sym = read_symbol();
-                if (open.empty())
-                    throw PddlError(sym.where, "expected '(' but found '" + sym.atom + "'");
+                if (open.empty()) throw PddlError(sym.where, "expected '(' but found '" + sym.atom + "'");
                 open.back().items.push_back(std::move(sym));
             }
         }
         if (!open.empty())
-            throw PddlError(open.back().where,
-                            "unbalanced parentheses: this '(' is never closed");
+            throw PddlError(open.back().where, "unbalanced parentheses: this '(' is never closed");
         return top;
     }
 

@@ -24,8 +24,8 @@ bool starts_number(char c) {
 }
 
 bool is_number_char(char c) {
-    return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '+' || c == '-' ||
-           c == 'e' || c == 'E';
+    return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '+' || c == '-' || c == 'e' ||
+           c == 'E';
 }
 
 // Bytes as they may appear in a message: control and non-ASCII bytes as \xNN.
@@ -52,8 +52,7 @@ std::string lower(std::string_view s) {
 // A comment that opens a new solution in planner output.
 bool announces_solution(std::string_view comment) {
     const std::string c = lower(comment);
-    return c.find("plan found") != std::string::npos ||
-           c.find("solution found") != std::string::npos;
+    return c.find("plan found") != std::string::npos || c.find("solution found") != std::string::npos;
 }
 
 // Reads one step from a line (its comment already cut off).

@@ -33,9 +33,9 @@ namespace plansim::plan {
 
 struct PlanStep {
     double time = 0.0;
-    pddl::Atom action;                // ground: the operator's name and its object arguments
-    std::optional<double> duration;   // none for an instantaneous action
-    pddl::SourceLocation where;       // the step's first character
+    pddl::Atom action;               // ground: the operator's name and its object arguments
+    std::optional<double> duration;  // none for an instantaneous action
+    pddl::SourceLocation where;      // the step's first character
 
     bool operator==(const PlanStep&) const = default;
 };

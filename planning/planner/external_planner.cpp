@@ -220,8 +220,10 @@ private:
         }
         const size_t n = static_cast<size_t>(got);
         if (&fd == &out_read_) {
-            if (r.out.size() + n > kMaxStdout) r.out_overflow = true;  // drained, not kept
-            else r.out.append(buffer, n);
+            if (r.out.size() + n > kMaxStdout)
+                r.out_overflow = true;  // drained, not kept
+            else
+                r.out.append(buffer, n);
             return;
         }
         r.err.append(buffer, n);
@@ -303,9 +305,12 @@ PlanResult judge_plan(PlanResult r, plan::Plan p, const RunOutcome& run, const p
     r.stats.plan_makespans.push_back(verdict.makespan);
     r.stats.plan_seconds.push_back(run.seconds);
     // The plan stands; how the command ended is worth knowing all the same.
-    if (run.timed_out) r.message = "the time limit ended the planner; the last plan it printed counts";
-    else if (run.cancelled) r.message = "cancelled; the last plan the planner printed counts";
-    else if (failed(run)) r.message = "the planner command " + how_it_ended(run) + " after printing a plan";
+    if (run.timed_out)
+        r.message = "the time limit ended the planner; the last plan it printed counts";
+    else if (run.cancelled)
+        r.message = "cancelled; the last plan the planner printed counts";
+    else if (failed(run))
+        r.message = "the planner command " + how_it_ended(run) + " after printing a plan";
     return r;
 }
 
@@ -334,8 +339,8 @@ PlanResult interpret(const RunOutcome& run, const pddl::Domain& domain, const pd
     if (run.cancelled) return with_status(std::move(r), PlanStatus::Cancelled, "cancelled");
     if (run.timed_out)
         return with_status(std::move(r), PlanStatus::Timeout,
-                           "the planner command did not finish within " +
-                               pddl::format_number(time_limit_s) + " s and was killed" + stderr_tail(run));
+                           "the planner command did not finish within " + pddl::format_number(time_limit_s) +
+                               " s and was killed" + stderr_tail(run));
     if (!parse_error.empty())
         return with_status(std::move(r), PlanStatus::InternalError,
                            "the external planner's output is not a plan: " + parse_error);
@@ -371,8 +376,10 @@ bool has_placeholder(const std::string& text, const char* name) {
 std::string shell_quote(const std::string& text) {
     std::string out = "'";
     for (char c : text) {
-        if (c == '\'') out += "'\\''";
-        else out += c;
+        if (c == '\'')
+            out += "'\\''";
+        else
+            out += c;
     }
     return out + "'";
 }
@@ -404,9 +411,9 @@ PlanResult solve_external(const pddl::Domain& domain, const pddl::Problem& probl
                           const ExternalPlannerOptions& options) {
     if (!has_placeholder(options.command_template, "{domain}") ||
         !has_placeholder(options.command_template, "{problem}"))
-        return with_status({}, PlanStatus::InternalError,
-                           "the planner command must name {domain} and {problem}: " +
-                               options.command_template);
+        return with_status(
+            {}, PlanStatus::InternalError,
+            "the planner command must name {domain} and {problem}: " + options.command_template);
     try {
         const TempDir dir;
         return solve_in(dir, domain, problem, domain_text, problem_text, options);
@@ -423,8 +430,7 @@ PlanResult solve_external(const pddl::Domain& domain, const pddl::Problem& probl
     try {
         return solve_external(domain, problem, pddl::to_pddl(domain), pddl::to_pddl(problem), options);
     } catch (const std::exception& e) {
-        return with_status({}, PlanStatus::InternalError,
-                           std::string("cannot print the model: ") + e.what());
+        return with_status({}, PlanStatus::InternalError, std::string("cannot print the model: ") + e.what());
     }
 }
 

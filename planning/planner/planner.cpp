@@ -64,8 +64,8 @@ PlanResult run(const pddl::Domain& domain, const pddl::Problem& problem, const P
     result.stats.actions = gs.actions;
 
     search::SearchLimits limits;
-    limits.deadline = t0 + std::chrono::duration_cast<Clock::duration>(
-                               std::chrono::duration<double>(options.time_limit_s));
+    limits.deadline =
+        t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_limit_s));
     limits.memory_limit_bytes = options.memory_limit_mb << 20;
     limits.cancel = options.cancel;
     limits.seed = options.seed;
@@ -84,13 +84,11 @@ PlanResult run(const pddl::Domain& domain, const pddl::Problem& problem, const P
         result.makespan = verdict.makespan;
         result.metric = verdict.metric;
         result.stats.plan_makespans.push_back(verdict.makespan);
-        result.stats.plan_seconds.push_back(
-            std::chrono::duration<double>(Clock::now() - t0).count());
+        result.stats.plan_seconds.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
         return true;
     };
     const search::SearchResult sr = search::find_plan(task, limits, accept);
-    result.stats.search_seconds =
-        std::chrono::duration<double>(Clock::now() - t0).count() - gs.seconds;
+    result.stats.search_seconds = std::chrono::duration<double>(Clock::now() - t0).count() - gs.seconds;
     result.stats.evaluated = sr.stats.evaluated;
     result.stats.expanded = sr.stats.expanded;
     result.stats.generated = sr.stats.generated;
@@ -122,8 +120,7 @@ bool is_solved(PlanStatus s) {
     return s == PlanStatus::SolvedSatisficing || s == PlanStatus::SolvedOptimally;
 }
 
-PlanResult solve(const pddl::Domain& domain, const pddl::Problem& problem,
-                 const PlannerOptions& options) {
+PlanResult solve(const pddl::Domain& domain, const pddl::Problem& problem, const PlannerOptions& options) {
     try {
         return run(domain, problem, options);
     } catch (const grounding::UnsupportedFeature& e) {
@@ -152,8 +149,8 @@ std::string format_result(const PlanResult& r) {
     std::snprintf(line, sizeof line,
                   "; grounding: %.3f s, %zu facts, %zu actions\n"
                   "; search: %.3f s, %zu states evaluated, %zu expanded, %zu generated%s\n",
-                  s.grounding_seconds, s.facts, s.actions, s.search_seconds, s.evaluated,
-                  s.expanded, s.generated, s.used_best_first ? " (best-first)" : "");
+                  s.grounding_seconds, s.facts, s.actions, s.search_seconds, s.evaluated, s.expanded,
+                  s.generated, s.used_best_first ? " (best-first)" : "");
     out += line;
     for (size_t i = 0; i < s.plan_makespans.size(); ++i) {
         std::snprintf(line, sizeof line, "; plan %zu: makespan %.3f after %.3f s\n", i + 1,

@@ -16,13 +16,13 @@ namespace plansim::planner {
 
 enum class PlanStatus {
     SolvedSatisficing,
-    SolvedOptimally,          // reserved: no search of ours proves optimality yet
-    UnsolvableProven,         // the relaxed reachability analysis proves it
-    UnsolvableIncompletely,   // search exhausted under pruning, no plan
+    SolvedOptimally,         // reserved: no search of ours proves optimality yet
+    UnsolvableProven,        // the relaxed reachability analysis proves it
+    UnsolvableIncompletely,  // search exhausted under pruning, no plan
     Timeout,
     MemoryOut,
     Cancelled,
-    UnsupportedProblem,       // `message` names the feature
+    UnsupportedProblem,  // `message` names the feature
     InternalError,
 };
 

@@ -29,7 +29,7 @@ struct Door {
 // distributions, so the layout is the same with every compiler.
 double jitter(std::mt19937_64& rng, double span) {
     const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;  // [0, 1)
-    return std::round(u * span * 2.0) / 2.0;  // half metres keep the numbers short
+    return std::round(u * span * 2.0) / 2.0;                        // half metres keep the numbers short
 }
 
 std::vector<Door> campus(int rooms, uint64_t seed) {
@@ -103,13 +103,11 @@ void write_init(std::ostringstream& out, bool distance, const std::vector<Door>&
 
 std::string exam_reminder_problem(int rooms, bool distance_variant, uint64_t seed) {
     if (rooms < 1) throw std::invalid_argument("exam_reminder_problem: rooms must be at least 1");
-    const std::vector<Door> doors =
-        distance_variant ? campus(rooms, seed) : std::vector<Door>(rooms + 1);
+    const std::vector<Door> doors = distance_variant ? campus(rooms, seed) : std::vector<Door>(rooms + 1);
     std::ostringstream out;
     write_header(out, rooms, distance_variant, seed, doors);
     out << "(define (problem exam_reminder" << (distance_variant ? "_distance_" : "_") << rooms
-        << "_rooms)\n  (:domain " << (distance_variant ? "exam_reminder_distance" : "exam_reminder")
-        << ")\n";
+        << "_rooms)\n  (:domain " << (distance_variant ? "exam_reminder_distance" : "exam_reminder") << ")\n";
     write_objects(out, rooms + 1);
     write_init(out, distance_variant, doors);
     out << "  (:goal (and";

@@ -57,8 +57,13 @@ class Search {
 public:
     Search(const grounding::Task& task, const SearchLimits& limits,
            const std::function<bool(const FoundPlan&)>& accept)
-        : task_(task), limits_(limits), accept_(accept), applier_(task), heuristic_(task),
-          random_(limits.seed), started_(Clock::now()) {}
+        : task_(task),
+          limits_(limits),
+          accept_(accept),
+          applier_(task),
+          heuristic_(task),
+          random_(limits.seed),
+          started_(Clock::now()) {}
 
     SearchResult run() {
         const TemporalState init = applier_.initial_state();
@@ -100,9 +105,12 @@ private:
     bool out_of_budget() {
         if (stop_ != Stop::None) return true;
         if ((++checks_ & 63) != 0) return false;
-        if (limits_.cancel && limits_.cancel->load(std::memory_order_relaxed)) stop_ = Stop::Cancel;
-        else if (Clock::now() >= limits_.deadline) stop_ = Stop::Timeout;
-        else if (stored_bytes_ > limits_.memory_limit_bytes) stop_ = Stop::Memory;
+        if (limits_.cancel && limits_.cancel->load(std::memory_order_relaxed))
+            stop_ = Stop::Cancel;
+        else if (Clock::now() >= limits_.deadline)
+            stop_ = Stop::Timeout;
+        else if (stored_bytes_ > limits_.memory_limit_bytes)
+            stop_ = Stop::Memory;
         return stop_ != Stop::None;
     }
 
@@ -150,8 +158,11 @@ private:
         std::vector<std::pair<Snap, int>> options;  // snap, conflicts
         for (size_t i = 0; i < e.helpful.size(); ++i) options.emplace_back(e.helpful[i], e.conflicts[i]);
         for (const auto& r : s.running) options.emplace_back(Snap{SnapKind::End, r.action}, 0);
-        auto key = [](const auto& o) { return std::tuple(static_cast<int>(o.first.kind), o.first.index, o.second); };
-        std::sort(options.begin(), options.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
+        auto key = [](const auto& o) {
+            return std::tuple(static_cast<int>(o.first.kind), o.first.index, o.second);
+        };
+        std::sort(options.begin(), options.end(),
+                  [&](const auto& a, const auto& b) { return key(a) < key(b); });
         options.erase(std::unique(options.begin(), options.end(),
                                   [](const auto& a, const auto& b) { return a.first == b.first; }),
                       options.end());
@@ -209,7 +220,8 @@ private:
         auto better = [](const Evaluation& e, const auto& than) {
             return !than || std::pair(e.value, e.finish) < std::pair(than->second.value, than->second.finish);
         };
-        for (bool first_level = true; !queue.empty() && result_.stats.evaluated < give_up; first_level = false) {
+        for (bool first_level = true; !queue.empty() && result_.stats.evaluated < give_up;
+             first_level = false) {
             auto [state, snaps] = std::move(queue.front());
             queue.pop_front();
             ++result_.stats.expanded;
@@ -240,8 +252,8 @@ private:
     // its open lists; duplicates are detected on the situation, keeping the one with
     // the earlier makespan. With `bound`, states that cannot beat it are cut; it
     // gives up once the search has evaluated `evaluation_cap` states.
-    void best_first(const TemporalState& init, const Evaluation& init_eval, double bound = grounding::kInfinity,
-                    size_t evaluation_cap = SIZE_MAX) {
+    void best_first(const TemporalState& init, const Evaluation& init_eval,
+                    double bound = grounding::kInfinity, size_t evaluation_cap = SIZE_MAX) {
         using Entry = std::tuple<int, double, size_t>;  // h, makespan, node
         const bool improving = bound < grounding::kInfinity;
         std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_all, open_helpful;
@@ -311,7 +323,9 @@ private:
 
     // Plans must end earlier than the best so far, unless the metric is not
     // about time, in which case makespan cannot be used to cut.
-    double best_makespan_bound() const { return time_metric() ? best_makespan_ - 1e-6 : grounding::kInfinity; }
+    double best_makespan_bound() const {
+        return time_metric() ? best_makespan_ - 1e-6 : grounding::kInfinity;
+    }
 
     bool time_metric() const { return !task_.has_metric || task_.metric.uses_total_time; }
 
@@ -323,10 +337,11 @@ private:
     // below the best makespan so far.
     void improve(const TemporalState& init, const Evaluation& init_eval) {
         const size_t spent = result_.stats.evaluated;
-        const size_t cap = spent + static_cast<size_t>(limits_.improvement_effort * static_cast<double>(spent)) + 300;
+        const size_t cap =
+            spent + static_cast<size_t>(limits_.improvement_effort * static_cast<double>(spent)) + 300;
         const size_t climbs_until = spent + (cap - spent) / 2;
-        for (int climb = 0; climb < kMaxClimbs && stop_ == Stop::None && result_.stats.evaluated < climbs_until;
-             ++climb) {
+        for (int climb = 0;
+             climb < kMaxClimbs && stop_ == Stop::None && result_.stats.evaluated < climbs_until; ++climb) {
             hill_climb(init, init_eval,
                        {.eager_starts = climb % 2 == 0,
                         .steepest = climb % 4 >= 2,

@@ -32,9 +32,9 @@ struct SearchLimits {
 };
 
 enum class SearchOutcome {
-    Solved,             // at least one plan
-    ProvenUnsolvable,   // the relaxation shows the goal unreachable
-    Exhausted,          // every state searched under pruning, no plan
+    Solved,            // at least one plan
+    ProvenUnsolvable,  // the relaxation shows the goal unreachable
+    Exhausted,         // every state searched under pruning, no plan
     Timeout,
     OutOfMemory,
     Cancelled,
@@ -43,8 +43,8 @@ enum class SearchOutcome {
 struct FoundPlan {
     std::vector<temporal::ScheduledAction> actions;
     double makespan = 0.0;
-    double metric = 0.0;  // the task's metric, or the makespan without one
-    double seconds = 0.0; // since the search began
+    double metric = 0.0;   // the task's metric, or the makespan without one
+    double seconds = 0.0;  // since the search began
 };
 
 struct SearchStatistics {

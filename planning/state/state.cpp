@@ -116,8 +116,7 @@ bool compare(pddl::Comparison op, double l, double r, double tolerance) {
 
 }  // namespace
 
-double Evaluator::value(const NumericExpr& e, const State& s, const Bindings& b,
-                        const Phase& phase) const {
+double Evaluator::value(const NumericExpr& e, const State& s, const Bindings& b, const Phase& phase) const {
     using K = NumericExpr::Kind;
     switch (e.kind) {
         case K::Number: return e.value;
@@ -145,8 +144,7 @@ double Evaluator::value(const NumericExpr& e, const State& s, const Bindings& b,
     }
 }
 
-bool Evaluator::holds(const Condition& c, const State& s, const Bindings& b,
-                      const Phase& phase) const {
+bool Evaluator::holds(const Condition& c, const State& s, const Bindings& b, const Phase& phase) const {
     return holds(c, s, b, phase, Mode::OwnPhase);
 }
 
@@ -162,8 +160,7 @@ bool Evaluator::holds(const Condition& c, const State& s, const Bindings& b, con
                                [&](const Condition& x) { return holds(x, s, b, phase, mode); });
         case K::Not: return !holds(c.children.at(0), s, b, phase, mode);
         case K::Imply:
-            return !holds(c.children.at(0), s, b, phase, mode) ||
-                   holds(c.children.at(1), s, b, phase, mode);
+            return !holds(c.children.at(0), s, b, phase, mode) || holds(c.children.at(1), s, b, phase, mode);
         case K::Exists:
         case K::Forall: return holds_quantified(c, s, b, phase, mode);
         case K::Atom: return s.holds(ground(c.atom, b));
@@ -182,21 +179,19 @@ bool Evaluator::holds(const Condition& c, const State& s, const Bindings& b, con
             inner.time.reset();
             // Without a phase every timed part is judged; with one, only its own.
             if (mode == Mode::OwnPhase)
-                return (phase.time && c.time != *phase.time) ||
-                       holds(c.children.at(0), s, b, inner, mode);
+                return (phase.time && c.time != *phase.time) || holds(c.children.at(0), s, b, inner, mode);
             // Inside a conditional effect: each timed part is judged in the
             // state of its own time point.
-            const State& at = (c.time == pddl::TimeSpec::AtStart && phase.start_state)
-                                  ? *phase.start_state
-                                  : s;
+            const State& at =
+                (c.time == pddl::TimeSpec::AtStart && phase.start_state) ? *phase.start_state : s;
             return holds(c.children.at(0), at, b, inner, mode);
         }
     }
     return false;
 }
 
-bool Evaluator::holds_quantified(const Condition& c, const State& s, const Bindings& b,
-                                 const Phase& phase, Mode mode) const {
+bool Evaluator::holds_quantified(const Condition& c, const State& s, const Bindings& b, const Phase& phase,
+                                 Mode mode) const {
     const bool universal = c.kind == Condition::Kind::Forall;
     bool found = false;
     const bool all = for_each_binding(c.variables, b, [&](const Bindings& inner) {
@@ -256,15 +251,15 @@ std::string Evaluator::first_failure(const Condition& c, const State& s, const B
     return pddl::to_pddl(substitute(c, b));
 }
 
-Changes Evaluator::effects(const Effect& e, const State& pre, const Bindings& b,
-                           const Phase& phase, EffectReads* reads) const {
+Changes Evaluator::effects(const Effect& e, const State& pre, const Bindings& b, const Phase& phase,
+                           EffectReads* reads) const {
     Changes out;
     collect_effects(e, pre, b, phase, out, reads);
     return out;
 }
 
-void Evaluator::collect_effects(const Effect& e, const State& pre, const Bindings& b,
-                                const Phase& phase, Changes& out, EffectReads* reads) const {
+void Evaluator::collect_effects(const Effect& e, const State& pre, const Bindings& b, const Phase& phase,
+                                Changes& out, EffectReads* reads) const {
     using K = Effect::Kind;
     switch (e.kind) {
         case K::And:
@@ -296,8 +291,8 @@ void Evaluator::collect_effects(const Effect& e, const State& pre, const Binding
     }
 }
 
-void Evaluator::collect_when(const Effect& e, const State& pre, const Bindings& b,
-                             const Phase& phase, Changes& out, EffectReads* reads) const {
+void Evaluator::collect_when(const Effect& e, const State& pre, const Bindings& b, const Phase& phase,
+                             Changes& out, EffectReads* reads) const {
     // The condition counts as read only when its body changes something in
     // this phase: (when (at start c) (at end e)) reads nothing at the start.
     const size_t before = out.adds.size() + out.deletes.size() + out.numeric.size();

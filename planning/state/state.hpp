@@ -62,9 +62,9 @@ public:
 // Which part of a durative action is being judged. The conditions and effects
 // under a Timed node take part only in their own phase.
 struct Phase {
-    std::optional<pddl::TimeSpec> time;    // none: a plain action, goal or query
-    std::optional<double> duration;        // the value of ?duration, when known
-    const State* start_state = nullptr;    // for (when (at start c) (at end e)) at the end
+    std::optional<pddl::TimeSpec> time;  // none: a plain action, goal or query
+    std::optional<double> duration;      // the value of ?duration, when known
+    const State* start_state = nullptr;  // for (when (at start c) (at end e)) at the end
 };
 
 // What computing an effect read, for a caller that must know (the validator's
@@ -89,8 +89,7 @@ public:
     Evaluator(const pddl::Domain& domain, const std::vector<pddl::TypedName>& objects,
               double comparison_tolerance = 0.0);
 
-    bool holds(const pddl::Condition& c, const State& s, const Bindings& b,
-               const Phase& phase = {}) const;
+    bool holds(const pddl::Condition& c, const State& s, const Bindings& b, const Phase& phase = {}) const;
 
     // The first part of `c` that is false in `s`, printed as PDDL; empty when `c` holds.
     std::string first_failure(const pddl::Condition& c, const State& s, const Bindings& b,
@@ -101,8 +100,8 @@ public:
                  const Phase& phase = {}) const;
 
     // `reads`, when given, receives what the effect read (see EffectReads).
-    Changes effects(const pddl::Effect& e, const State& pre, const Bindings& b,
-                    const Phase& phase = {}, EffectReads* reads = nullptr) const;
+    Changes effects(const pddl::Effect& e, const State& pre, const Bindings& b, const Phase& phase = {},
+                    EffectReads* reads = nullptr) const;
 
     pddl::Atom ground(const pddl::Atom& a, const Bindings& b) const;
     std::vector<pddl::Name> objects_of_type(const std::vector<pddl::Name>& types) const;
@@ -111,15 +110,14 @@ private:
     enum class Mode { OwnPhase, EachAtItsTime };
     bool holds(const pddl::Condition& c, const State& s, const Bindings& b, const Phase& phase,
                Mode mode) const;
-    bool holds_quantified(const pddl::Condition& c, const State& s, const Bindings& b,
-                          const Phase& phase, Mode mode) const;
-    void collect_effects(const pddl::Effect& e, const State& pre, const Bindings& b,
-                         const Phase& phase, Changes& out, EffectReads* reads) const;
-    void collect_when(const pddl::Effect& e, const State& pre, const Bindings& b,
-                      const Phase& phase, Changes& out, EffectReads* reads) const;
+    bool holds_quantified(const pddl::Condition& c, const State& s, const Bindings& b, const Phase& phase,
+                          Mode mode) const;
+    void collect_effects(const pddl::Effect& e, const State& pre, const Bindings& b, const Phase& phase,
+                         Changes& out, EffectReads* reads) const;
+    void collect_when(const pddl::Effect& e, const State& pre, const Bindings& b, const Phase& phase,
+                      Changes& out, EffectReads* reads) const;
     template <class Visit>
-    bool for_each_binding(const std::vector<pddl::TypedName>& vars, const Bindings& b,
-                          Visit&& visit) const;
+    bool for_each_binding(const std::vector<pddl::TypedName>& vars, const Bindings& b, Visit&& visit) const;
     pddl::Name resolve(const pddl::Term& t, const Bindings& b) const;
 
     const pddl::Domain& domain_;

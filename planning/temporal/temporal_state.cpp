@@ -15,8 +15,7 @@ namespace {
 
 size_t mix(size_t h, size_t v) { return (h ^ v) * 1099511628211ull; }
 
-bool holds(const ConditionSet& c, const FactSet& facts, const std::vector<double>& values,
-           double duration) {
+bool holds(const ConditionSet& c, const FactSet& facts, const std::vector<double>& values, double duration) {
     for (FactId f : c.positive)
         if (!facts.test(f)) return false;
     for (FactId f : c.negative)
@@ -34,8 +33,10 @@ void record_reads(const std::vector<FactId>& facts, const FactSet& now, std::vec
 
 // An action's over-all facts, as held at its start or its end.
 void hold_invariants(const GroundAction& a, const FactSet& now, Interactions& touch) {
-    touch.invariant_true.insert(touch.invariant_true.end(), a.over_all.positive.begin(), a.over_all.positive.end());
-    touch.invariant_false.insert(touch.invariant_false.end(), a.over_all.negative.begin(), a.over_all.negative.end());
+    touch.invariant_true.insert(touch.invariant_true.end(), a.over_all.positive.begin(),
+                                a.over_all.positive.end());
+    touch.invariant_false.insert(touch.invariant_false.end(), a.over_all.negative.begin(),
+                                 a.over_all.negative.end());
     record_reads(a.invariant_reads, now, touch.invariant_true, touch.invariant_false);
 }
 
@@ -97,8 +98,10 @@ void StepTimes::push_back(double t) {
     const size_t at = size_ % kBlock;
     auto block = at == 0 ? std::make_shared<Block>() : std::make_shared<Block>(*blocks_.back());
     (*block)[at] = t;
-    if (at == 0) blocks_.push_back(std::move(block));
-    else blocks_.back() = std::move(block);
+    if (at == 0)
+        blocks_.push_back(std::move(block));
+    else
+        blocks_.back() = std::move(block);
     ++size_;
 }
 
@@ -257,8 +260,7 @@ void SnapApplier::apply_effects(const EffectSet& e, const TemporalState& pre, do
     }
 }
 
-bool SnapApplier::start_duration(const TemporalState& s, int action, RunningAction& r,
-                                 double& fixed) const {
+bool SnapApplier::start_duration(const TemporalState& s, int action, RunningAction& r, double& fixed) const {
     const GroundAction& a = task_.actions[action];
     r.min_duration = a.duration.min.eval(s.values);
     r.max_duration = a.duration.max.eval(s.values);
@@ -297,7 +299,8 @@ const SnapApplier::History& SnapApplier::history_of(const TemporalState& s) {
     } else {
         rebuild(h, s);
     }
-    if (s.last && s.steps % kCheckpointEvery == 0 && !s.last->checkpoint) s.last->checkpoint = checkpoint_of(h);
+    if (s.last && s.steps % kCheckpointEvery == 0 && !s.last->checkpoint)
+        s.last->checkpoint = checkpoint_of(h);
     history_for_ = s.last;
     history_valid_ = true;
     return h;
@@ -401,9 +404,10 @@ bool SnapApplier::schedule_step(TemporalState& next, const Happening& h) const {
     for (const auto& c : h.constraints)
         if (c.to == h.step) at = std::max(at, t[c.from] + c.weight);
     constexpr double kSlack = 1e-9;
-    const bool violated = std::any_of(h.constraints.begin(), h.constraints.end(), [&](const TemporalConstraint& c) {
-        return c.from == h.step && (c.to == h.step ? at : t[c.to]) + kSlack < at + c.weight;
-    });
+    const bool violated =
+        std::any_of(h.constraints.begin(), h.constraints.end(), [&](const TemporalConstraint& c) {
+            return c.from == h.step && (c.to == h.step ? at : t[c.to]) + kSlack < at + c.weight;
+        });
     note_pending_ends(next, h);
     if (violated) return solve_with_pending_ends(next);
     t.push_back(at);
@@ -418,12 +422,12 @@ void SnapApplier::note_pending_ends(TemporalState& next, const Happening& h) con
     for (auto& r : next.running) {
         if (started && r.action == h.snap.index) continue;
         const EndProfile& end = end_profiles_[r.action];
-        const bool interacts = meets(x.added, end.reads) || meets(x.added, end.deletes) ||
-                               meets(x.deleted, end.reads) || meets(x.deleted, end.adds) ||
-                               meets(x.read_true, end.deletes) || meets(x.read_false, end.adds) ||
-                               meets(x.invariant_true, end.deletes) || meets(x.invariant_false, end.adds) ||
-                               meets(x.written_vars, end.read_vars) ||
-                               meets(x.written_vars, end.written_vars) || meets(x.read_vars, end.written_vars);
+        const bool interacts =
+            meets(x.added, end.reads) || meets(x.added, end.deletes) || meets(x.deleted, end.reads) ||
+            meets(x.deleted, end.adds) || meets(x.read_true, end.deletes) || meets(x.read_false, end.adds) ||
+            meets(x.invariant_true, end.deletes) || meets(x.invariant_false, end.adds) ||
+            meets(x.written_vars, end.read_vars) || meets(x.written_vars, end.written_vars) ||
+            meets(x.read_vars, end.written_vars);
         if (interacts) r.steps_before_end.push_back(h.step);
     }
     if (!started) return;
@@ -476,7 +480,8 @@ bool SnapApplier::pending_ends_fit(const TemporalState& next) const {
 // end; starts may move later to let the ends fit.
 bool SnapApplier::solve_with_pending_ends(TemporalState& next) const {
     std::vector<TemporalConstraint> all;
-    for (const Happening* h : chain(next)) all.insert(all.end(), h->constraints.begin(), h->constraints.end());
+    for (const Happening* h : chain(next))
+        all.insert(all.end(), h->constraints.begin(), h->constraints.end());
     const int steps = next.steps + 1;
     const auto& running = next.running;
     auto end_node = [&](int action) {
@@ -515,10 +520,10 @@ std::optional<TemporalState> SnapApplier::apply(const TemporalState& s, const Sn
             const double t = task_.timed_literals[snap.index].time;
             int i = snap.index;
             EffectSet e;
-            for (; i < static_cast<int>(task_.timed_literals.size()) &&
-                   task_.timed_literals[i].time == t;
+            for (; i < static_cast<int>(task_.timed_literals.size()) && task_.timed_literals[i].time == t;
                  ++i)
-                (task_.timed_literals[i].positive ? e.adds : e.deletes).push_back(task_.timed_literals[i].fact);
+                (task_.timed_literals[i].positive ? e.adds : e.deletes)
+                    .push_back(task_.timed_literals[i].fact);
             apply_effects(e, s, 0.0, next, touch);
             next.next_timed_literal = i;
             timing = {{0, step, t}, {step, 0, -t}};
@@ -545,10 +550,9 @@ std::optional<TemporalState> SnapApplier::apply(const TemporalState& s, const Sn
             record_reads(a.start_reads, s.facts, touch.read_true, touch.read_false);
             apply_effects(a.start_effects, s, fixed, next, touch);
             if (a.durative) {
-                auto pos = std::lower_bound(next.running.begin(), next.running.end(), r,
-                                            [](const RunningAction& x, const RunningAction& y) {
-                                                return x.action < y.action;
-                                            });
+                auto pos = std::lower_bound(
+                    next.running.begin(), next.running.end(), r,
+                    [](const RunningAction& x, const RunningAction& y) { return x.action < y.action; });
                 next.running.insert(pos, r);
             }
             break;

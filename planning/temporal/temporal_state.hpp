@@ -155,7 +155,7 @@ public:
 
 private:
 public:
-    struct History;     // per-fact and per-variable ordering bookkeeping of a state
+    struct History;  // per-fact and per-variable ordering bookkeeping of a state
 
 private:
     bool conditions_hold(const TemporalState& s, const Snap& snap, double duration) const;

@@ -56,7 +56,7 @@ std::string action_text(const Atom& a) {
 
 struct GroundStep {
     std::size_t index = 0;
-    const pddl::Action* action = nullptr;            // exactly one of these two
+    const pddl::Action* action = nullptr;  // exactly one of these two
     const pddl::DurativeAction* durative = nullptr;
     Bindings bindings;
     double time = 0.0;
@@ -96,7 +96,10 @@ public:
 private:
     [[noreturn]] static void fail(const GroundStep& g, const std::string& why) {
         throw Invalid{"step " + std::to_string(g.index + 1) + ", " + where(g) + ": " + why,
-                      g.index, g.time, g.text, {}};
+                      g.index,
+                      g.time,
+                      g.text,
+                      {}};
     }
 
     void bind(GroundStep& g, const Atom& call) const {
@@ -109,8 +112,8 @@ private:
             auto it = objects_.find(name);
             if (it == objects_.end()) fail(g, "unknown object " + name);
             if (!domain_.fits(it->second->types, params[i].types))
-                fail(g, "object " + name + " is not of type " + types(params[i].types) +
-                            " (parameter " + params[i].name + ")");
+                fail(g, "object " + name + " is not of type " + types(params[i].types) + " (parameter " +
+                            params[i].name + ")");
             g.bindings[params[i].name] = name;
         }
     }
@@ -140,8 +143,8 @@ enum class SnapKind { Instant, Start, End, TimedLiteral };
 struct SnapAction {
     SnapKind kind = SnapKind::Instant;
     double time = 0.0;
-    const GroundStep* step = nullptr;               // none for a timed literal
-    const pddl::TimedLiteral* literal = nullptr;    // only for a timed literal
+    const GroundStep* step = nullptr;             // none for a timed literal
+    const pddl::TimedLiteral* literal = nullptr;  // only for a timed literal
     int id = 0;  // its position in the timeline; names it in the interference table
 
     std::optional<TimeSpec> phase_time() const {
@@ -168,8 +171,7 @@ struct Happening {
     bool of_plan = false;
 };
 
-std::vector<SnapAction> snap_actions(const std::vector<GroundStep>& steps,
-                                     const pddl::Problem& problem) {
+std::vector<SnapAction> snap_actions(const std::vector<GroundStep>& steps, const pddl::Problem& problem) {
     std::vector<SnapAction> snaps;
     for (const auto& g : steps) {
         if (g.action) {
@@ -220,8 +222,7 @@ public:
 
     // Timed parts count only at `time` (all of them without one), as VAL splits
     // a durative action's conditions between its snap actions.
-    void condition(const Condition& c, const Bindings& b, std::optional<TimeSpec> time,
-                   Reads& out) const {
+    void condition(const Condition& c, const Bindings& b, std::optional<TimeSpec> time, Reads& out) const {
         using K = Condition::Kind;
         switch (c.kind) {
             case K::Atom: out.atoms.push_back(ev_.ground(c.atom, b)); return;
@@ -248,17 +249,15 @@ public:
 
 private:
     // A quantifier reads every instance of its body, as VAL expands it.
-    void quantified(const Condition& c, const Bindings& b, std::optional<TimeSpec> time,
-                    Reads& out) const {
+    void quantified(const Condition& c, const Bindings& b, std::optional<TimeSpec> time, Reads& out) const {
         std::vector<std::vector<pddl::Name>> domains;
         for (const auto& v : c.variables) domains.push_back(ev_.objects_of_type(v.types));
         Bindings inner = b;
         enumerate(c, domains, 0, inner, time, out);
     }
 
-    void enumerate(const Condition& c, const std::vector<std::vector<pddl::Name>>& domains,
-                   std::size_t i, Bindings& inner, std::optional<TimeSpec> time,
-                   Reads& out) const {
+    void enumerate(const Condition& c, const std::vector<std::vector<pddl::Name>>& domains, std::size_t i,
+                   Bindings& inner, std::optional<TimeSpec> time, Reads& out) const {
         if (i == domains.size()) {
             condition(c.children.at(0), inner, time, out);
             return;
@@ -454,8 +453,11 @@ class Execution {
 public:
     Execution(const pddl::Domain& d, const pddl::Problem& p, const ValidationOptions& o,
               const std::vector<pddl::TypedName>& objects)
-        : problem_(p), options_(o), ev_(d, objects, kComparisonTolerance),
-          reads_(ev_), state_(state::initial_state(p)) {}
+        : problem_(p),
+          options_(o),
+          ev_(d, objects, kComparisonTolerance),
+          reads_(ev_),
+          state_(state::initial_state(p)) {}
 
     const State& state() const { return state_; }
 
@@ -479,8 +481,7 @@ public:
     void check_goal(double end) const {
         if (ev_.holds(problem_.goal, state_, {})) return;
         const std::string goal = ev_.first_failure(problem_.goal, state_, {});
-        throw Invalid{"goal not satisfied at the end of the plan: " + goal, std::nullopt, end, {},
-                      goal};
+        throw Invalid{"goal not satisfied at the end of the plan: " + goal, std::nullopt, end, {}, goal};
     }
 
     std::optional<double> metric(State at_end, double makespan) const {
@@ -495,8 +496,7 @@ public:
 
 private:
     state::Phase phase(const SnapAction& s) const {
-        return {s.phase_time(), s.step && s.step->durative ? std::optional(s.step->duration)
-                                                            : std::nullopt,
+        return {s.phase_time(), s.step && s.step->durative ? std::optional(s.step->duration) : std::nullopt,
                 nullptr};
     }
 
@@ -545,8 +545,7 @@ private:
 
     [[noreturn]] void fail(const SnapAction& s, double time, const std::string& why,
                            const std::string& condition) const {
-        Invalid e{describe(s) + " at time " + number(time) + ": " + why, std::nullopt, time, {},
-                  condition};
+        Invalid e{describe(s) + " at time " + number(time) + ": " + why, std::nullopt, time, {}, condition};
         if (s.step) {
             e.step = s.step->index;
             e.action = s.step->text;
@@ -581,8 +580,7 @@ private:
         claim_reads(own, s, r, h);
     }
 
-    void claim_reads(Interference& own, const SnapAction& s, const Reads& r,
-                     const Happening& h) const {
+    void claim_reads(Interference& own, const SnapAction& s, const Reads& r, const Happening& h) const {
         for (const auto& a : r.atoms)
             if (!own.require(s.id, a)) mutex(own, h);
         for (const auto& f : r.fluents)
@@ -613,8 +611,7 @@ private:
         return c;
     }
 
-    state::Changes compute_effects(const SnapAction& s, state::EffectReads& er,
-                                   double time) const {
+    state::Changes compute_effects(const SnapAction& s, state::EffectReads& er, double time) const {
         if (s.kind == SnapKind::TimedLiteral) {
             state::Changes c;
             (s.literal->positive ? c.adds : c.deletes).push_back(s.literal->atom);
@@ -687,8 +684,7 @@ private:
             if (ev_.holds(c, state_, g.bindings, ph)) continue;
             const std::string what = ev_.first_failure(c, state_, g.bindings, ph);
             throw Invalid{"over all condition " + what + " of " + where(g) + ", started at " +
-                              number(g.time) + ", is false after the happening at time " +
-                              number(h.time),
+                              number(g.time) + ", is false after the happening at time " + number(h.time),
                           g.index, h.time, g.text, what};
         }
     }
@@ -715,8 +711,7 @@ void run(const pddl::Domain& domain, const pddl::Problem& problem, const plan::P
          ValidationResult& result) {
     StepReader reader(domain, objects);
     std::vector<GroundStep> steps;
-    for (std::size_t i = 0; i < plan.steps.size(); ++i)
-        steps.push_back(reader.read(plan.steps[i], i));
+    for (std::size_t i = 0; i < plan.steps.size(); ++i) steps.push_back(reader.read(plan.steps[i], i));
     const std::vector<SnapAction> snaps = snap_actions(steps, problem);
     const std::vector<Happening> hs = happenings(snaps, options.tolerance);
     result.makespan = plan_end(hs);
@@ -735,8 +730,8 @@ void run(const pddl::Domain& domain, const pddl::Problem& problem, const plan::P
 
 }  // namespace
 
-ValidationResult validate(const pddl::Domain& domain, const pddl::Problem& problem,
-                          const plan::Plan& plan, const ValidationOptions& options) {
+ValidationResult validate(const pddl::Domain& domain, const pddl::Problem& problem, const plan::Plan& plan,
+                          const ValidationOptions& options) {
     ValidationResult result;
     const std::vector<pddl::TypedName> objects = state::universe(domain, problem);
     try {

@@ -50,16 +50,16 @@ struct ValidationResult {
     std::string reason;
     std::optional<std::size_t> step;  // index into plan.steps of the step at fault
     std::optional<double> time;       // when the failure happens
-    std::string action;     // the step at fault as "(name args)", if any
-    std::string condition;  // the false condition or goal, grounded, if any
-    state::State final_state;  // the state the plan reached (up to the failure)
+    std::string action;               // the step at fault as "(name args)", if any
+    std::string condition;            // the false condition or goal, grounded, if any
+    state::State final_state;         // the state the plan reached (up to the failure)
 };
 
 // Never throws on a well-formed model (domain and problem as the parser gives
 // them); a plan that cannot be executed at all (unknown action, wrong arity,
 // unknown object or one of the wrong type, a durative action without a
 // duration) is invalid, with the reason naming the step.
-ValidationResult validate(const pddl::Domain& domain, const pddl::Problem& problem,
-                          const plan::Plan& plan, const ValidationOptions& options = {});
+ValidationResult validate(const pddl::Domain& domain, const pddl::Problem& problem, const plan::Plan& plan,
+                          const ValidationOptions& options = {});
 
 }  // namespace plansim::validation

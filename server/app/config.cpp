@@ -19,35 +19,50 @@ ServerConfig parse_config(int argc, char** argv) {
     CLI::App app{"plansim-server: plan, simulate and record robot missions over HTTP"};
     auto& a = c.api;
     app.add_option("--host", a.host, "address to bind (a non-loopback one needs --token)")
-        ->envname("PLANSIM_HOST")->capture_default_str();
+        ->envname("PLANSIM_HOST")
+        ->capture_default_str();
     app.add_option("--port", a.port, "port to bind; 0 picks a free one")
-        ->envname("PLANSIM_PORT")->check(CLI::Range(0, 65535))->capture_default_str();
+        ->envname("PLANSIM_PORT")
+        ->check(CLI::Range(0, 65535))
+        ->capture_default_str();
     app.add_option("--data", c.data_dir, "folder of the database and the mission artifacts")
-        ->envname("PLANSIM_DATA")->capture_default_str();
+        ->envname("PLANSIM_DATA")
+        ->capture_default_str();
     app.add_option("--workers", c.workers, "missions run at once (0: one per core)")
-        ->envname("PLANSIM_WORKERS")->capture_default_str();
+        ->envname("PLANSIM_WORKERS")
+        ->capture_default_str();
     app.add_option("--token", a.token, "bearer token every request but /health must carry")
         ->envname("PLANSIM_TOKEN");
     app.add_option("--worlds", c.worlds_dirs, "a folder of worlds (<name>/world.json); repeatable")
         ->envname("PLANSIM_WORLDS");
     app.add_option("--queue", c.queue_capacity, "missions that may wait; beyond, 503")
-        ->envname("PLANSIM_QUEUE")->check(CLI::Range(1, 100000))->capture_default_str();
+        ->envname("PLANSIM_QUEUE")
+        ->check(CLI::Range(1, 100000))
+        ->capture_default_str();
     app.add_flag("--allow-planner-command", c.allow_planner_command,
                  "let missions run an external planner command line (a shell command: trusted clients only)")
         ->envname("PLANSIM_ALLOW_PLANNER_COMMAND");
     app.add_option("--cors-origin", a.cors_origin, "allow this origin (CORS); off by default")
         ->envname("PLANSIM_CORS_ORIGIN");
     app.add_option("--max-body", a.max_body_bytes, "largest request body in bytes (413 beyond)")
-        ->envname("PLANSIM_MAX_BODY")->capture_default_str();
+        ->envname("PLANSIM_MAX_BODY")
+        ->capture_default_str();
     app.add_option("--http-threads", a.http_threads, "connections served at once")
-        ->envname("PLANSIM_HTTP_THREADS")->check(CLI::Range(1, 4096))->capture_default_str();
+        ->envname("PLANSIM_HTTP_THREADS")
+        ->check(CLI::Range(1, 4096))
+        ->capture_default_str();
     app.add_option("--max-streams", a.max_streams, "live event streams at once")
-        ->envname("PLANSIM_MAX_STREAMS")->check(CLI::Range(1, 4096))->capture_default_str();
+        ->envname("PLANSIM_MAX_STREAMS")
+        ->check(CLI::Range(1, 4096))
+        ->capture_default_str();
     app.add_option("--max-planner-time", a.planning.max_time_limit_s,
                    "largest planner time limit (s) a request may ask for")
-        ->envname("PLANSIM_MAX_PLANNER_TIME")->check(CLI::Range(0.1, 3600.0))->capture_default_str();
+        ->envname("PLANSIM_MAX_PLANNER_TIME")
+        ->check(CLI::Range(0.1, 3600.0))
+        ->capture_default_str();
     app.add_option("--log-level", c.log_level, "trace, debug, info, warn, error")
-        ->envname("PLANSIM_LOG_LEVEL")->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}))
+        ->envname("PLANSIM_LOG_LEVEL")
+        ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}))
         ->capture_default_str();
     try {
         app.parse(argc, argv);

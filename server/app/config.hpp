@@ -18,7 +18,7 @@ struct ServerConfig {
     // in the source tree.
     std::vector<std::filesystem::path> worlds_dirs;
     std::size_t workers = 0;           // 0: the number of cores
-    std::size_t queue_capacity = 256;   // missions waiting beyond the running ones
+    std::size_t queue_capacity = 256;  // missions waiting beyond the running ones
     bool allow_planner_command = false;
     std::string log_level = "info";
 };

@@ -1,17 +1,17 @@
 // plansim-server: binds, serves the API, and on SIGINT/SIGTERM stops taking
 // requests, stops the running missions (recorded as interrupted) and exits.
-#include <csignal>
 #include <pthread.h>
 
+#include <csignal>
 #include <thread>
 
 #include <spdlog/spdlog.h>
 
 #include "server/app/config.hpp"
+#include "server/mission_manager.hpp"
 #include "server/store/mission_store.hpp"
 #include "server/world_catalog.hpp"
 #include "web_api/api_server.hpp"
-#include "server/mission_manager.hpp"
 
 namespace {
 
@@ -47,13 +47,11 @@ int main(int argc, char** argv) {
         spdlog::info("worlds: {}", names.empty() ? "none" : names);
         server::MissionManager missions(store, worlds,
                                         {config.workers, config.queue_capacity,
-                                         config.api.planning.max_time_limit_s,
-                                         config.allow_planner_command});
+                                         config.api.planning.max_time_limit_s, config.allow_planner_command});
         web_api::ApiServer api(config.api, worlds, missions);
         int port = api.bind();
-        spdlog::info("plansim-server listening on http://{}:{} ({} worker(s), token {})",
-                     config.api.host, port, config.workers,
-                     config.api.token.empty() ? "off" : "required");
+        spdlog::info("plansim-server listening on http://{}:{} ({} worker(s), token {})", config.api.host,
+                     port, config.workers, config.api.token.empty() ? "off" : "required");
 
         std::thread waiter([&] {
             int sig = 0;

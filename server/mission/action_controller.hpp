@@ -16,10 +16,10 @@
 namespace plansim::mission {
 
 struct ActionRequest {
-    int id = 0;                  // the dispatch's number within the mission
+    int id = 0;  // the dispatch's number within the mission
     const GroundAction* action = nullptr;
     double planned_duration = 0;
-    double start_time = 0;       // sim time it starts
+    double start_time = 0;  // sim time it starts
 };
 
 struct Progress {

@@ -29,9 +29,7 @@ nlohmann::json ActionInterface::describe() const {
     return {{"id", id_}, {"step", step_}, {"action", action_.text()}};
 }
 
-std::string ActionInterface::source() const {
-    return "action " + std::to_string(id_) + " " + action_.text();
-}
+std::string ActionInterface::source() const { return "action " + std::to_string(id_) + " " + action_.text(); }
 
 ActionInterface::Outcome ActionInterface::begin(double now) {
     start_time_ = now;
@@ -94,7 +92,8 @@ ActionInterface::Outcome ActionInterface::finish(double now) {
     const std::string missing = action_.first_false(knowledge_.evaluator(), s, TimeSpec::AtEnd);
     if (!missing.empty()) return fail(now, "at-end condition " + missing + " is false");
     try {
-        const state::Changes at_end = action_.effects(knowledge_.evaluator(), s, TimeSpec::AtEnd, &start_state_);
+        const state::Changes at_end =
+            action_.effects(knowledge_.evaluator(), s, TimeSpec::AtEnd, &start_state_);
         knowledge_.apply(at_end, source());
         applied_.append(at_end);
     } catch (const std::exception& e) {

@@ -52,8 +52,8 @@ private:
     KnowledgeWriter& knowledge_;
     EventLog& log_;
     std::unique_ptr<ActionExecution> execution_;
-    state::State start_state_;    // for conditional at-end effects on at-start conditions
-    state::Changes applied_;      // what this action has applied so far
+    state::State start_state_;  // for conditional at-end effects on at-start conditions
+    state::Changes applied_;    // what this action has applied so far
     nlohmann::json details_ = nlohmann::json::object();  // the controller's last report
     double start_time_ = 0;
     Outcome outcome_ = Outcome::running;

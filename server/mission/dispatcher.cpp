@@ -42,8 +42,10 @@ void Dispatcher::dispatch(std::size_t step, double now) {
     const double planned = planned_time(step);
     if (now - planned > options_.late_tolerance)
         log_.record(now, "action_late",
-                    {{"step", step}, {"action", plan::to_text(plan_.steps[step].action)},
-                     {"planned_time", planned}, {"delay", now - planned}});
+                    {{"step", step},
+                     {"action", plan::to_text(plan_.steps[step].action)},
+                     {"planned_time", planned},
+                     {"delay", now - planned}});
     GroundAction action(knowledge_.domain(), plan_.steps[step]);
     ActionController& controller = controllers_(action.op());
     Slot& slot = slots_[step];
@@ -52,7 +54,8 @@ void Dispatcher::dispatch(std::size_t step, double now) {
     if (slot.action->action().durative() && slot.action->action().duration() > 0)
         slot.deadline = now + slot.action->action().duration() * (1 + options_.overrun_fraction);
     const auto outcome = slot.action->begin(now);
-    if (outcome == ActionInterface::Outcome::precondition_false) return fail("precondition_false", *slot.action);
+    if (outcome == ActionInterface::Outcome::precondition_false)
+        return fail("precondition_false", *slot.action);
     happened_[PlanGraph::start_node(step)] = 1;
     if (outcome == ActionInterface::Outcome::achieved) happened_[PlanGraph::end_node(step)] = 1;
     if (outcome == ActionInterface::Outcome::failed) fail("action_failed", *slot.action);
@@ -68,7 +71,8 @@ void Dispatcher::step(double now) {
         if (!slot.action || slot.action->outcome() != ActionInterface::Outcome::running) continue;
         if (now + kTimeEpsilon >= slot.deadline && now < slot.action->next_wake()) {
             slot.action->cancel(now, "ran past its planned duration of " +
-                                         pddl::format_number(slot.action->action().duration()) + " s by more than " +
+                                         pddl::format_number(slot.action->action().duration()) +
+                                         " s by more than " +
                                          pddl::format_number(options_.overrun_fraction * 100) + "%");
             fail("timeout", *slot.action);
             continue;
@@ -143,7 +147,8 @@ std::vector<Dispatcher::StepView> Dispatcher::steps() const {
     std::vector<StepView> out;
     for (std::size_t i = 0; i < slots_.size(); ++i) {
         const plan::PlanStep& s = plan_.steps[i];
-        StepView v{plan::to_text(s.action), planned_time(i), planned_time(i) + s.duration.value_or(0), std::nullopt};
+        StepView v{plan::to_text(s.action), planned_time(i), planned_time(i) + s.duration.value_or(0),
+                   std::nullopt};
         if (const auto& a = slots_[i].action) {
             v.outcome = a->outcome();
             v.start = a->start_time();

@@ -68,7 +68,7 @@ public:
     // Every step as the HUD shows it: planned times, and what became of it.
     struct StepView {
         std::string action;
-        double start = 0, end = 0;  // absolute sim time
+        double start = 0, end = 0;                        // absolute sim time
         std::optional<ActionInterface::Outcome> outcome;  // none: not dispatched
     };
     std::vector<StepView> steps() const;

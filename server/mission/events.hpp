@@ -18,7 +18,16 @@
 
 namespace plansim::mission {
 
-enum class MissionStatus { queued, planning, executing, replanning, succeeded, failed, cancelled, interrupted };
+enum class MissionStatus {
+    queued,
+    planning,
+    executing,
+    replanning,
+    succeeded,
+    failed,
+    cancelled,
+    interrupted
+};
 
 // Every status, in the order a mission may pass through them: the one list
 // the store, the routes and the OpenAPI document's MissionStatus follow.

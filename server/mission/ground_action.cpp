@@ -33,8 +33,8 @@ void collect_reads(const pddl::NumericExpr& e, const state::Bindings& b, std::se
 // The literals of `c` for time point `t` (all of them when `t` is unset, as
 // for a plain action), positive or negative, and under or/imply/quantifiers
 // just read (they require nothing one supporter could give).
-void collect(const Condition& c, const TimeSpec* t, bool within_timed, bool positive,
-             bool exact, const state::Bindings& b, Footprint& out) {
+void collect(const Condition& c, const TimeSpec* t, bool within_timed, bool positive, bool exact,
+             const state::Bindings& b, Footprint& out) {
     switch (c.kind) {
         case Condition::Kind::And:
             for (const auto& child : c.children) collect(child, t, within_timed, positive, exact, b, out);
@@ -50,16 +50,17 @@ void collect(const Condition& c, const TimeSpec* t, bool within_timed, bool posi
             if (t && !within_timed) return;  // durative: only under its own Timed node
             const std::optional<pddl::Atom> a = ground(c.atom, b);
             if (!a) return;
-            if (!exact) out.reads.insert(*a);
-            else (positive ? out.need_true : out.need_false).insert(*a);
+            if (!exact)
+                out.reads.insert(*a);
+            else
+                (positive ? out.need_true : out.need_false).insert(*a);
             return;
         }
         case Condition::Kind::Compare:
             if (t && !within_timed) return;
             for (const auto& e : c.operands) collect_reads(e, b, out.reads);
             return;
-        case Condition::Kind::Equality:
-            return;
+        case Condition::Kind::Equality: return;
         case Condition::Kind::Or:
         case Condition::Kind::Imply:
         case Condition::Kind::Exists:
@@ -110,8 +111,8 @@ std::string GroundAction::first_false(const state::Evaluator& evaluator, const s
     return evaluator.first_failure(*c, s, bindings_, phase(t));
 }
 
-state::Changes GroundAction::effects(const state::Evaluator& evaluator, const state::State& s,
-                                     TimeSpec t, const state::State* start_state) const {
+state::Changes GroundAction::effects(const state::Evaluator& evaluator, const state::State& s, TimeSpec t,
+                                     const state::State* start_state) const {
     if (t == TimeSpec::OverAll) return {};
     if (durative_) return evaluator.effects(durative_->effect, s, bindings_, phase(t, start_state));
     if (t == TimeSpec::AtEnd) return evaluator.effects(plain_->effect, s, bindings_);

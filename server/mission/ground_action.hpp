@@ -17,7 +17,7 @@ namespace plansim::mission {
 struct Footprint {
     std::set<pddl::Atom> need_true, need_false;  // literals it requires
     std::set<pddl::Atom> adds, deletes;
-    std::set<pddl::Atom> reads, writes;          // fluents (and atoms under or/imply/quantifiers)
+    std::set<pddl::Atom> reads, writes;  // fluents (and atoms under or/imply/quantifiers)
 };
 
 class GroundAction {
@@ -34,12 +34,11 @@ public:
     double duration() const { return duration_; }
 
     // The first false condition of time point `t` ("(robot_at kenny wp1)"), or "" if all hold.
-    std::string first_false(const state::Evaluator& evaluator, const state::State& s,
-                            pddl::TimeSpec t) const;
+    std::string first_false(const state::Evaluator& evaluator, const state::State& s, pddl::TimeSpec t) const;
     // The effects of time point `t` (over-all has none), computed in `s`.
     // `start_state` is the state at the action's start, for (when (at start c) (at end e)).
-    state::Changes effects(const state::Evaluator& evaluator, const state::State& s,
-                           pddl::TimeSpec t, const state::State* start_state = nullptr) const;
+    state::Changes effects(const state::Evaluator& evaluator, const state::State& s, pddl::TimeSpec t,
+                           const state::State* start_state = nullptr) const;
     // What time point `t` needs and does, for the plan graph; `changes` are
     // its effects as they happened.
     Footprint footprint(pddl::TimeSpec t, const state::Changes& changes) const;

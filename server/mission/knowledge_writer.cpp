@@ -55,27 +55,21 @@ void KnowledgeWriter::update(const knowledge::Update& update, const std::string&
 
 void KnowledgeWriter::on_change(const knowledge::Change& change) {
     using Kind = knowledge::Change::Kind;
-    if (change.kind == Kind::InstanceAdded || change.kind == Kind::InstanceRemoved)
-        objects_changed_ = true;
+    if (change.kind == Kind::InstanceAdded || change.kind == Kind::InstanceRemoved) objects_changed_ = true;
     const bool ours = std::this_thread::get_id() == loop_thread_;
     nlohmann::json data = {{"change", change.describe()},
                            {"source", ours && !source_.empty() ? source_ : "exogenous"}};
     switch (change.kind) {
         case Kind::FactAdded:
         case Kind::FactRemoved:
-        case Kind::FluentRemoved:
-            data["fact"] = pddl::to_pddl(change.atom);
-            break;
+        case Kind::FluentRemoved: data["fact"] = pddl::to_pddl(change.atom); break;
         case Kind::FluentSet:
             data["fluent"] = pddl::to_pddl(change.atom);
             data["value"] = change.value;
             break;
         case Kind::GoalAdded:
-        case Kind::GoalRemoved:
-            data["goal"] = pddl::to_pddl(change.goal);
-            break;
-        default:
-            break;
+        case Kind::GoalRemoved: data["goal"] = pddl::to_pddl(change.goal); break;
+        default: break;
     }
     log_.record(clock_.now(), std::string(knowledge::kind_name(change.kind)), std::move(data));
 }

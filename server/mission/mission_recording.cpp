@@ -16,7 +16,8 @@ render::FrameState frame_of(const sim::WorldSnapshot& w) {
     for (const auto& p : w.planned_path) f.planned_path.push_back(to_render(p));
     for (const auto& p : w.trail) f.trail.push_back(to_render(p));
     for (const sim::ObstacleBox& b : w.obstacles)
-        if (b.kind == "obstacle") f.obstacles.push_back({{b.pose.x, b.pose.y}, {b.length, b.width, b.height}, b.pose.yaw});
+        if (b.kind == "obstacle")
+            f.obstacles.push_back({{b.pose.x, b.pose.y}, {b.length, b.width, b.height}, b.pose.yaw});
     f.closed_doors = w.closed_doors;
     f.blocked_corridors = w.blocked_corridors;
     return f;
@@ -38,7 +39,8 @@ MissionRecording::MissionRecording(const RenderSpec& spec, const std::filesystem
     options.snapshot_every_s = spec.snapshot_every_s;
     std::filesystem::create_directories(options.snapshot_dir);
     try {
-        recorder_ = std::make_unique<render::MissionRecorder>(render::load_scene_description(world_file), options);
+        recorder_ =
+            std::make_unique<render::MissionRecorder>(render::load_scene_description(world_file), options);
     } catch (const std::invalid_argument& e) {
         throw SpecError("render", e.what());
     }

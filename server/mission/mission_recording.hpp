@@ -26,7 +26,8 @@ public:
 
     // Keeps the HUD's status, knowledge-base changes, re-plans and captions current.
     void on_event(const MissionEvent& event);
-    void set_timeline(std::vector<render::TimelineItem> timeline, std::string current_action, double progress);
+    void set_timeline(std::vector<render::TimelineItem> timeline, std::string current_action,
+                      double progress);
 
     void observe(const sim::WorldSnapshot& world);
     render::SnapshotRecord snapshot(const sim::WorldSnapshot& world);

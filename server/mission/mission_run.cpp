@@ -12,8 +12,8 @@
 #include "planning/planner/planner.hpp"
 #include "server/mission/dispatcher.hpp"
 #include "server/mission/knowledge_writer.hpp"
-#include "server/mission/physical_controllers.hpp"
 #include "server/mission/mission_recording.hpp"
+#include "server/mission/physical_controllers.hpp"
 #include "server/mission/plan_monitor.hpp"
 #include "server/mission/planner_json.hpp"
 #include "server/mission/pose_sensing.hpp"
@@ -46,7 +46,10 @@ struct MissionRun::Execution {
 
 MissionRun::MissionRun(MissionSpec spec, std::filesystem::path world_dir, std::filesystem::path artifact_dir,
                        EventSink& sink)
-    : spec_(std::move(spec)), world_(load_world(world_dir)), artifact_dir_(std::move(artifact_dir)), log_(sink) {
+    : spec_(std::move(spec)),
+      world_(load_world(world_dir)),
+      artifact_dir_(std::move(artifact_dir)),
+      log_(sink) {
     std::string domain_text, problem_text, domain_file = "domain", problem_file = "problem";
     if (spec_.domain) {
         domain_text = *spec_.domain;
@@ -57,7 +60,8 @@ MissionRun::MissionRun(MissionSpec spec, std::filesystem::path world_dir, std::f
         domain_file = world_.domain->string();
         problem_file = world_.problem->string();
     } else {
-        throw SpecError("domain", "world " + world_.name + " has no PDDL model: the mission must bring a domain and a problem");
+        throw SpecError("domain", "world " + world_.name +
+                                      " has no PDDL model: the mission must bring a domain and a problem");
     }
     pddl::Model model;
     try {
@@ -83,16 +87,19 @@ MissionRun::MissionRun(MissionSpec spec, std::filesystem::path world_dir, std::f
         for (std::size_t i = 0; i < spec_.faults.size(); ++i)
             simulated_->inject(spec_.faults[i], "faults[" + std::to_string(i) + "]");
         if (!world_.sensing.empty())
-            sensing_ = std::make_unique<PoseSensing>(world_.sensing, kb_->domain(), simulated_->spec().robot_name);
+            sensing_ =
+                std::make_unique<PoseSensing>(world_.sensing, kb_->domain(), simulated_->spec().robot_name);
         if (spec_.render.video || spec_.render.snapshot_every_s > 0) {
-            recording_ = std::make_unique<MissionRecording>(spec_.render, world_dir / "world.json", artifact_dir_);
+            recording_ =
+                std::make_unique<MissionRecording>(spec_.render, world_dir / "world.json", artifact_dir_);
             log_.set_tap([recording = recording_.get()](const MissionEvent& e) { recording->on_event(e); });
         }
     } else if (spec_.render.video || spec_.render.snapshot_every_s > 0) {
         throw SpecError("render", "world " + world_.name + " has no physical geometry to render");
     } else if (!spec_.faults.empty()) {
         throw SpecError("faults[0].type", std::string(sim::to_string(spec_.faults[0].type)) +
-                                              " needs a simulated world; " + world_.name + " has no physical geometry");
+                                              " needs a simulated world; " + world_.name +
+                                              " has no physical geometry");
     }
     bind_controllers();
     std::filesystem::create_directories(artifact_dir_);
@@ -121,8 +128,8 @@ void MissionRun::bind_controllers() {
                     },
                     spec_.seed);
             else
-                controllers_[op] =
-                    std::make_unique<SymbolicController>(parse_symbolic_options(config.options, field), spec_.seed);
+                controllers_[op] = std::make_unique<SymbolicController>(
+                    parse_symbolic_options(config.options, field), spec_.seed);
         } catch (const std::invalid_argument& e) {
             throw WorldError(e.what());
         }
@@ -169,7 +176,8 @@ MissionOutcome MissionRun::run(std::stop_token stop) {
         if (stop.stop_requested()) return finish(MissionStatus::cancelled, "cancelled", replans);
         apply_timed_literals(writer);
         const PlanAttempt attempt = make_plan(cause, cancel_planner);
-        if (stop.stop_requested()) return finish(MissionStatus::cancelled, "cancelled while planning", replans);
+        if (stop.stop_requested())
+            return finish(MissionStatus::cancelled, "cancelled while planning", replans);
         if (!attempt.plan) return finish(MissionStatus::failed, "no plan: " + attempt.failure, replans);
         set_status(MissionStatus::executing);
         const Execution e = execute(attempt, writer, stop, next_id);
@@ -181,7 +189,8 @@ MissionOutcome MissionRun::run(std::stop_token stop) {
         if (spec_.replan_strategy == ReplanStrategy::none) return finish(MissionStatus::failed, why, replans);
         if (replans >= spec_.max_replans)
             return finish(MissionStatus::failed,
-                          "re-plan limit of " + std::to_string(spec_.max_replans) + " reached; last: " + why, replans);
+                          "re-plan limit of " + std::to_string(spec_.max_replans) + " reached; last: " + why,
+                          replans);
         ++replans;
         cause = why;
         set_status(MissionStatus::replanning);
@@ -204,8 +213,8 @@ MissionRun::PlanAttempt MissionRun::make_plan(const std::string& cause, const st
         options.command_template = *spec_.planner_command;
         options.time_limit_s = spec_.planner_time_limit_s;
         options.cancel = &cancel;
-        result = planner::solve_external(kb_->domain(), out.problem, pddl::to_pddl(kb_->domain()), problem_text,
-                                         options);
+        result = planner::solve_external(kb_->domain(), out.problem, pddl::to_pddl(kb_->domain()),
+                                         problem_text, options);
     } else {
         planner::PlannerOptions options;
         options.time_limit_s = spec_.planner_time_limit_s;
@@ -237,13 +246,19 @@ MissionRun::PlanAttempt MissionRun::make_plan(const std::string& cause, const st
         add_artifact("plan", stem + ".txt", plan_text);
         add_artifact("plan_graph", stem + ".dot", graph.to_dot());
         log_.record(clock_.now(), "plan_found",
-                    {{"index", index}, {"cause", cause}, {"makespan", result.makespan},
-                     {"steps", result.plan->steps.size()}, {"plan", plan_text}});
+                    {{"index", index},
+                     {"cause", cause},
+                     {"makespan", result.makespan},
+                     {"steps", result.plan->steps.size()},
+                     {"plan", plan_text}});
         out.plan = *result.plan;
     } else {
-        out.failure = planner::to_string(result.status) + (result.message.empty() ? "" : ": " + result.message);
+        out.failure =
+            planner::to_string(result.status) + (result.message.empty() ? "" : ": " + result.message);
         log_.record(clock_.now(), "planning_failed",
-                    {{"index", index}, {"cause", cause}, {"status", planner::to_string(result.status)},
+                    {{"index", index},
+                     {"cause", cause},
+                     {"status", planner::to_string(result.status)},
                      {"message", result.message}});
     }
     std::lock_guard lock(records_mutex_);
@@ -251,15 +266,16 @@ MissionRun::PlanAttempt MissionRun::make_plan(const std::string& cause, const st
     return out;
 }
 
-MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeWriter& writer, std::stop_token stop,
-                                          int& next_id) {
+MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeWriter& writer,
+                                          std::stop_token stop, int& next_id) {
     const plan::Plan& plan = *attempt.plan;
     const PlanGraph graph(kb_->domain(), attempt.problem, plan);
     DispatchOptions options;
     options.overrun_fraction = spec_.overrun_fraction;
     Dispatcher dispatcher(
-        plan, graph, clock_.now(), [this](const std::string& op) -> ActionController& { return *controllers_.at(op); },
-        writer, log_, options, next_id);
+        plan, graph, clock_.now(),
+        [this](const std::string& op) -> ActionController& { return *controllers_.at(op); }, writer, log_,
+        options, next_id);
     std::optional<std::uint64_t> validated_revision;
     while (true) {
         if (stop.stop_requested()) {
@@ -275,7 +291,8 @@ MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeW
             return {Execution::End::goals_reached, ""};
         }
         std::vector<std::size_t> ready = dispatcher.ready(now);
-        if (!ready.empty() && spec_.replan_strategy == ReplanStrategy::validate && kb_->revision() != validated_revision) {
+        if (!ready.empty() && spec_.replan_strategy == ReplanStrategy::validate &&
+            kb_->revision() != validated_revision) {
             if (!plan_still_valid(dispatcher, writer)) ready.clear();
             validated_revision = kb_->revision();
         }
@@ -312,8 +329,9 @@ bool MissionRun::plan_still_valid(Dispatcher& dispatcher, KnowledgeWriter& write
 void MissionRun::apply_timed_literals(KnowledgeWriter& writer) {
     for (const pddl::TimedLiteral& til : kb_->timed_knowledge()) {
         if (til.time > clock_.now()) continue;
-        writer.update(til.positive ? knowledge::Update::add_fact(til.atom) : knowledge::Update::remove_fact(til.atom),
-                      "timed literal at " + pddl::format_number(til.time));
+        writer.update(
+            til.positive ? knowledge::Update::add_fact(til.atom) : knowledge::Update::remove_fact(til.atom),
+            "timed literal at " + pddl::format_number(til.time));
         writer.update(knowledge::Update::remove_timed_literal(til), "timed literal happened");
     }
 }
@@ -348,8 +366,8 @@ void MissionRun::resume() {
 
 sim::FaultSpec MissionRun::inject_fault(sim::FaultSpec fault) {
     if (!simulated_)
-        throw SpecError("type", std::string(sim::to_string(fault.type)) + " needs a simulated world; " + world_.name +
-                                    " has none");
+        throw SpecError("type", std::string(sim::to_string(fault.type)) + " needs a simulated world; " +
+                                    world_.name + " has none");
     try {
         sim::check_fault(fault, simulated_->spec(), "");  // on the caller's thread, so the caller hears of it
     } catch (const sim::FieldError& e) {
@@ -373,7 +391,8 @@ void MissionRun::sync_world(KnowledgeWriter& writer) {
         const std::string type(sim::to_string(f.type));
         try {
             simulated_->inject(f, "fault");
-            log_.record(clock_.now(), "fault_injected", {{"id", f.id}, {"type", type}, {"at", f.at.value_or(0)}});
+            log_.record(clock_.now(), "fault_injected",
+                        {{"id", f.id}, {"type", type}, {"at", f.at.value_or(0)}});
         } catch (const SpecError& e) {
             log_.record(clock_.now(), "fault_rejected", {{"id", f.id}, {"type", type}, {"reason", e.what()}});
         }
@@ -397,7 +416,8 @@ void MissionRun::measure_distances(KnowledgeWriter& writer) {
         if (a == table.waypoints.end() || b == table.waypoints.end()) continue;
         const auto& metres = table.metres[a - table.waypoints.begin()][b - table.waypoints.begin()];
         if (metres && std::abs(*metres - f.value) > 1e-3)
-            writer.update(knowledge::Update::set_fluent(f.head, std::round(*metres * 1000) / 1000), "sensor map");
+            writer.update(knowledge::Update::set_fluent(f.head, std::round(*metres * 1000) / 1000),
+                          "sensor map");
     }
 }
 
@@ -470,7 +490,8 @@ void MissionRun::finish_recording() {
     const render::RecordingSummary summary = recording_->finish();
     std::lock_guard lock(records_mutex_);
     for (const render::SnapshotRecord& s : summary.snapshots)
-        if (std::none_of(artifacts_.begin(), artifacts_.end(), [&](const Artifact& a) { return a.path == s.path; }))
+        if (std::none_of(artifacts_.begin(), artifacts_.end(),
+                         [&](const Artifact& a) { return a.path == s.path; }))
             artifacts_.push_back({"snapshot", s.path, s.sim_time});
     if (!summary.video.empty()) artifacts_.push_back({"video", summary.video, clock_.now()});
 }

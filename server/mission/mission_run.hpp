@@ -10,10 +10,10 @@
 #include <atomic>
 #include <condition_variable>
 #include <filesystem>
+#include <future>
 #include <map>
 #include <memory>
 #include <mutex>
-#include <future>
 #include <optional>
 #include <stop_token>
 #include <string>
@@ -103,7 +103,8 @@ private:
 
     void bind_controllers();
     PlanAttempt make_plan(const std::string& cause, const std::atomic<bool>& cancel);
-    Execution execute(const PlanAttempt& attempt, KnowledgeWriter& writer, std::stop_token stop, int& next_id);
+    Execution execute(const PlanAttempt& attempt, KnowledgeWriter& writer, std::stop_token stop,
+                      int& next_id);
     bool plan_still_valid(Dispatcher& dispatcher, KnowledgeWriter& writer);
     void apply_timed_literals(KnowledgeWriter& writer);
     // Brings the simulated world to the clock's time and the knowledge base to what it senses.

@@ -8,7 +8,8 @@ namespace {
 using nlohmann::json;
 using sim::ObjectReader;
 
-constexpr std::array kStrategies = {ReplanStrategy::none, ReplanStrategy::on_failure, ReplanStrategy::validate};
+constexpr std::array kStrategies = {ReplanStrategy::none, ReplanStrategy::on_failure,
+                                    ReplanStrategy::validate};
 
 std::string strategy_names() {
     std::string out;
@@ -126,9 +127,9 @@ MissionSpec parse_mission_spec(const nlohmann::json& body) try {
 
 std::string_view to_string(ReplanStrategy strategy) {
     switch (strategy) {
-    case ReplanStrategy::none: return "none";
-    case ReplanStrategy::on_failure: return "on_failure";
-    case ReplanStrategy::validate: return "validate";
+        case ReplanStrategy::none: return "none";
+        case ReplanStrategy::on_failure: return "on_failure";
+        case ReplanStrategy::validate: return "validate";
     }
     return "?";
 }

@@ -13,8 +13,7 @@ namespace {
 std::string binding(const ActionRequest& r, const std::string& parameter) {
     const auto& b = r.action->bindings();
     auto it = b.find(parameter);
-    if (it == b.end())
-        throw std::invalid_argument(r.action->text() + " has no parameter " + parameter);
+    if (it == b.end()) throw std::invalid_argument(r.action->text() + " has no parameter " + parameter);
     return it->second;
 }
 
@@ -34,7 +33,11 @@ class NavigateExecution : public ActionExecution {
 public:
     NavigateExecution(SimulatedWorld& world, const NavigateOptions& options, bool learns, std::string from,
                       std::string to, double now)
-        : world_(world), options_(options), learns_(learns), from_(std::move(from)), to_(std::move(to)),
+        : world_(world),
+          options_(options),
+          learns_(learns),
+          from_(std::move(from)),
+          to_(std::move(to)),
           next_(now + world.control_period()) {}
 
     double next_wake() const override { return next_; }
@@ -88,7 +91,8 @@ private:
         };
         cut(from_, to_);
         for (const sim::WaypointSpec& w : world_.spec().waypoints)
-            if (w.name != to_ && w.name != from_ && !world_.simulation().distance(w.name, to_)) cut(w.name, to_);
+            if (w.name != to_ && w.name != from_ && !world_.simulation().distance(w.name, to_))
+                cut(w.name, to_);
         return out;
     }
 
@@ -126,17 +130,19 @@ std::string string_option(const nlohmann::json& o, const std::string& key, const
     return o[key].get<std::string>();
 }
 
-void no_other_options(const nlohmann::json& o, const std::vector<std::string>& known, const std::string& field,
-                      const std::string& controller) {
+void no_other_options(const nlohmann::json& o, const std::vector<std::string>& known,
+                      const std::string& field, const std::string& controller) {
     for (const auto& [key, value] : o.items())
         if (std::find(known.begin(), known.end(), key) == known.end())
-            throw std::invalid_argument(field + "." + key + ": unknown option of the " + controller + " controller");
+            throw std::invalid_argument(field + "." + key + ": unknown option of the " + controller +
+                                        " controller");
 }
 
 }  // namespace
 
 NavigateOptions parse_navigate_options(const nlohmann::json& o, const std::string& field) {
-    no_other_options(o, {"from_parameter", "to_parameter", "tolerance", "connected_predicate"}, field, "navigate");
+    no_other_options(o, {"from_parameter", "to_parameter", "tolerance", "connected_predicate"}, field,
+                     "navigate");
     NavigateOptions out;
     out.from_parameter = string_option(o, "from_parameter", field, out.from_parameter);
     out.to_parameter = string_option(o, "to_parameter", field, out.to_parameter);
@@ -167,42 +173,54 @@ SpeakOptions parse_speak_options(const nlohmann::json& o, const std::string& fie
     return out;
 }
 
-NavigateController::NavigateController(SimulatedWorld& world, const pddl::Domain& domain, NavigateOptions options)
-    : world_(world), options_(std::move(options)), learns_connections_(domain.find_predicate(options_.connected_predicate)) {}
+NavigateController::NavigateController(SimulatedWorld& world, const pddl::Domain& domain,
+                                       NavigateOptions options)
+    : world_(world),
+      options_(std::move(options)),
+      learns_connections_(domain.find_predicate(options_.connected_predicate)) {}
 
 std::unique_ptr<ActionExecution> NavigateController::execute(const ActionRequest& request) {
     const std::string to = binding(request, options_.to_parameter);
     std::string from;
-    if (request.action->bindings().count(options_.from_parameter)) from = binding(request, options_.from_parameter);
+    if (request.action->bindings().count(options_.from_parameter))
+        from = binding(request, options_.from_parameter);
     try {
         world_.simulation().navigate_to(to);
     } catch (const std::out_of_range&) {
         return std::make_unique<RefusedExecution>("world " + world_.spec().name + " has no waypoint " + to);
     }
-    return std::make_unique<NavigateExecution>(world_, options_, learns_connections_, from, to, request.start_time);
+    return std::make_unique<NavigateExecution>(world_, options_, learns_connections_, from, to,
+                                               request.start_time);
 }
 
-SpeakController::SpeakController(SimulatedWorld& world, SpeakOptions options, std::filesystem::path artifact_dir,
-                                 ArtifactCallback add_artifact, std::uint64_t seed)
-    : world_(world), options_(std::move(options)), artifact_dir_(std::move(artifact_dir)),
-      add_artifact_(std::move(add_artifact)), seed_(seed) {}
+SpeakController::SpeakController(SimulatedWorld& world, SpeakOptions options,
+                                 std::filesystem::path artifact_dir, ArtifactCallback add_artifact,
+                                 std::uint64_t seed)
+    : world_(world),
+      options_(std::move(options)),
+      artifact_dir_(std::move(artifact_dir)),
+      add_artifact_(std::move(add_artifact)),
+      seed_(seed) {}
 
 std::unique_ptr<ActionExecution> SpeakController::execute(const ActionRequest& request) {
     if (request.action->arguments().empty())
         return std::make_unique<RefusedExecution>(request.action->text() + " names no waypoint to speak at");
-    const std::string waypoint = options_.waypoint_parameter.empty() ? request.action->arguments().back()
-                                                                     : binding(request, options_.waypoint_parameter);
+    const std::string waypoint = options_.waypoint_parameter.empty()
+                                     ? request.action->arguments().back()
+                                     : binding(request, options_.waypoint_parameter);
     const double end = request.start_time + request.planned_duration;
     // Monitoring: the robot must really be in the room it speaks to.
     const sim::Pose2 at = world_.simulation().pose_estimate().pose;
     if (const sim::RoomSpec* room = room_of(world_.spec(), waypoint))
         if (at.x < room->min.x || at.x > room->max.x || at.y < room->min.y || at.y > room->max.y)
             return std::make_unique<SpeakExecution>(
-                request.start_time, Progress::failed("kenny is not in " + room->name + " but at (" +
-                                                     pddl::format_number(at.x) + ", " + pddl::format_number(at.y) + ")"));
+                request.start_time,
+                Progress::failed("kenny is not in " + room->name + " but at (" + pddl::format_number(at.x) +
+                                 ", " + pddl::format_number(at.y) + ")"));
     speech::SpeechChannel& channel = world_.speech(options_.message);
     const speech::Utterance u =
-        channel.say({"", options_.minutes}, {world_.snr_db_at(waypoint)}, sim::derive_seed(sim::derive_seed(seed_, sim::SeedStream::speech), request.id));
+        channel.say({"", options_.minutes}, {world_.snr_db_at(waypoint)},
+                    sim::derive_seed(sim::derive_seed(seed_, sim::SeedStream::speech), request.id));
     const std::string stem = "speech_" + std::to_string(request.id) + "_" + waypoint;
     speech::write_artifacts(u, artifact_dir_, stem);
     add_artifact_("audio", artifact_dir_ / (stem + ".spoken.wav"));
@@ -216,8 +234,8 @@ std::unique_ptr<ActionExecution> SpeakController::execute(const ActionRequest& r
     if (u.check.matched) return std::make_unique<SpeakExecution>(end, Progress::succeeded(details));
     return std::make_unique<SpeakExecution>(
         end, Progress::failed("the room did not hear the message: " + u.check.reason + " (heard \"" +
-                                  u.transcript.text + "\" at " + pddl::format_number(world_.snr_db_at(waypoint)) +
-                                  " dB SNR)",
+                                  u.transcript.text + "\" at " +
+                                  pddl::format_number(world_.snr_db_at(waypoint)) + " dB SNR)",
                               {}, details));
 }
 

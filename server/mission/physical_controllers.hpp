@@ -26,7 +26,7 @@ namespace plansim::mission {
 
 struct NavigateOptions {
     std::string from_parameter = "?from", to_parameter = "?to";
-    double tolerance = 0.3;                       // m between the sensed pose and the waypoint
+    double tolerance = 0.3;  // m between the sensed pose and the waypoint
     std::string connected_predicate = "connected";
 };
 

@@ -107,7 +107,8 @@ PlanGraph::PlanGraph(const pddl::Domain& domain, const pddl::Problem& problem, c
         };
         for (const Footprint* f : {&replayed[n].at, &replayed[n].over_all}) {
             support(f->need_true, [](const Footprint& x) -> const std::set<pddl::Atom>& { return x.adds; });
-            support(f->need_false, [](const Footprint& x) -> const std::set<pddl::Atom>& { return x.deletes; });
+            support(f->need_false,
+                    [](const Footprint& x) -> const std::set<pddl::Atom>& { return x.deletes; });
             support(f->reads, [](const Footprint& x) -> const std::set<pddl::Atom>& { return x.writes; });
         }
     }
@@ -177,7 +178,8 @@ std::string PlanGraph::to_dot() const {
     out << "digraph plan {\n  rankdir=LR;\n  node [shape=box, fontname=\"Helvetica\"];\n";
     for (const PlanNode& n : nodes_)
         out << "  n" << n.id << " [label=\"" << (n.kind == PlanNode::Kind::start ? "start " : "end ")
-            << n.action << "\\n" << number(n.time) << "\"];\n";
+            << n.action << "\\n"
+            << number(n.time) << "\"];\n";
     for (const PlanEdge& e : edges_) {
         out << "  n" << e.from << " -> n" << e.to << " [label=\"[" << number(e.lower) << ", "
             << number(e.upper) << "]";

@@ -25,11 +25,11 @@ namespace plansim::mission {
 
 struct PlanNode {
     enum class Kind { start, end };
-    std::size_t id = 0;     // 2*step for the start, 2*step+1 for the end
+    std::size_t id = 0;  // 2*step for the start, 2*step+1 for the end
     Kind kind = Kind::start;
-    std::size_t step = 0;   // index into the plan's steps
-    double time = 0;        // planned, relative to the plan's start
-    std::string action;     // "(goto_waypoint kenny wp0 wp1)"
+    std::size_t step = 0;  // index into the plan's steps
+    double time = 0;       // planned, relative to the plan's start
+    std::string action;    // "(goto_waypoint kenny wp0 wp1)"
 };
 
 struct PlanEdge {

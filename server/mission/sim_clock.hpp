@@ -17,8 +17,8 @@ public:
     // Time never goes back; a request to do so is a bug in the caller.
     void advance_to(double t) {
         if (t < now())
-            throw std::logic_error("sim clock asked to go back from " + std::to_string(now()) +
-                                   " to " + std::to_string(t));
+            throw std::logic_error("sim clock asked to go back from " + std::to_string(now()) + " to " +
+                                   std::to_string(t));
         now_.store(t, std::memory_order_release);
     }
 

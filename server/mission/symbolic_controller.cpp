@@ -61,7 +61,8 @@ std::unique_ptr<ActionExecution> SymbolicController::execute(const ActionRequest
     SplitMix random(sim::derive_seed(sim::derive_seed(seed_, sim::SeedStream::symbolic_action), request.id));
     const double stretch = 1 + options_.duration_spread * (2 * random.uniform() - 1);
     const bool fails = random.uniform() < options_.failure_probability;
-    return std::make_unique<SymbolicExecution>(request.start_time + request.planned_duration * stretch, fails);
+    return std::make_unique<SymbolicExecution>(request.start_time + request.planned_duration * stretch,
+                                               fails);
 }
 
 }  // namespace plansim::mission

@@ -22,7 +22,7 @@ public:
 };
 
 struct ControllerConfig {
-    std::string type;  // symbolic | navigate | speak
+    std::string type;                                   // symbolic | navigate | speak
     nlohmann::json options = nlohmann::json::object();  // the rest of the entry
 };
 

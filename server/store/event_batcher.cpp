@@ -5,7 +5,8 @@
 namespace plansim::server {
 
 EventBatcher::EventBatcher(MissionStore& store, std::function<void()> on_written)
-    : store_(store), on_written_(std::move(on_written)),
+    : store_(store),
+      on_written_(std::move(on_written)),
       writer_([this](std::stop_token stop) { write_loop(stop); }) {}
 
 EventBatcher::~EventBatcher() {

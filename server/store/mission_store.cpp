@@ -42,8 +42,14 @@ public:
         sqlite3_bind_text(stmt_, i, s.data(), static_cast<int>(s.size()), SQLITE_TRANSIENT);
         return *this;
     }
-    Statement& bind(int i, double d) { sqlite3_bind_double(stmt_, i, d); return *this; }
-    Statement& bind(int i, std::int64_t v) { sqlite3_bind_int64(stmt_, i, v); return *this; }
+    Statement& bind(int i, double d) {
+        sqlite3_bind_double(stmt_, i, d);
+        return *this;
+    }
+    Statement& bind(int i, std::int64_t v) {
+        sqlite3_bind_int64(stmt_, i, v);
+        return *this;
+    }
     Statement& bind(int i, int v) { return bind(i, static_cast<std::int64_t>(v)); }
 
     bool step() {
@@ -135,9 +141,15 @@ MissionRecord MissionStore::create(const std::string& world, const nlohmann::jso
     char id[32];
     std::snprintf(id, sizeof id, "m%06lld", static_cast<long long>(num));
     r.id = id;
-    Statement(db_, "INSERT INTO missions(num, id, status, world, spec, created_at) "
-                   "VALUES (?, ?, 'queued', ?, ?, ?)")
-        .bind(1, num).bind(2, r.id).bind(3, world).bind(4, spec.dump()).bind(5, r.created_at).run();
+    Statement(db_,
+              "INSERT INTO missions(num, id, status, world, spec, created_at) "
+              "VALUES (?, ?, 'queued', ?, ?, ?)")
+        .bind(1, num)
+        .bind(2, r.id)
+        .bind(3, world)
+        .bind(4, spec.dump())
+        .bind(5, r.created_at)
+        .run();
     return r;
 }
 
@@ -148,27 +160,40 @@ void MissionStore::discard(const std::string& id) {
     std::filesystem::remove_all(data_dir_ / "missions" / id, ec);
 }
 
-void MissionStore::finish(const std::string& id, const std::string& status,
-                          const std::string& reason, double sim_duration, int replans) {
+void MissionStore::finish(const std::string& id, const std::string& status, const std::string& reason,
+                          double sim_duration, int replans) {
     std::lock_guard lock(mutex_);
-    Statement(db_, "UPDATE missions SET status = ?, reason = ?, finished_at = ?, "
-                   "sim_duration = ?, replans = ? WHERE id = ?")
-        .bind(1, status).bind(2, reason).bind(3, wall_time_now()).bind(4, sim_duration)
-        .bind(5, replans).bind(6, id).run();
+    Statement(db_,
+              "UPDATE missions SET status = ?, reason = ?, finished_at = ?, "
+              "sim_duration = ?, replans = ? WHERE id = ?")
+        .bind(1, status)
+        .bind(2, reason)
+        .bind(3, wall_time_now())
+        .bind(4, sim_duration)
+        .bind(5, replans)
+        .bind(6, id)
+        .run();
 }
 
 void MissionStore::write_events(const std::vector<EventWrite>& writes) {
     std::lock_guard lock(mutex_);
     exec("BEGIN IMMEDIATE");
     try {
-        Statement insert(db_, "INSERT OR REPLACE INTO events(mission, seq, sim_time, wall_time, type, data) "
-                              "VALUES (?, ?, ?, ?, ?, ?)");
-        Statement status(db_, "UPDATE missions SET status = ?, started_at = CASE "
-                              "WHEN started_at = '' AND ? <> 'queued' THEN ? ELSE started_at END WHERE id = ?");
+        Statement insert(db_,
+                         "INSERT OR REPLACE INTO events(mission, seq, sim_time, wall_time, type, data) "
+                         "VALUES (?, ?, ?, ?, ?, ?)");
+        Statement status(db_,
+                         "UPDATE missions SET status = ?, started_at = CASE "
+                         "WHEN started_at = '' AND ? <> 'queued' THEN ? ELSE started_at END WHERE id = ?");
         for (const auto& w : writes) {
             const auto& e = w.event;
-            insert.bind(1, w.mission).bind(2, e.seq).bind(3, e.sim_time).bind(4, e.wall_time)
-                .bind(5, e.type).bind(6, e.data.dump()).run();
+            insert.bind(1, w.mission)
+                .bind(2, e.seq)
+                .bind(3, e.sim_time)
+                .bind(4, e.wall_time)
+                .bind(5, e.type)
+                .bind(6, e.data.dump())
+                .run();
             insert.reset();
             if (w.status) {
                 status.bind(1, *w.status).bind(2, *w.status).bind(3, e.wall_time).bind(4, w.mission).run();
@@ -184,17 +209,26 @@ void MissionStore::write_events(const std::vector<EventWrite>& writes) {
 
 void MissionStore::add_plan(const std::string& id, const nlohmann::json& plan) {
     std::lock_guard lock(mutex_);
-    Statement(db_, "INSERT INTO plans(mission, idx, data) VALUES "
-                   "(?, (SELECT COUNT(*) FROM plans WHERE mission = ?), ?)")
-        .bind(1, id).bind(2, id).bind(3, plan.dump()).run();
+    Statement(db_,
+              "INSERT INTO plans(mission, idx, data) VALUES "
+              "(?, (SELECT COUNT(*) FROM plans WHERE mission = ?), ?)")
+        .bind(1, id)
+        .bind(2, id)
+        .bind(3, plan.dump())
+        .run();
 }
 
 void MissionStore::add_artifact(const std::string& id, const ArtifactRecord& a) {
     std::lock_guard lock(mutex_);
-    Statement(db_, "INSERT INTO artifacts(mission, num, kind, path, sim_time) VALUES "
-                   "(?, (SELECT COUNT(*) FROM artifacts WHERE mission = ?), ?, ?, ?)")
-        .bind(1, id).bind(2, id).bind(3, a.kind).bind(4, a.path.generic_string())
-        .bind(5, a.sim_time).run();
+    Statement(db_,
+              "INSERT INTO artifacts(mission, num, kind, path, sim_time) VALUES "
+              "(?, (SELECT COUNT(*) FROM artifacts WHERE mission = ?), ?, ?, ?)")
+        .bind(1, id)
+        .bind(2, id)
+        .bind(3, a.kind)
+        .bind(4, a.path.generic_string())
+        .bind(5, a.sim_time)
+        .run();
 }
 
 namespace {
@@ -209,9 +243,8 @@ std::optional<MissionRecord> MissionStore::get(const std::string& id) const {
     Statement q(db_, (std::string("SELECT ") + kMissionColumns + " FROM missions WHERE id = ?").c_str());
     q.bind(1, id);
     if (!q.step()) return std::nullopt;
-    return MissionRecord{q.text(0), q.text(1), q.text(2), q.text(3),
-                         nlohmann::json::parse(q.text(4)), q.text(5), q.text(6), q.text(7),
-                         q.real(8), static_cast<int>(q.integer(9))};
+    return MissionRecord{q.text(0), q.text(1), q.text(2), q.text(3), nlohmann::json::parse(q.text(4)),
+                         q.text(5), q.text(6), q.text(7), q.real(8), static_cast<int>(q.integer(9))};
 }
 
 std::vector<MissionRecord> MissionStore::list(const MissionFilter& f, std::int64_t& total) const {
@@ -226,8 +259,9 @@ std::vector<MissionRecord> MissionStore::list(const MissionFilter& f, std::int64
     bind_filters(count);
     count.step();
     total = count.integer(0);
-    Statement q(db_, (std::string("SELECT ") + kMissionColumns + where +
-                      " ORDER BY num DESC LIMIT ? OFFSET ?").c_str());
+    Statement q(
+        db_,
+        (std::string("SELECT ") + kMissionColumns + where + " ORDER BY num DESC LIMIT ? OFFSET ?").c_str());
     bind_filters(q);
     q.bind(5, f.limit).bind(6, f.offset);
     std::vector<MissionRecord> out;
@@ -240,8 +274,9 @@ std::vector<MissionRecord> MissionStore::list(const MissionFilter& f, std::int64
 std::vector<StoredEvent> MissionStore::events(const std::string& id, std::int64_t after_seq,
                                               std::int64_t limit) const {
     std::lock_guard lock(mutex_);
-    Statement q(db_, "SELECT seq, sim_time, wall_time, type, data FROM events "
-                     "WHERE mission = ? AND seq > ? ORDER BY seq LIMIT ?");
+    Statement q(db_,
+                "SELECT seq, sim_time, wall_time, type, data FROM events "
+                "WHERE mission = ? AND seq > ? ORDER BY seq LIMIT ?");
     q.bind(1, id).bind(2, after_seq).bind(3, limit);
     std::vector<StoredEvent> out;
     while (q.step())
@@ -276,15 +311,19 @@ int MissionStore::mark_unfinished_interrupted() {
     std::lock_guard lock(mutex_);
     Statement(db_, ("UPDATE missions SET status = 'interrupted', "
                     "reason = 'the server stopped before the mission finished', finished_at = ? "
-                    "WHERE status IN (" + started + ")").c_str())
-        .bind(1, wall_time_now()).run();
+                    "WHERE status IN (" +
+                    started + ")")
+                       .c_str())
+        .bind(1, wall_time_now())
+        .run();
     return sqlite3_changes(db_);
 }
 
 std::vector<MissionRecord> MissionStore::queued() const {
     std::lock_guard lock(mutex_);
     Statement q(db_, (std::string("SELECT ") + kMissionColumns +
-                      " FROM missions WHERE status = 'queued' ORDER BY num").c_str());
+                      " FROM missions WHERE status = 'queued' ORDER BY num")
+                         .c_str());
     std::vector<MissionRecord> out;
     while (q.step())
         out.push_back({q.text(0), q.text(1), q.text(2), q.text(3), nlohmann::json::parse(q.text(4)),

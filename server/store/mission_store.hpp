@@ -48,8 +48,8 @@ struct EventWrite {
 };
 
 struct ArtifactRecord {
-    std::string kind;                 // video, snapshot, audio, problem, plan, transcript
-    std::filesystem::path path;       // relative to the mission's artifact folder
+    std::string kind;            // video, snapshot, audio, problem, plan, transcript
+    std::filesystem::path path;  // relative to the mission's artifact folder
     double sim_time = 0;
 };
 
@@ -81,8 +81,7 @@ public:
     std::optional<MissionRecord> get(const std::string& id) const;
     // Newest first; `total` is the count before limit/offset.
     std::vector<MissionRecord> list(const MissionFilter& filter, std::int64_t& total) const;
-    std::vector<StoredEvent> events(const std::string& id, std::int64_t after_seq,
-                                    std::int64_t limit) const;
+    std::vector<StoredEvent> events(const std::string& id, std::int64_t after_seq, std::int64_t limit) const;
     std::vector<nlohmann::json> plans(const std::string& id) const;
     std::vector<ArtifactRecord> artifacts(const std::string& id) const;
 
@@ -100,7 +99,7 @@ private:
 
     std::filesystem::path data_dir_;
     sqlite3* db_ = nullptr;
-    mutable std::mutex mutex_;  // guards db_ and last_num_
+    mutable std::mutex mutex_;   // guards db_ and last_num_
     std::int64_t last_num_ = 0;  // the highest mission number given
 };
 

@@ -6,41 +6,41 @@
 // checked against the world before it is accepted, and passed down typed.
 #pragma once
 
-#include "sim/json/object_reader.hpp"
-#include "sim/world/world_spec.hpp"
-
-#include <nlohmann/json.hpp>
-
 #include <optional>
 #include <string>
 #include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/json/object_reader.hpp"
+#include "sim/world/world_spec.hpp"
 
 namespace plansim::sim {
 
 enum class FaultType { obstacle, close_door, block_path, clear, kidnap, motor, noise };
 
 struct FaultSpec {
-  std::string id;             // empty: the simulation names it (f1, f2, ...)
-  FaultType type = FaultType::obstacle;
-  std::optional<double> at;   // sim time; none: now
-  // obstacle: a box standing at `pose`; kidnap: where to (or `waypoint`).
-  Pose2 pose;
-  double length = 0.5, width = 0.5, height = 0.8;
-  std::string door;           // close_door
-  std::string from, to;       // block_path: the corridor between these waypoints
-  std::string target;         // clear: the fault id to undo (JSON "fault" or "target")
-  std::string waypoint;       // kidnap: to this waypoint, when set; noise: at this waypoint
-  std::string room;           // noise: in this room (instead of a waypoint)
-  double snr_db = 0;          // noise: speech over noise in the room, dB
-  std::string wheel;          // motor: left or right
-  double factor = 1.0;        // motor: share of speed and torque left, in [0, 1]
+    std::string id;  // empty: the simulation names it (f1, f2, ...)
+    FaultType type = FaultType::obstacle;
+    std::optional<double> at;  // sim time; none: now
+    // obstacle: a box standing at `pose`; kidnap: where to (or `waypoint`).
+    Pose2 pose;
+    double length = 0.5, width = 0.5, height = 0.8;
+    std::string door;      // close_door
+    std::string from, to;  // block_path: the corridor between these waypoints
+    std::string target;    // clear: the fault id to undo (JSON "fault" or "target")
+    std::string waypoint;  // kidnap: to this waypoint, when set; noise: at this waypoint
+    std::string room;      // noise: in this room (instead of a waypoint)
+    double snr_db = 0;     // noise: speech over noise in the room, dB
+    std::string wheel;     // motor: left or right
+    double factor = 1.0;   // motor: share of speed and torque left, in [0, 1]
 };
 
 // A fault that does not fit; field() is the JSON path of the culprit
 // ("faults[2].door").
 class FaultError : public FieldError {
- public:
-  using FieldError::FieldError;
+public:
+    using FieldError::FieldError;
 };
 
 // Builders for code that injects faults (the fields above stay readable).

@@ -4,24 +4,24 @@
 // `connected` facts.
 #pragma once
 
-#include "sim/map/occupancy_grid.hpp"
-
 #include <limits>
 #include <optional>
 #include <vector>
 
+#include "sim/map/occupancy_grid.hpp"
+
 namespace plansim::sim {
 
 class DistanceField {
- public:
-  // Distances from `source` to every free cell reachable from it.
-  DistanceField(const OccupancyGrid& inflated, Vec2 source);
-  // nullopt when `target` cannot be reached (or lies in an occupied cell).
-  std::optional<double> to(Vec2 target) const;
+public:
+    // Distances from `source` to every free cell reachable from it.
+    DistanceField(const OccupancyGrid& inflated, Vec2 source);
+    // nullopt when `target` cannot be reached (or lies in an occupied cell).
+    std::optional<double> to(Vec2 target) const;
 
- private:
-  const OccupancyGrid* grid_;
-  std::vector<float> distance_;  // +inf where unreachable
+private:
+    const OccupancyGrid* grid_;
+    std::vector<float> distance_;  // +inf where unreachable
 };
 
 // Whether a free path joins `a` and `b` (a flood fill, stopping at `b`):

@@ -16,14 +16,14 @@ enum class SeedStream : std::uint64_t { physics = 1, pose_sensor, navigation, sp
 
 // SplitMix64's finaliser over the pair; never 0 (some generators refuse 0).
 constexpr std::uint64_t derive_seed(std::uint64_t parent, std::uint64_t stream) {
-  std::uint64_t z = parent ^ (stream * 0x9e3779b97f4a7c15ull + 0x632be59bd9b4e019ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return (z ^ (z >> 31)) | 1;
+    std::uint64_t z = parent ^ (stream * 0x9e3779b97f4a7c15ull + 0x632be59bd9b4e019ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return (z ^ (z >> 31)) | 1;
 }
 
 constexpr std::uint64_t derive_seed(std::uint64_t parent, SeedStream stream) {
-  return derive_seed(parent, static_cast<std::uint64_t>(stream));
+    return derive_seed(parent, static_cast<std::uint64_t>(stream));
 }
 
 }  // namespace plansim::sim

@@ -7,13 +7,13 @@
 namespace plansim::speech {
 
 struct Audio {
-  int sample_rate = 0;
-  std::vector<std::int16_t> samples;
+    int sample_rate = 0;
+    std::vector<std::int16_t> samples;
 
-  double seconds() const {
-    return sample_rate > 0 ? static_cast<double>(samples.size()) / sample_rate : 0.0;
-  }
-  bool operator==(const Audio&) const = default;
+    double seconds() const {
+        return sample_rate > 0 ? static_cast<double>(samples.size()) / sample_rate : 0.0;
+    }
+    bool operator==(const Audio&) const = default;
 };
 
 }  // namespace plansim::speech

@@ -15,17 +15,17 @@ namespace plansim::speech {
 double word_error_rate(const std::vector<std::string>& reference, const std::vector<std::string>& heard);
 
 struct CheckResult {
-  bool matched = false;
-  double word_error_rate = 1.0;
-  std::optional<Message> heard;  // the slots read from the transcript, if it has the template's shape
-  std::string reason;            // why it matched or not, for the event log
+    bool matched = false;
+    double word_error_rate = 1.0;
+    std::optional<Message> heard;  // the slots read from the transcript, if it has the template's shape
+    std::string reason;            // why it matched or not, for the event log
 };
 
 struct MessageCheck {
-  double max_word_error_rate = 0.2;
+    double max_word_error_rate = 0.2;
 
-  CheckResult check(const MessageTemplate& message_template, const Message& said,
-                    const Transcript& transcript) const;
+    CheckResult check(const MessageTemplate& message_template, const Message& said,
+                      const Transcript& transcript) const;
 };
 
 }  // namespace plansim::speech

@@ -1,8 +1,6 @@
 #include "sim/speech/recognizer.hpp"
 
 #include <pocketsphinx.h>
-#include <sphinxbase/fsg_model.h>
-#include <sphinxbase/jsgf.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -10,100 +8,107 @@
 #include <set>
 #include <stdexcept>
 
+#include <sphinxbase/fsg_model.h>
+#include <sphinxbase/jsgf.h>
+
 namespace plansim::speech {
 namespace {
 
 void require_file(const std::filesystem::path& path, const char* what) {
-  if (!std::filesystem::exists(path))
-    throw std::runtime_error(std::string("recognizer: ") + what + " " + path.string() +
-                             " not found (is pocketsphinx-en-us installed?)");
+    if (!std::filesystem::exists(path))
+        throw std::runtime_error(std::string("recognizer: ") + what + " " + path.string() +
+                                 " not found (is pocketsphinx-en-us installed?)");
 }
 
 // The dictionary's words, alternative pronunciations ("two(2)") folded in.
-std::set<std::string> dictionary_words(const std::filesystem::path& dict, const std::vector<std::string>& wanted) {
-  const std::set<std::string> want(wanted.begin(), wanted.end());
-  std::set<std::string> found;
-  std::ifstream in(dict);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::string word = line.substr(0, line.find_first_of(" \t("));
-    if (want.count(word)) found.insert(std::move(word));
-  }
-  return found;
+std::set<std::string> dictionary_words(const std::filesystem::path& dict,
+                                       const std::vector<std::string>& wanted) {
+    const std::set<std::string> want(wanted.begin(), wanted.end());
+    std::set<std::string> found;
+    std::ifstream in(dict);
+    std::string line;
+    while (std::getline(in, line)) {
+        std::string word = line.substr(0, line.find_first_of(" \t("));
+        if (want.count(word)) found.insert(std::move(word));
+    }
+    return found;
 }
 
 // What ps_set_jsgf_string does, without its leak: this pocketsphinx never
 // frees the parsed grammar.
 bool set_grammar(ps_decoder_t* decoder, const std::string& jsgf_text) {
-  jsgf_t* jsgf = jsgf_parse_string(jsgf_text.c_str(), nullptr);
-  if (jsgf == nullptr) return false;
-  jsgf_rule_t* rule = jsgf_get_public_rule(jsgf);
-  fsg_model_t* fsg = rule == nullptr ? nullptr
-                                     : jsgf_build_fsg(jsgf, rule, ps_get_logmath(decoder),
-                                                      cmd_ln_float32_r(ps_get_config(decoder), "-lw"));
-  jsgf_grammar_free(jsgf);
-  if (fsg == nullptr) return false;
-  const bool ok = ps_set_fsg(decoder, "message", fsg) == 0 && ps_set_search(decoder, "message") == 0;
-  fsg_model_free(fsg);  // the search holds its own reference
-  return ok;
+    jsgf_t* jsgf = jsgf_parse_string(jsgf_text.c_str(), nullptr);
+    if (jsgf == nullptr) return false;
+    jsgf_rule_t* rule = jsgf_get_public_rule(jsgf);
+    fsg_model_t* fsg = rule == nullptr ? nullptr
+                                       : jsgf_build_fsg(jsgf, rule, ps_get_logmath(decoder),
+                                                        cmd_ln_float32_r(ps_get_config(decoder), "-lw"));
+    jsgf_grammar_free(jsgf);
+    if (fsg == nullptr) return false;
+    const bool ok = ps_set_fsg(decoder, "message", fsg) == 0 && ps_set_search(decoder, "message") == 0;
+    fsg_model_free(fsg);  // the search holds its own reference
+    return ok;
 }
 
 }  // namespace
 
-Recognizer::Recognizer(const std::string& jsgf, const std::vector<std::string>& words, RecognizerOptions options)
+Recognizer::Recognizer(const std::string& jsgf, const std::vector<std::string>& words,
+                       RecognizerOptions options)
     : options_(std::move(options)) {
-  require_file(options_.acoustic_model / "mdef", "acoustic model");
-  require_file(options_.dictionary, "dictionary");
-  const auto known = dictionary_words(options_.dictionary, words);
-  for (const std::string& w : words)
-    if (!known.count(w))
-      throw std::runtime_error("recognizer: the word '" + w + "' is not in the dictionary " +
-                               options_.dictionary.string());
-  // Not /dev/null: pocketsphinx's error messages go to this file too.
-  if (options_.log_file.empty())
-    options_.log_file =
-        std::filesystem::temp_directory_path() / ("plansim-pocketsphinx-" + std::to_string(getpid()) + ".log");
+    require_file(options_.acoustic_model / "mdef", "acoustic model");
+    require_file(options_.dictionary, "dictionary");
+    const auto known = dictionary_words(options_.dictionary, words);
+    for (const std::string& w : words)
+        if (!known.count(w))
+            throw std::runtime_error("recognizer: the word '" + w + "' is not in the dictionary " +
+                                     options_.dictionary.string());
+    // Not /dev/null: pocketsphinx's error messages go to this file too.
+    if (options_.log_file.empty())
+        options_.log_file = std::filesystem::temp_directory_path() /
+                            ("plansim-pocketsphinx-" + std::to_string(getpid()) + ".log");
 
-  cmd_ln_t* config = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", options_.acoustic_model.c_str(), "-dict",
-                                 options_.dictionary.c_str(), "-logfn", options_.log_file.c_str(), "-samprate",
-                                 "16000", nullptr);
-  if (config == nullptr)
-    throw std::runtime_error("recognizer: pocketsphinx rejected its configuration; see " +
-                             options_.log_file.string());
-  decoder_ = ps_init(config);
-  cmd_ln_free_r(config);  // the decoder holds its own reference
-  if (decoder_ == nullptr)
-    throw std::runtime_error("recognizer: pocketsphinx did not start; see " + options_.log_file.string());
-  if (!set_grammar(decoder_, jsgf)) {
-    ps_free(decoder_);
-    throw std::runtime_error("recognizer: pocketsphinx rejected the grammar; see " + options_.log_file.string());
-  }
+    cmd_ln_t* config = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", options_.acoustic_model.c_str(), "-dict",
+                                   options_.dictionary.c_str(), "-logfn", options_.log_file.c_str(),
+                                   "-samprate", "16000", nullptr);
+    if (config == nullptr)
+        throw std::runtime_error("recognizer: pocketsphinx rejected its configuration; see " +
+                                 options_.log_file.string());
+    decoder_ = ps_init(config);
+    cmd_ln_free_r(config);  // the decoder holds its own reference
+    if (decoder_ == nullptr)
+        throw std::runtime_error("recognizer: pocketsphinx did not start; see " + options_.log_file.string());
+    if (!set_grammar(decoder_, jsgf)) {
+        ps_free(decoder_);
+        throw std::runtime_error("recognizer: pocketsphinx rejected the grammar; see " +
+                                 options_.log_file.string());
+    }
 }
 
 Recognizer::~Recognizer() { ps_free(decoder_); }
 
 Transcript Recognizer::recognize(const Audio& audio) {
-  if (audio.sample_rate != sample_rate)
-    throw std::invalid_argument("recognizer: audio at " + std::to_string(audio.sample_rate) + " Hz, needs " +
-                                std::to_string(sample_rate) + " Hz");
-  std::lock_guard guard(lock_);
-  const auto start = std::chrono::steady_clock::now();
-  // The whole utterance in one call (full_utt): the model's batch cepstral
-  // mean normalisation then uses this utterance's own mean. Fed block by
-  // block, the live mean carried over from earlier utterances and changed
-  // the result; restoring a snapshot of it before each one cost accuracy.
-  ps_start_stream(decoder_);
-  if (ps_start_utt(decoder_) < 0 ||
-      ps_process_raw(decoder_, audio.samples.data(), audio.samples.size(), FALSE, TRUE) < 0 ||
-      ps_end_utt(decoder_) < 0)
-    throw std::runtime_error("recognizer: decoding failed; see " + options_.log_file.string());
-  Transcript transcript;
-  const char* hyp = ps_get_hyp(decoder_, &transcript.score);
-  if (hyp != nullptr) transcript.text = hyp;
-  transcript.confidence = hyp != nullptr ? logmath_exp(ps_get_logmath(decoder_), ps_get_prob(decoder_)) : 0.0;
-  transcript.decode_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  return transcript;
+    if (audio.sample_rate != sample_rate)
+        throw std::invalid_argument("recognizer: audio at " + std::to_string(audio.sample_rate) +
+                                    " Hz, needs " + std::to_string(sample_rate) + " Hz");
+    std::lock_guard guard(lock_);
+    const auto start = std::chrono::steady_clock::now();
+    // The whole utterance in one call (full_utt): the model's batch cepstral
+    // mean normalisation then uses this utterance's own mean. Fed block by
+    // block, the live mean carried over from earlier utterances and changed
+    // the result; restoring a snapshot of it before each one cost accuracy.
+    ps_start_stream(decoder_);
+    if (ps_start_utt(decoder_) < 0 ||
+        ps_process_raw(decoder_, audio.samples.data(), audio.samples.size(), FALSE, TRUE) < 0 ||
+        ps_end_utt(decoder_) < 0)
+        throw std::runtime_error("recognizer: decoding failed; see " + options_.log_file.string());
+    Transcript transcript;
+    const char* hyp = ps_get_hyp(decoder_, &transcript.score);
+    if (hyp != nullptr) transcript.text = hyp;
+    transcript.confidence =
+        hyp != nullptr ? logmath_exp(ps_get_logmath(decoder_), ps_get_prob(decoder_)) : 0.0;
+    transcript.decode_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return transcript;
 }
 
 }  // namespace plansim::speech

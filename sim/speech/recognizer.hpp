@@ -22,41 +22,42 @@ struct ps_decoder_s;
 namespace plansim::speech {
 
 struct Transcript {
-  std::string text;         // the words heard, lower case; empty when nothing was
-  double confidence = 0.0;  // posterior probability of the hypothesis, 0..1
-  int score = 0;            // pocketsphinx's path score (log domain)
-  double decode_ms = 0.0;   // wall-clock time of the decoding
+    std::string text;         // the words heard, lower case; empty when nothing was
+    double confidence = 0.0;  // posterior probability of the hypothesis, 0..1
+    int score = 0;            // pocketsphinx's path score (log domain)
+    double decode_ms = 0.0;   // wall-clock time of the decoding
 };
 
 struct RecognizerOptions {
-  std::filesystem::path acoustic_model = "/usr/share/pocketsphinx/model/en-us/en-us";
-  std::filesystem::path dictionary = "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict";
-  // pocketsphinx's log; empty: a per-process file in the temporary directory.
-  std::filesystem::path log_file;
+    std::filesystem::path acoustic_model = "/usr/share/pocketsphinx/model/en-us/en-us";
+    std::filesystem::path dictionary = "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict";
+    // pocketsphinx's log; empty: a per-process file in the temporary directory.
+    std::filesystem::path log_file;
 };
 
 class Recognizer {
- public:
-  static constexpr int sample_rate = 16000;
+public:
+    static constexpr int sample_rate = 16000;
 
-  // words: every word the grammar uses, each checked against the dictionary.
-  // Throws std::runtime_error naming the missing model file, the word missing
-  // from the dictionary, or the log file, when pocketsphinx rejects the grammar.
-  Recognizer(const std::string& jsgf, const std::vector<std::string>& words, RecognizerOptions options = {});
-  ~Recognizer();
-  Recognizer(const Recognizer&) = delete;
-  Recognizer& operator=(const Recognizer&) = delete;
+    // words: every word the grammar uses, each checked against the dictionary.
+    // Throws std::runtime_error naming the missing model file, the word missing
+    // from the dictionary, or the log file, when pocketsphinx rejects the grammar.
+    Recognizer(const std::string& jsgf, const std::vector<std::string>& words,
+               RecognizerOptions options = {});
+    ~Recognizer();
+    Recognizer(const Recognizer&) = delete;
+    Recognizer& operator=(const Recognizer&) = delete;
 
-  // audio must be 16 kHz mono. Throws std::invalid_argument otherwise and
-  // std::runtime_error when the decoder fails.
-  Transcript recognize(const Audio& audio);
+    // audio must be 16 kHz mono. Throws std::invalid_argument otherwise and
+    // std::runtime_error when the decoder fails.
+    Transcript recognize(const Audio& audio);
 
-  const std::filesystem::path& log_file() const { return options_.log_file; }
+    const std::filesystem::path& log_file() const { return options_.log_file; }
 
- private:
-  RecognizerOptions options_;
-  ps_decoder_s* decoder_ = nullptr;
-  std::mutex lock_;
+private:
+    RecognizerOptions options_;
+    ps_decoder_s* decoder_ = nullptr;
+    std::mutex lock_;
 };
 
 }  // namespace plansim::speech

@@ -23,29 +23,30 @@ SpeechChannel::SpeechChannel(MessageTemplate message_template, SpeechChannelOpti
       resampler_(espeak_rate, Recognizer::sample_rate) {}
 
 Utterance SpeechChannel::say(const Message& message, const RoomNoise& noise, std::uint64_t seed) {
-  Utterance u;
-  u.said = message;
-  u.text = template_.text(message);
-  const auto start = std::chrono::steady_clock::now();
-  u.spoken = synthesizer_.synthesize(u.text);
-  u.synthesis_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  u.heard = options_.room.play(resampler_(u.spoken), noise, seed);
-  u.transcript = recognizer_.recognize(u.heard);
-  u.check = options_.check.check(template_, message, u.transcript);
-  return u;
+    Utterance u;
+    u.said = message;
+    u.text = template_.text(message);
+    const auto start = std::chrono::steady_clock::now();
+    u.spoken = synthesizer_.synthesize(u.text);
+    u.synthesis_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    u.heard = options_.room.play(resampler_(u.spoken), noise, seed);
+    u.transcript = recognizer_.recognize(u.heard);
+    u.check = options_.check.check(template_, message, u.transcript);
+    return u;
 }
 
 void write_artifacts(const Utterance& utterance, const std::filesystem::path& dir, const std::string& stem) {
-  write_wav(dir / (stem + ".spoken.wav"), utterance.spoken);
-  write_wav(dir / (stem + ".heard.wav"), utterance.heard);
-  const auto path = dir / (stem + ".txt");
-  std::ofstream out(path);
-  out << "said: " << utterance.text << "\n"
-      << "heard: " << utterance.transcript.text << "\n"
-      << "confidence: " << utterance.transcript.confidence << "\n"
-      << "matched: " << (utterance.check.matched ? "yes" : "no") << "\n"
-      << "reason: " << utterance.check.reason << "\n";
-  if (!out) throw std::runtime_error(path.string() + ": write failed");
+    write_wav(dir / (stem + ".spoken.wav"), utterance.spoken);
+    write_wav(dir / (stem + ".heard.wav"), utterance.heard);
+    const auto path = dir / (stem + ".txt");
+    std::ofstream out(path);
+    out << "said: " << utterance.text << "\n"
+        << "heard: " << utterance.transcript.text << "\n"
+        << "confidence: " << utterance.transcript.confidence << "\n"
+        << "matched: " << (utterance.check.matched ? "yes" : "no") << "\n"
+        << "reason: " << utterance.check.reason << "\n";
+    if (!out) throw std::runtime_error(path.string() + ": write failed");
 }
 
 }  // namespace plansim::speech

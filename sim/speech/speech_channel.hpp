@@ -19,38 +19,38 @@
 namespace plansim::speech {
 
 struct SpeechChannelOptions {
-  VoiceOptions voice;
-  RoomAcoustics room;
-  MessageCheck check;
-  RecognizerOptions recognizer;
+    VoiceOptions voice;
+    RoomAcoustics room;
+    MessageCheck check;
+    RecognizerOptions recognizer;
 };
 
 struct Utterance {
-  Message said;
-  std::string text;        // what the robot said, as words
-  Audio spoken;            // the synthesised utterance, at the synthesiser's rate
-  Audio heard;             // what the room's microphone recorded, 16 kHz
-  Transcript transcript;
-  CheckResult check;
-  double synthesis_ms = 0.0;
+    Message said;
+    std::string text;  // what the robot said, as words
+    Audio spoken;      // the synthesised utterance, at the synthesiser's rate
+    Audio heard;       // what the room's microphone recorded, 16 kHz
+    Transcript transcript;
+    CheckResult check;
+    double synthesis_ms = 0.0;
 };
 
 class SpeechChannel {
- public:
-  // Throws what Synthesizer and Recognizer throw.
-  explicit SpeechChannel(MessageTemplate message_template, SpeechChannelOptions options = {});
+public:
+    // Throws what Synthesizer and Recognizer throw.
+    explicit SpeechChannel(MessageTemplate message_template, SpeechChannelOptions options = {});
 
-  // Throws std::invalid_argument for a message the template cannot say.
-  Utterance say(const Message& message, const RoomNoise& noise, std::uint64_t seed);
+    // Throws std::invalid_argument for a message the template cannot say.
+    Utterance say(const Message& message, const RoomNoise& noise, std::uint64_t seed);
 
-  const MessageTemplate& message_template() const { return template_; }
+    const MessageTemplate& message_template() const { return template_; }
 
- private:
-  MessageTemplate template_;
-  SpeechChannelOptions options_;
-  Synthesizer synthesizer_;
-  Recognizer recognizer_;
-  Resampler resampler_;
+private:
+    MessageTemplate template_;
+    SpeechChannelOptions options_;
+    Synthesizer synthesizer_;
+    Recognizer recognizer_;
+    Resampler resampler_;
 };
 
 // The mission artifacts of one utterance: DIR/STEM.spoken.wav,

@@ -13,25 +13,25 @@
 namespace plansim::speech {
 
 struct VoiceOptions {
-  std::string voice = "en-us";  // an espeak-ng voice name
-  // espeak-ng allows 80..450; its normal 175 was heard better than 130 or 150.
-  int words_per_minute = 175;
+    std::string voice = "en-us";  // an espeak-ng voice name
+    // espeak-ng allows 80..450; its normal 175 was heard better than 130 or 150.
+    int words_per_minute = 175;
 };
 
 class Synthesizer {
- public:
-  // Throws std::invalid_argument for a rate out of range and
-  // std::runtime_error when espeak-ng cannot start or lacks the voice.
-  explicit Synthesizer(VoiceOptions options = {});
+public:
+    // Throws std::invalid_argument for a rate out of range and
+    // std::runtime_error when espeak-ng cannot start or lacks the voice.
+    explicit Synthesizer(VoiceOptions options = {});
 
-  // The utterance at espeak-ng's own rate (22,050 Hz), without leading or
-  // trailing padding. Throws std::runtime_error when espeak-ng fails.
-  Audio synthesize(const std::string& text) const;
+    // The utterance at espeak-ng's own rate (22,050 Hz), without leading or
+    // trailing padding. Throws std::runtime_error when espeak-ng fails.
+    Audio synthesize(const std::string& text) const;
 
-  const VoiceOptions& options() const { return options_; }
+    const VoiceOptions& options() const { return options_; }
 
- private:
-  VoiceOptions options_;
+private:
+    VoiceOptions options_;
 };
 
 }  // namespace plansim::speech

@@ -3,17 +3,17 @@
 // out: the physics has its own ground plane and the map wants obstacles only.
 #pragma once
 
-#include "sim/world/world_spec.hpp"
-
 #include <array>
 #include <cstdint>
 #include <vector>
 
+#include "sim/world/world_spec.hpp"
+
 namespace plansim::sim {
 
 struct TriangleSoup {
-  std::vector<std::array<double, 3>> vertices;
-  std::vector<std::array<std::uint32_t, 3>> triangles;
+    std::vector<std::array<double, 3>> vertices;
+    std::vector<std::array<std::uint32_t, 3>> triangles;
 };
 
 // Throws WorldFileError naming the mesh file when assimp cannot read it.

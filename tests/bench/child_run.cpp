@@ -96,8 +96,8 @@ ChildOutcome run_in_child(const std::function<std::string()>& work, double deadl
     }
     ::close(fds[1]);
     ChildOutcome outcome;
-    const auto deadline = start + std::chrono::duration_cast<Clock::duration>(
-                                      std::chrono::duration<double>(deadline_seconds));
+    const auto deadline =
+        start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(deadline_seconds));
     if (!read_until(fds[0], deadline, outcome.output)) {
         ::kill(pid, SIGKILL);
         outcome.killed = true;

@@ -10,12 +10,12 @@
 namespace plansim::bench {
 
 struct ChildOutcome {
-    std::string output;        // what the child wrote, complete only when `exited`
-    bool exited = false;       // it returned normally (any exit code)
+    std::string output;   // what the child wrote, complete only when `exited`
+    bool exited = false;  // it returned normally (any exit code)
     int exit_code = 0;
-    int signal = 0;            // the signal that ended it, if one did
-    bool killed = false;       // we killed it at the deadline
-    double wall_seconds = 0.0; // from fork to its end
+    int signal = 0;             // the signal that ended it, if one did
+    bool killed = false;        // we killed it at the deadline
+    double wall_seconds = 0.0;  // from fork to its end
 };
 
 // Forks; the child sets an address-space limit of `memory_limit_mb` (none

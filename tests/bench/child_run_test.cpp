@@ -1,15 +1,15 @@
 // The bench's child runner: a problem that crashes, hangs, blows its memory or
 // writes more than a pipe holds must cost that problem only.
-#include <gtest/gtest.h>
+#include "tests/bench/child_run.hpp"
 
 #include <unistd.h>
+
+#include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <new>
 #include <string>
 #include <vector>
-
-#include "tests/bench/child_run.hpp"
 
 namespace {
 
@@ -38,7 +38,11 @@ TEST(ChildRun, ACrashIsReportedAsOne) {
 }
 
 TEST(ChildRun, AHangIsKilledAtTheDeadline) {
-    const auto out = run_in_child([]() -> std::string { for (;;) ::pause(); }, 0.3, 0);
+    const auto out = run_in_child(
+        []() -> std::string {
+            for (;;) ::pause();
+        },
+        0.3, 0);
     EXPECT_TRUE(out.killed);
     EXPECT_EQ(describe_end(out), "killed");
     EXPECT_LT(out.wall_seconds, 5.0);

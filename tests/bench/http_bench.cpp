@@ -56,8 +56,8 @@ double percentile(std::vector<double> v, double p) {
 }
 
 double wrk_health(int port, int seconds) {
-    std::string cmd = "wrk -t2 -c50 -d" + std::to_string(seconds) + "s http://127.0.0.1:" +
-                      std::to_string(port) + "/health";
+    std::string cmd = "wrk -t2 -c50 -d" + std::to_string(seconds) +
+                      "s http://127.0.0.1:" + std::to_string(port) + "/health";
     FILE* out = popen(cmd.c_str(), "r");
     if (!out) throw std::runtime_error("cannot run wrk (apt-get install wrk)");
     std::string text;
@@ -125,7 +125,8 @@ int main(int argc, char** argv) {
     try {
         std::printf("== GET /health, wrk -t2 -c50 -d%ds\n", seconds);
         double rps = wrk_health(port, seconds);
-        std::printf("health: %.0f requests/s (target >= 15000) %s\n\n", rps, rps >= 15000 ? "ok" : "BELOW TARGET");
+        std::printf("health: %.0f requests/s (target >= 15000) %s\n\n", rps,
+                    rps >= 15000 ? "ok" : "BELOW TARGET");
         failures += rps < 15000;
 
         std::printf("== %d mission submissions from %d concurrent clients\n", total, clients);
@@ -142,9 +143,10 @@ int main(int argc, char** argv) {
         std::printf("answered: %d accepted (202), %d refused (503/429), %d other, in %.2f s\n", accepted,
                     refused, total - accepted - refused, submit_s);
         double p99 = percentile(latencies, 0.99);
-        std::printf("submission latency: p50 %.2f ms, p90 %.2f ms, p99 %.2f ms, max %.2f ms (target p99 < 50) %s\n",
-                    percentile(latencies, 0.5), percentile(latencies, 0.9), p99,
-                    *std::max_element(latencies.begin(), latencies.end()), p99 < 50 ? "ok" : "ABOVE TARGET");
+        std::printf(
+            "submission latency: p50 %.2f ms, p90 %.2f ms, p99 %.2f ms, max %.2f ms (target p99 < 50) %s\n",
+            percentile(latencies, 0.5), percentile(latencies, 0.9), p99,
+            *std::max_element(latencies.begin(), latencies.end()), p99 < 50 ? "ok" : "ABOVE TARGET");
         failures += (accepted + refused != total) + (p99 >= 50);
 
         // Every accepted mission must end, once.
@@ -169,8 +171,10 @@ int main(int argc, char** argv) {
         }
         auto listed = json::parse(probe.Get("/missions?limit=1")->body)["total"].get<int>();
         double all_s = std::chrono::duration<double>(Clock::now() - wall).count();
-        std::printf("ended: %d of %d accepted (%d succeeded) in %.2f s; store lists %d; %d not finished exactly once\n",
-                    ended, accepted, succeeded, all_s, listed, twice);
+        std::printf(
+            "ended: %d of %d accepted (%d succeeded) in %.2f s; store lists %d; %d not finished exactly "
+            "once\n",
+            ended, accepted, succeeded, all_s, listed, twice);
         failures += (ended != accepted) + (listed != accepted) + (twice != 0);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "bench failed: %s\n", e.what());

@@ -55,11 +55,12 @@ int main(int argc, char** argv) {
         sim = outcome.sim_duration;
         walls.push_back(wall);
         ratios.push_back(outcome.sim_duration / wall);
-        std::printf("run %d: simulated %.1f s in %.3f s wall (%.0fx), %zu events\n", i + 1, outcome.sim_duration,
-                    wall, outcome.sim_duration / wall, sink.events);
+        std::printf("run %d: simulated %.1f s in %.3f s wall (%.0fx), %zu events\n", i + 1,
+                    outcome.sim_duration, wall, outcome.sim_duration / wall, sink.events);
     }
     std::filesystem::remove_all(artifacts);
-    std::printf("five-room mission: simulated %.1f s, median wall %.3f s, median speed-up %.0fx (target >= 100x)\n",
-                sim, median(walls), median(ratios));
+    std::printf(
+        "five-room mission: simulated %.1f s, median wall %.3f s, median speed-up %.0fx (target >= 100x)\n",
+        sim, median(walls), median(ratios));
     return 0;
 }

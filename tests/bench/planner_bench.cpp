@@ -5,7 +5,6 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
@@ -18,6 +17,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "planning/pddl/error.hpp"
 #include "planning/pddl/parser.hpp"
@@ -54,17 +55,17 @@ struct Settings {
 struct Job {
     std::string domain, problem;  // the table's labels
     fs::path domain_file, problem_file;
-    std::string problem_text;     // when generated
+    std::string problem_text;  // when generated
 };
 
 struct Row {
     Job job;
     std::string status;
-    double seconds = 0.0;               // wall, the whole child: parse, ground, search
-    std::optional<double> first_plan;   // seconds into solve() when the first plan came
-    size_t states = 0;                  // evaluated
+    double seconds = 0.0;              // wall, the whole child: parse, ground, search
+    std::optional<double> first_plan;  // seconds into solve() when the first plan came
+    size_t states = 0;                 // evaluated
     std::optional<double> makespan;
-    std::optional<bool> valid;          // none: no plan returned
+    std::optional<bool> valid;  // none: no plan returned
     std::string message;
     bool solved() const { return valid.value_or(false); }
 };
@@ -183,7 +184,8 @@ pddl::Problem load_problem(const Job& job, const pddl::Domain& domain) {
 }
 
 std::string one_line(std::string text) {
-    std::replace_if(text.begin(), text.end(), [](char c) { return c == '\t' || c == '\n' || c == '\r'; }, ' ');
+    std::replace_if(
+        text.begin(), text.end(), [](char c) { return c == '\t' || c == '\n' || c == '\r'; }, ' ');
     return text;
 }
 
@@ -217,8 +219,10 @@ void validate_in_parent(const Job& job, const std::string& plan_text, Row& row) 
         const plan::Plan plan = plan::parse_plan(plan_text, "plan");
         const auto verdict = validation::validate(domain, problem, plan);
         row.valid = verdict.valid;
-        if (verdict.valid) row.makespan = verdict.makespan;
-        else row.message = "invalid: " + verdict.reason;
+        if (verdict.valid)
+            row.makespan = verdict.makespan;
+        else
+            row.message = "invalid: " + verdict.reason;
     } catch (const std::exception& e) {
         row.valid = false;
         row.message = std::string("could not validate: ") + e.what();
@@ -255,11 +259,13 @@ Row run_job(const Job& job, const Settings& s) {
     // The planner stops itself at the time limit; the 10 s more catch a child
     // that does not. The address-space cap is a backstop above the planner's
     // own memory limit, so a blow-up ends in bad_alloc here, not in the OOM killer.
-    const bench::ChildOutcome out = bench::run_in_child(
-        [&] { return solve_job(job, s); }, s.time_limit + 10.0, s.memory_limit_mb + 2048);
+    const bench::ChildOutcome out =
+        bench::run_in_child([&] { return solve_job(job, s); }, s.time_limit + 10.0, s.memory_limit_mb + 2048);
     row.seconds = out.wall_seconds;
-    if (out.exited && out.exit_code == 0 && !out.output.empty()) read_record(out.output, row);
-    else row.status = bench::describe_end(out);
+    if (out.exited && out.exit_code == 0 && !out.output.empty())
+        read_record(out.output, row);
+    else
+        row.status = bench::describe_end(out);
     return row;
 }
 
@@ -341,7 +347,8 @@ Figures figures(const std::vector<Row>& rows, const PopfTable& popf) {
         f.popf_solved += p && p->solved;
         f.returned += r.valid.has_value();
         f.valid += r.solved();
-        if (theirs && !r.solved()) f.missed.push_back(r.job.domain + " " + r.job.problem + " (" + r.status + ")");
+        if (theirs && !r.solved())
+            f.missed.push_back(r.job.domain + " " + r.job.problem + " (" + r.status + ")");
         if (!theirs && r.solved()) ++f.only_ours;
         if (!theirs || !r.solved()) continue;
         ++f.common;
@@ -357,17 +364,18 @@ void write_summary(std::ostream& os, const Figures& f) {
     const double ours = median(f.our_times), first = median(f.our_first), theirs = median(f.popf_times);
     os << "- Coverage: ours " << f.ours << "/" << f.total << " (" << percent(f.ours, f.total) << "), POPF "
        << f.popf_valid << "/" << f.total << " valid (" << percent(f.popf_valid, f.total) << "; "
-       << f.popf_solved << " returned a plan); solved by us and not validly by POPF: " << f.only_ours << ".\n";
+       << f.popf_solved << " returned a plan); solved by us and not validly by POPF: " << f.only_ours
+       << ".\n";
     os << "- POPF solves validly, we do not: " << f.missed.size() << (f.missed.empty() ? "" : ":");
     for (size_t i = 0; i < f.missed.size(); ++i) os << (i ? ", " : " ") << f.missed[i];
-    os << "\n- Solved by both: " << f.common << "; median wall time ours " << fixed(ours, 3) << " s (first plan "
-       << fixed(first, 3) << " s), POPF " << fixed(theirs, 3) << " s; ratio ours/POPF "
-       << (theirs > 0 ? fixed(ours / theirs, 2) : "-") << " (first plan: "
-       << (theirs > 0 ? fixed(first / theirs, 2) : "-") << ").\n";
+    os << "\n- Solved by both: " << f.common << "; median wall time ours " << fixed(ours, 3)
+       << " s (first plan " << fixed(first, 3) << " s), POPF " << fixed(theirs, 3) << " s; ratio ours/POPF "
+       << (theirs > 0 ? fixed(ours / theirs, 2) : "-")
+       << " (first plan: " << (theirs > 0 ? fixed(first / theirs, 2) : "-") << ").\n";
     os << "- Makespan no worse than POPF's (+0.001): " << f.no_worse << "/" << f.common << " ("
        << percent(f.no_worse, f.common) << ").\n";
-    os << "- Validity: " << f.valid << "/" << f.returned << " returned plans valid (" << percent(f.valid, f.returned)
-       << ").\n";
+    os << "- Validity: " << f.valid << "/" << f.returned << " returned plans valid ("
+       << percent(f.valid, f.returned) << ").\n";
 }
 
 // The targets hold for POPF's own settings; under others they are a hint only.
@@ -377,8 +385,10 @@ void write_targets(std::ostream& os, const Figures& f, const Settings& s) {
     const double ours = median(f.our_times), theirs = median(f.popf_times);
     const double whole = f.total ? static_cast<double>(f.ours) / static_cast<double>(f.total) : 0.0;
     const double quality = f.common ? static_cast<double>(f.no_worse) / static_cast<double>(f.common) : 0.0;
-    os << "\nTargets of issue 3" << (official(s) ? "" : " (set for 60 s and the first 5 problems of every "
-                                                       "domain, as POPF ran; indicative only here)")
+    os << "\nTargets of issue 3"
+       << (official(s) ? ""
+                       : " (set for 60 s and the first 5 problems of every "
+                         "domain, as POPF ran; indicative only here)")
        << ":\n\n"
        << "- every problem POPF solves validly: " << met(f.missed.empty()) << "\n"
        << "- at least 90 % of the whole set: " << met(whole >= 0.9) << "\n"
@@ -405,9 +415,9 @@ void write_exam_targets(std::ostream& os, const std::vector<Row>& rows) {
         if (r.job.domain != "exam_reminder") continue;
         const double limit = r.job.problem == "100" ? 1.0 : r.job.problem == "200" ? 10.0 : 0.0;
         if (limit > 0)
-            os << "- " << r.job.problem << " rooms under " << fixed(limit, 0) << " s: "
-               << met(r.solved() && r.seconds < limit) << " (wall " << fixed(r.seconds, 2) << " s, first plan "
-               << opt(r.first_plan, 2) << " s)\n";
+            os << "- " << r.job.problem << " rooms under " << fixed(limit, 0)
+               << " s: " << met(r.solved() && r.seconds < limit) << " (wall " << fixed(r.seconds, 2)
+               << " s, first plan " << opt(r.first_plan, 2) << " s)\n";
     }
 }
 
@@ -428,14 +438,14 @@ std::string first_value(const std::string& file, const std::string& key) {
 std::string machine() {
     const std::string mem = first_value("/proc/meminfo", "MemTotal");  // "24000000 kB"
     double kb = 0.0;
-    const std::string gib = pddl::parse_number(mem.substr(0, mem.find(' ')), kb) ? fixed(kb / 1048576.0, 1) + " GiB"
-                                                                                : mem;
+    const std::string gib =
+        pddl::parse_number(mem.substr(0, mem.find(' ')), kb) ? fixed(kb / 1048576.0, 1) + " GiB" : mem;
     double load[3] = {0, 0, 0};
     const int n = ::getloadavg(load, 3);
     return std::to_string(::sysconf(_SC_NPROCESSORS_ONLN)) + " cores (nproc), " +
            first_value("/proc/cpuinfo", "model name") + ", " + gib + " memory" +
-           (n == 3 ? ", load average " + fixed(load[0], 2) + " " + fixed(load[1], 2) + " " + fixed(load[2], 2) +
-                         " at the start"
+           (n == 3 ? ", load average " + fixed(load[0], 2) + " " + fixed(load[1], 2) + " " +
+                         fixed(load[2], 2) + " at the start"
                    : "");
 }
 
@@ -456,9 +466,11 @@ struct Report {
 };
 
 void write_settings(std::ostream& os, const Settings& s, const Report& r) {
-    os << "Produced by `plansim-bench-planner` on " << r.started << " with\n\n    " << s.command_line << "\n\n"
+    os << "Produced by `plansim-bench-planner` on " << r.started << " with\n\n    " << s.command_line
+       << "\n\n"
        << "Machine: " << r.machine << ".\n\n"
-       << "Each problem ran in its own child process: " << fixed(s.time_limit, 0) << " s time limit (the child is "
+       << "Each problem ran in its own child process: " << fixed(s.time_limit, 0)
+       << " s time limit (the child is "
        << "killed 10 s after), " << s.memory_limit_mb << " MB memory limit, seed " << s.seed << ", anytime "
        << (s.no_anytime ? "off" : "on") << ". *s* is the child's wall time (parsing, grounding, search and "
        << "improvement), *first plan s* when the first plan came; *valid* is our validator's verdict on the "
@@ -484,7 +496,8 @@ void write_report(const Settings& s, const Report& r) {
         write_targets(os, f, s);
         write_unsolved(os, r.benchmark);
     }
-    os << "\n## Exam reminder, scaled\n\nGenerated by `planning/scenario/exam_reminder` (seed " << s.seed << ").\n\n";
+    os << "\n## Exam reminder, scaled\n\nGenerated by `planning/scenario/exam_reminder` (seed " << s.seed
+       << ").\n\n";
     exam_header(os);
     for (const Row& row : r.exam) exam_row(os, row);
     write_exam_targets(os, r.exam);
@@ -495,14 +508,19 @@ void write_report(const Settings& s, const Report& r) {
 void add_options(CLI::App& app, Settings& s) {
     app.add_option("--benchmarks", s.benchmarks, "The benchmark collection")->capture_default_str();
     app.add_option("--domains", s.domains, "Domains to run, comma-separated (default: all)")->delimiter(',');
-    app.add_option("--first", s.first, "The first N problems of each domain")->capture_default_str()
+    app.add_option("--first", s.first, "The first N problems of each domain")
+        ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
-    app.add_option("--time-limit", s.time_limit, "Seconds per problem")->capture_default_str()
+    app.add_option("--time-limit", s.time_limit, "Seconds per problem")
+        ->capture_default_str()
         ->check(CLI::PositiveNumber);
     app.add_option("--memory-limit", s.memory_limit_mb, "MB per problem")->capture_default_str();
-    app.add_option("--exam-rooms", s.exam_rooms, "Exam-reminder sizes, comma-separated")->delimiter(',')
-        ->capture_default_str()->check(CLI::PositiveNumber);
-    app.add_flag("--exam-distance", s.exam_distance, "Also run the campus (distance) variant of the exam reminder");
+    app.add_option("--exam-rooms", s.exam_rooms, "Exam-reminder sizes, comma-separated")
+        ->delimiter(',')
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    app.add_flag("--exam-distance", s.exam_distance,
+                 "Also run the campus (distance) variant of the exam reminder");
     app.add_flag("--no-exam", s.no_exam, "Skip the exam-reminder rows");
     app.add_flag("--no-anytime", s.no_anytime, "Stop at the first plan instead of improving it");
     app.add_option("--seed", s.seed, "Planner and campus seed")->capture_default_str();
@@ -514,8 +532,10 @@ std::vector<Row> run_all(const std::vector<Job>& jobs, const Settings& s, const 
     std::vector<Row> rows;
     for (const Job& job : jobs) {
         rows.push_back(run_job(job, s));
-        if (popf) benchmark_row(std::cout, rows.back(), *popf);
-        else exam_row(std::cout, rows.back());
+        if (popf)
+            benchmark_row(std::cout, rows.back(), *popf);
+        else
+            exam_row(std::cout, rows.back());
         std::cout.flush();
     }
     return rows;
@@ -535,7 +555,8 @@ int run_bench(Settings& s) {
         write_summary(std::cout, f);
         write_targets(std::cout, f, s);
     } else {
-        std::cout << "The benchmark set is absent (" << s.benchmarks << "): only the exam-reminder rows run.\n";
+        std::cout << "The benchmark set is absent (" << s.benchmarks
+                  << "): only the exam-reminder rows run.\n";
     }
     if (!s.no_exam) {
         std::cout << "\n";

@@ -57,7 +57,9 @@ TEST(HttpService, HealthAndTheOpenApiDocument) {
 TEST(HttpService, TheDocumentsStatusesAreTheLoopsStatuses) {
     std::vector<std::string> ours;
     for (mission::MissionStatus s : mission::kMissionStatuses) ours.emplace_back(to_string(s));
-    EXPECT_EQ(openapi().json()["components"]["schemas"]["MissionStatus"]["enum"].get<std::vector<std::string>>(), ours);
+    EXPECT_EQ(
+        openapi().json()["components"]["schemas"]["MissionStatus"]["enum"].get<std::vector<std::string>>(),
+        ours);
 }
 
 TEST(HttpService, UnknownPathIs404AndWrongMethodIs405WithAllow) {
@@ -109,7 +111,9 @@ TEST(HttpPlanning, ValidateNamesTheFirstFault) {
 
 TEST(HttpPlanning, BadRequestsGetTheRightStatusAndNameTheField) {
     json req = exam_problem();
-    req["problem"] = "(define (problem p) (:domain exam_reminder)\n  (:objects kenny - robot)\n  (:init (robot_at kenny nowhere)) (:goal (and)))";
+    req["problem"] =
+        "(define (problem p) (:domain exam_reminder)\n  (:objects kenny - robot)\n  (:init (robot_at kenny "
+        "nowhere)) (:goal (and)))";
     Response pddl_bad = post("/plan", req);
     EXPECT_EQ(pddl_bad.status, 422) << pddl_bad.body;
     EXPECT_EQ(pddl_bad.json()["error"]["item"], "problem");
@@ -130,7 +134,8 @@ TEST(HttpPlanning, BadRequestsGetTheRightStatusAndNameTheField) {
     EXPECT_EQ(limit.status, 400);
     EXPECT_EQ(limit.json()["error"]["field"], "time_limit_s");
 
-    Response not_json = checked("POST", "/plan", shared().curl("/plan", {"-H", "Content-Type: application/json", "-d", "{nope"}));
+    Response not_json = checked(
+        "POST", "/plan", shared().curl("/plan", {"-H", "Content-Type: application/json", "-d", "{nope"}));
     EXPECT_EQ(not_json.status, 400);
     EXPECT_EQ(not_json.json()["error"]["code"], "invalid_json");
 
@@ -234,11 +239,13 @@ TEST(HttpMissions, TheEventStreamDeliversEveryEventThenEnds) {
     expect_conforms("GET", "/missions/" + id + "/events", stream);
     ASSERT_EQ(stream.status, 200);
     EXPECT_NE(stream.header("content-type").find("text/event-stream"), std::string::npos);
-    EXPECT_NE(stream.body.find("id: 0\nevent: status_changed\n"), std::string::npos) << stream.body.substr(0, 300);
+    EXPECT_NE(stream.body.find("id: 0\nevent: status_changed\n"), std::string::npos)
+        << stream.body.substr(0, 300);
     EXPECT_NE(stream.body.find("event: mission_finished"), std::string::npos);
     EXPECT_NE(stream.body.find("event: end\ndata: {\"status\":\"succeeded\"}"), std::string::npos);
     // Resuming after the last event gives only the end.
-    Response rest = shared().get("/missions/" + id + "/events?stream=true", {"-N", "-H", "Last-Event-ID: 100000"});
+    Response rest =
+        shared().get("/missions/" + id + "/events?stream=true", {"-N", "-H", "Last-Event-ID: 100000"});
     EXPECT_EQ(rest.body.find("id: "), std::string::npos);
 }
 
@@ -249,7 +256,8 @@ TEST(HttpMissions, SpecErrorsNameTheField) {
     Response world = post("/missions", {{"world", "atlantis"}});
     EXPECT_EQ(world.status, 400);
     EXPECT_EQ(world.json()["error"]["field"], "world");
-    Response goal = post("/missions", {{"world", "exam_symbolic"}, {"goals", {"(visited wp1)", "(visited wp99)"}}});
+    Response goal =
+        post("/missions", {{"world", "exam_symbolic"}, {"goals", {"(visited wp1)", "(visited wp99)"}}});
     EXPECT_EQ(goal.status, 422) << goal.body;
     EXPECT_EQ(goal.json()["error"]["field"], "goals[1]");
     EXPECT_EQ(goal.json()["error"]["item"], "goals[1]");
@@ -258,7 +266,8 @@ TEST(HttpMissions, SpecErrorsNameTheField) {
     Response time = post("/missions", {{"world", "exam_symbolic"}, {"planner", {{"time_limit_s", 1e6}}}});
     EXPECT_EQ(time.status, 400);
     EXPECT_EQ(time.json()["error"]["field"], "planner.time_limit_s");
-    Response command = post("/missions", {{"world", "exam_symbolic"}, {"planner", {{"command", "popf {domain} {problem}"}}}});
+    Response command = post(
+        "/missions", {{"world", "exam_symbolic"}, {"planner", {{"command", "popf {domain} {problem}"}}}});
     EXPECT_EQ(command.status, 400);
     EXPECT_EQ(command.json()["error"]["field"], "planner.command");
     EXPECT_EQ(get("/missions/m999999").status, 404);
@@ -281,8 +290,8 @@ TEST(HttpSecurity, ATokenGuardsEverythingButHealth) {
 }
 
 TEST(HttpSecurity, ANonLoopbackAddressWithoutATokenIsRefused) {
-    int rc = run({std::string(PLANSIM_BINARY_DIR) + "/server/plansim-server", "--host", "0.0.0.0",
-                  "--port", "0", "--data", (fs::path(PLANSIM_BINARY_DIR) / "test-artifacts/http/open").string(),
+    int rc = run({std::string(PLANSIM_BINARY_DIR) + "/server/plansim-server", "--host", "0.0.0.0", "--port",
+                  "0", "--data", (fs::path(PLANSIM_BINARY_DIR) / "test-artifacts/http/open").string(),
                   "--log-level", "error"});
     EXPECT_EQ(rc, 1);
 }

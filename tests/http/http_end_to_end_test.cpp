@@ -26,13 +26,19 @@ double ffprobe_duration(const fs::path& video) {
 TEST(HttpEndToEnd, TheExamReminderOnTheCampusGivesAVideoAndSnapshots) {
     ServerProcess s("end_to_end");
     const double speed = 8, fps = 5;
-    Response created = s.post("/missions", {{"render", {{"video", true}, {"fps", fps}, {"playback_speed", speed},
-                                                        {"width", 320}, {"height", 240}, {"snapshot_every_s", 60}}}});
+    Response created = s.post("/missions", {{"render",
+                                             {{"video", true},
+                                              {"fps", fps},
+                                              {"playback_speed", speed},
+                                              {"width", 320},
+                                              {"height", 240},
+                                              {"snapshot_every_s", 60}}}});
     expect_conforms("POST", "/missions", created);
     ASSERT_EQ(created.status, 202) << created.body;
     std::string id = created.json()["id"];
 
-    Response stream = s.get("/missions/" + id + "/events", {"-N", "--max-time", "600", "-H", "Accept: text/event-stream"});
+    Response stream =
+        s.get("/missions/" + id + "/events", {"-N", "--max-time", "600", "-H", "Accept: text/event-stream"});
     ASSERT_NE(stream.body.find("event: mission_finished"), std::string::npos) << stream.body.substr(0, 500);
     json mission = s.get("/missions/" + id).json();
     ASSERT_EQ(mission["status"], "succeeded") << mission.dump();

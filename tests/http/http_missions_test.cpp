@@ -91,7 +91,8 @@ TEST(HttpRunningMission, KnowledgeBaseServicesFaultsQueueAndCancel) {
 
     // A symbolic world has no simulation to put a fault in, and a mission
     // whose spec asks for no video or snapshots renders nothing: both say so.
-    Response fault = s.post("/missions/" + a + "/faults", {{"type", "block_path"}, {"from", "wp1"}, {"to", "wp2"}});
+    Response fault =
+        s.post("/missions/" + a + "/faults", {{"type", "block_path"}, {"from", "wp1"}, {"to", "wp2"}});
     expect_conforms("POST", "/missions/" + a + "/faults", fault);
     EXPECT_EQ(fault.status, 400) << fault.body;
     EXPECT_EQ(s.post("/missions/" + a + "/faults", {{"type", "earthquake"}}).status, 400);

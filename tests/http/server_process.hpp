@@ -10,6 +10,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -20,7 +22,6 @@
 #include <thread>
 #include <vector>
 
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "tests/http/free_port.hpp"
@@ -68,7 +69,8 @@ public:
     // `extra` flags after the defaults (free port, own data folder, the test worlds).
     // The folder is per process too: ctest -j runs the cases of one file at once.
     explicit ServerProcess(const std::string& name, std::vector<std::string> extra = {})
-        : dir_(fs::path(PLANSIM_BINARY_DIR) / "test-artifacts/http" / (name + "-" + std::to_string(getpid()))),
+        : dir_(fs::path(PLANSIM_BINARY_DIR) / "test-artifacts/http" /
+               (name + "-" + std::to_string(getpid()))),
           extra_(std::move(extra)) {
         fs::remove_all(dir_);
         fs::create_directories(dir_);
@@ -82,10 +84,16 @@ public:
     void start() {
         port_ = free_port();
         std::vector<std::string> argv = {std::string(PLANSIM_BINARY_DIR) + "/server/plansim-server",
-                                         "--port", std::to_string(port_), "--data", (dir_ / "data").string(),
-                                         "--worlds", std::string(PLANSIM_SOURCE_DIR) + "/assets/worlds",
-                                         "--worlds", std::string(PLANSIM_SOURCE_DIR) + "/tests/mission/worlds",
-                                         "--log-level", "warn"};
+                                         "--port",
+                                         std::to_string(port_),
+                                         "--data",
+                                         (dir_ / "data").string(),
+                                         "--worlds",
+                                         std::string(PLANSIM_SOURCE_DIR) + "/assets/worlds",
+                                         "--worlds",
+                                         std::string(PLANSIM_SOURCE_DIR) + "/tests/mission/worlds",
+                                         "--log-level",
+                                         "warn"};
         argv.insert(argv.end(), extra_.begin(), extra_.end());
         std::vector<char*> args;
         for (auto& a : argv) args.push_back(a.data());
@@ -124,8 +132,8 @@ public:
     Response curl(const std::string& path, std::vector<std::string> args = {}) const {
         static int counter = 0;
         fs::path base = dir_ / ("curl" + std::to_string(++counter));
-        std::vector<std::string> argv = {"curl", "-s", "-o", base.string() + ".body", "-D",
-                                         base.string() + ".head", "--max-time", "60"};
+        std::vector<std::string> argv = {
+            "curl", "-s", "-o", base.string() + ".body", "-D", base.string() + ".head", "--max-time", "60"};
         argv.insert(argv.end(), args.begin(), args.end());
         argv.push_back(url(path));
         run(argv);
@@ -172,8 +180,8 @@ private:
 
 // The document the server serves, to check responses against.
 inline const web_api::OpenApiDocument& openapi() {
-    static const web_api::OpenApiDocument doc(nlohmann::json::parse(
-        read_file(fs::path(PLANSIM_SOURCE_DIR) / "web_api/openapi.json")));
+    static const web_api::OpenApiDocument doc(
+        nlohmann::json::parse(read_file(fs::path(PLANSIM_SOURCE_DIR) / "web_api/openapi.json")));
     return doc;
 }
 

@@ -24,7 +24,8 @@ std::vector<std::string> domains() {
     std::vector<std::string> out;
     if (fs::is_directory(kBenchmarks))
         for (const auto& entry : fs::directory_iterator(kBenchmarks))
-            if (fs::is_regular_file(entry.path() / "p01.pddl")) out.push_back(entry.path().filename().string());
+            if (fs::is_regular_file(entry.path() / "p01.pddl"))
+                out.push_back(entry.path().filename().string());
     std::sort(out.begin(), out.end());
     if (out.empty()) out.push_back("");  // one case, which skips
     return out;
@@ -39,7 +40,8 @@ struct Outcome {
 
 Outcome run_benchmark(const std::string& name, MissionSpec spec, const fs::path& world) {
     const fs::path dir = kBenchmarks / name;
-    const fs::path domain = fs::exists(dir / "domain-p01.pddl") ? dir / "domain-p01.pddl" : dir / "domain.pddl";
+    const fs::path domain =
+        fs::exists(dir / "domain-p01.pddl") ? dir / "domain-p01.pddl" : dir / "domain.pddl";
     spec.world = world.filename().string();
     spec.domain = testing::read_file(domain);
     spec.problem = testing::read_file(dir / "p01.pddl");
@@ -58,7 +60,8 @@ Outcome run_benchmark(const std::string& name, MissionSpec spec, const fs::path&
     for (const nlohmann::json& p : out.plans) {
         if (!p.contains("plan_text")) continue;
         const pddl::Problem problem = pddl::parse_problem(p["problem_pddl"].get<std::string>(), "problem", d);
-        const auto v = validation::validate(d, problem, plan::parse_plan(p["plan_text"].get<std::string>(), "plan"));
+        const auto v =
+            validation::validate(d, problem, plan::parse_plan(p["plan_text"].get<std::string>(), "plan"));
         EXPECT_TRUE(v.valid) << name << " plan " << p["index"] << ": " << v.reason;
     }
     return out;

@@ -3,8 +3,8 @@
 // pocketsphinx recognition.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <atomic>
+#include <cmath>
 #include <functional>
 #include <thread>
 
@@ -55,8 +55,10 @@ void run_campus(const nlohmann::json& body, const std::string& name, CampusRun& 
         pddl::read_domain_file(std::string(PLANSIM_SOURCE_DIR) + "/pddl/exam_reminder/domain_distance.pddl");
     for (const nlohmann::json& p : out.plans) {
         if (!p.contains("plan_text")) continue;
-        const pddl::Problem problem = pddl::parse_problem(p["problem_pddl"].get<std::string>(), "problem", domain);
-        const auto v = validation::validate(domain, problem, plan::parse_plan(p["plan_text"].get<std::string>(), "plan"));
+        const pddl::Problem problem =
+            pddl::parse_problem(p["problem_pddl"].get<std::string>(), "problem", domain);
+        const auto v = validation::validate(domain, problem,
+                                            plan::parse_plan(p["plan_text"].get<std::string>(), "plan"));
         EXPECT_TRUE(v.valid) << "plan " << p["index"] << ": " << v.reason;
     }
 }
@@ -179,7 +181,8 @@ TEST(CampusScenario, SnapshotOnRequestWhileRunning) {
 
 bool removed_by_controller(const CampusRun& r, const std::string& fact) {
     for (const MissionEvent& e : r.sink.of_type("fact_removed"))
-        if (e.data["fact"] == fact && e.data["source"].get<std::string>().find("learned") != std::string::npos)
+        if (e.data["fact"] == fact &&
+            e.data["source"].get<std::string>().find("learned") != std::string::npos)
             return true;
     return false;
 }
@@ -190,11 +193,14 @@ bool removed_by_controller(const CampusRun& r, const std::string& fact) {
 // re-plan goes round by wp4.
 TEST(CampusScenario, BlockedCorridorIsDrivenRound) {
     CampusRun r;
-    run_campus(nlohmann::json::parse(R"({"faults": [{"at": 1, "type": "block_path", "from": "wp2", "to": "wp3"}]})"),
-               "campus_blocked", r);
+    run_campus(
+        nlohmann::json::parse(R"({"faults": [{"at": 1, "type": "block_path", "from": "wp2", "to": "wp3"}]})"),
+        "campus_blocked", r);
     ASSERT_FALSE(r.plans.empty());
-    ASSERT_NE(r.plans[0].value("plan_text", std::string()).find("(goto_waypoint kenny wp2 wp3)"), std::string::npos)
-        << "the scenario needs a first plan through the east corridor:\n" << r.plans[0].value("plan_text", std::string());
+    ASSERT_NE(r.plans[0].value("plan_text", std::string()).find("(goto_waypoint kenny wp2 wp3)"),
+              std::string::npos)
+        << "the scenario needs a first plan through the east corridor:\n"
+        << r.plans[0].value("plan_text", std::string());
     ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason << "\n" << r.trouble();
     bool blocked = false;
     for (const MissionEvent& e : r.sink.of_type("action_failed"))
@@ -225,11 +231,13 @@ TEST(CampusScenario, NoWayRoundFailsWithTheReason) {
 // the re-plan retries it; once the room is quiet again, it is heard.
 TEST(CampusScenario, NoisyRoomIsNotifiedAgainOnceQuiet) {
     CampusRun r;
-    run_campus(nlohmann::json::parse(R"({"faults": [{"id": "loud", "at": 0, "type": "noise", "waypoint": "wp3", "snr_db": -5}]})"),
-               "campus_noisy", r, [](MissionRun& run, const MissionEvent& e) {
-                   if (e.type == "action_failed" && e.data["action"] == "(notify_waypoint kenny wp3)")
-                       run.inject_fault(sim::faults::clear("loud"));
-               });
+    run_campus(
+        nlohmann::json::parse(
+            R"({"faults": [{"id": "loud", "at": 0, "type": "noise", "waypoint": "wp3", "snr_db": -5}]})"),
+        "campus_noisy", r, [](MissionRun& run, const MissionEvent& e) {
+            if (e.type == "action_failed" && e.data["action"] == "(notify_waypoint kenny wp3)")
+                run.inject_fault(sim::faults::clear("loud"));
+        });
     ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason << "\n" << r.trouble();
     const auto failed = r.sink.of_type("action_failed");
     ASSERT_EQ(failed.size(), 1u) << r.trouble();

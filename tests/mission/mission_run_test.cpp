@@ -1,5 +1,7 @@
 // MissionRun end to end with symbolic controllers: the loop on the sim clock,
 // against the exam-reminder domain with distances and real planner runs.
+#include "server/mission/mission_run.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,7 +10,6 @@
 #include "planning/pddl/parser.hpp"
 #include "planning/plan/plan.hpp"
 #include "planning/validation/validator.hpp"
-#include "server/mission/mission_run.hpp"
 #include "tests/mission/mission_test_support.hpp"
 
 namespace plansim::mission {
@@ -24,12 +25,13 @@ MissionSpec exam_spec() {
 
 // Every plan the mission made is valid for the problem it was made from.
 void expect_plans_valid(const MissionRun& run) {
-    const std::string domain_text =
-        testing::read_file(std::filesystem::path(PLANSIM_SOURCE_DIR) / "pddl/exam_reminder/domain_distance.pddl");
+    const std::string domain_text = testing::read_file(std::filesystem::path(PLANSIM_SOURCE_DIR) /
+                                                       "pddl/exam_reminder/domain_distance.pddl");
     const pddl::Domain domain = pddl::parse_domain(domain_text, "domain");
     for (const nlohmann::json& p : run.plans()) {
         if (!p.contains("plan_text")) continue;
-        const pddl::Problem problem = pddl::parse_problem(p["problem_pddl"].get<std::string>(), "problem", domain);
+        const pddl::Problem problem =
+            pddl::parse_problem(p["problem_pddl"].get<std::string>(), "problem", domain);
         const plan::Plan plan = plan::parse_plan(p["plan_text"].get<std::string>(), "plan");
         const auto v = validation::validate(domain, problem, plan);
         EXPECT_TRUE(v.valid) << "plan " << p["index"] << ": " << v.reason;
@@ -44,7 +46,8 @@ TEST(MissionRun, ExamReminderSucceedsWithEveryRoomNotified) {
     EXPECT_EQ(outcome.replans, 0);
     for (int i = 1; i <= 5; ++i)
         EXPECT_TRUE(run.with_knowledge_base([&](auto& kb) {
-            return kb.query_state(std::vector<std::string>{"(notified wp" + std::to_string(i) + ")"}).all_true;
+            return kb.query_state(std::vector<std::string>{"(notified wp" + std::to_string(i) + ")"})
+                .all_true;
         }));
     const auto plans = run.plans();
     ASSERT_EQ(plans.size(), 1u);
@@ -186,15 +189,19 @@ TEST(Dispatcher, CancelsAnActionThatOverrunsItsPlannedDuration) {
     MissionSpec spec = two_spec();
     spec.overrun_fraction = 0.2;
     spec.max_replans = 10;
-    MissionRun run(spec,
-                   testing::make_world("overrun", {{"controllers", {{"*", {{"type", "symbolic"}, {"duration_spread", 1.0}}}}}}),
-                   testing::artifact_dir("overrun"), sink);
+    MissionRun run(
+        spec,
+        testing::make_world("overrun",
+                            {{"controllers", {{"*", {{"type", "symbolic"}, {"duration_spread", 1.0}}}}}}),
+        testing::artifact_dir("overrun"), sink);
     const MissionOutcome outcome = run.run({});
     const auto cancelled = sink.of_type("action_cancelled");
     ASSERT_FALSE(cancelled.empty());
     for (const MissionEvent& e : cancelled) {
-        EXPECT_NE(e.data["reason"].get<std::string>().find("ran past its planned duration of 5 s by more than 20%"),
-                  std::string::npos) << e.data.dump();
+        EXPECT_NE(
+            e.data["reason"].get<std::string>().find("ran past its planned duration of 5 s by more than 20%"),
+            std::string::npos)
+            << e.data.dump();
         // Cancelled exactly when 5 s * 1.2 had passed since its dispatch.
         for (const MissionEvent& d : sink.of_type("action_dispatched"))
             if (d.data["id"] == e.data["id"]) {
@@ -208,7 +215,8 @@ TEST(Dispatcher, CancelsAnActionThatOverrunsItsPlannedDuration) {
 }
 
 nlohmann::json flaky_notify() {
-    return {{"notify_waypoint", {{"type", "symbolic"}, {"failure_probability", 0.5}}}, {"*", {{"type", "symbolic"}}}};
+    return {{"notify_waypoint", {{"type", "symbolic"}, {"failure_probability", 0.5}}},
+            {"*", {{"type", "symbolic"}}}};
 }
 
 TEST(Replanning, OnFailureReplansAfterAFailedAction) {
@@ -228,12 +236,13 @@ TEST(Replanning, OnFailureReplansAfterAFailedAction) {
     }
     // Each re-plan starts from the knowledge base as it is: the rooms notified
     // before the failure are facts of its initial state.
-    const pddl::Domain domain = pddl::read_domain_file(std::string(PLANSIM_SOURCE_DIR) +
-                                                       "/pddl/exam_reminder/domain_distance.pddl");
+    const pddl::Domain domain =
+        pddl::read_domain_file(std::string(PLANSIM_SOURCE_DIR) + "/pddl/exam_reminder/domain_distance.pddl");
     for (const nlohmann::json& p : run.plans()) {
         if (p["index"].get<int>() == 0) continue;
         EXPECT_NE(p["cause"].get<std::string>().find("action_failed (notify_waypoint"), std::string::npos);
-        const pddl::Problem problem = pddl::parse_problem(p["problem_pddl"].get<std::string>(), "problem", domain);
+        const pddl::Problem problem =
+            pddl::parse_problem(p["problem_pddl"].get<std::string>(), "problem", domain);
         const auto notified = std::count_if(problem.init.begin(), problem.init.end(),
                                             [](const pddl::Atom& a) { return a.name == "notified"; });
         long before = 0;
@@ -262,10 +271,11 @@ TEST(Replanning, TheReplanLimitEndsAHopelessMission) {
     RecordingSink sink;
     MissionSpec spec = exam_spec();
     spec.max_replans = 2;
-    MissionRun run(spec,
-                   exam_world("hopeless", {{"notify_waypoint", {{"type", "symbolic"}, {"failure_probability", 1.0}}},
-                                           {"*", {{"type", "symbolic"}}}}),
-                   testing::artifact_dir("limit"), sink);
+    MissionRun run(
+        spec,
+        exam_world("hopeless", {{"notify_waypoint", {{"type", "symbolic"}, {"failure_probability", 1.0}}},
+                                {"*", {{"type", "symbolic"}}}}),
+        testing::artifact_dir("limit"), sink);
     const MissionOutcome outcome = run.run({});
     EXPECT_EQ(outcome.status, MissionStatus::failed);
     EXPECT_EQ(outcome.replans, 2);
@@ -294,9 +304,8 @@ void run_with_corridor_closed(ReplanStrategy strategy, ExogenousRun& out) {
             out.closed = step_args(e.data["plan"].get<std::string>(), "goto_waypoint", 1);
         if (e.type == "action_achieved" && !posted) {
             posted = true;
-            run.with_knowledge_base([&](auto& kb) {
-                kb.remove_fact("(connected " + out.closed[1] + " " + out.closed[2] + ")");
-            });
+            run.with_knowledge_base(
+                [&](auto& kb) { kb.remove_fact("(connected " + out.closed[1] + " " + out.closed[2] + ")"); });
         }
     };
     out.outcome = run.run({});
@@ -342,10 +351,11 @@ TEST(MissionRun, SameSeedSameEventLog) {
         MissionSpec spec = exam_spec();
         spec.seed = seed;
         spec.max_replans = 20;
-        MissionRun run(spec,
-                       exam_world("seeded", {{"notify_waypoint", {{"type", "symbolic"}, {"failure_probability", 0.3}}},
-                                             {"*", {{"type", "symbolic"}, {"duration_spread", 0.2}}}}),
-                       testing::artifact_dir("seeded"), sink);
+        MissionRun run(
+            spec,
+            exam_world("seeded", {{"notify_waypoint", {{"type", "symbolic"}, {"failure_probability", 0.3}}},
+                                  {"*", {{"type", "symbolic"}, {"duration_spread", 0.2}}}}),
+            testing::artifact_dir("seeded"), sink);
         run.run({});
         EXPECT_EQ(comparable(sink.events()), comparable(run.events()));
         return comparable(sink.events());
@@ -414,7 +424,8 @@ TEST(MissionRun, BadInputNamesTheField) {
         EXPECT_GT(e.where()->column, 1);
     }
     MissionSpec broken = two_spec();
-    broken.domain = "(define (domain two) (:predicates (p ?x)) (:action a :parameters (?x) :precondition (q ?x)))";
+    broken.domain =
+        "(define (domain two) (:predicates (p ?x)) (:action a :parameters (?x) :precondition (q ?x)))";
     try {
         MissionRun run(broken, testing::test_world("symbolic"), testing::artifact_dir("bad"), sink);
         FAIL();
@@ -424,21 +435,26 @@ TEST(MissionRun, BadInputNamesTheField) {
         ASSERT_TRUE(e.where().has_value());
         EXPECT_EQ(e.where()->line, 1);
     }
-    EXPECT_THROW(MissionRun(exam_spec(), testing::make_world("navigating", {{"controllers", {{"goto_waypoint", {{"type", "navigate"}}}}},
-                                                                          {"domain", "pddl/exam_reminder/domain_distance.pddl"},
-                                                                          {"problem", "pddl/exam_reminder/problem_distance.pddl"}}),
+    EXPECT_THROW(MissionRun(exam_spec(),
+                            testing::make_world("navigating",
+                                                {{"controllers", {{"goto_waypoint", {{"type", "navigate"}}}}},
+                                                 {"domain", "pddl/exam_reminder/domain_distance.pddl"},
+                                                 {"problem", "pddl/exam_reminder/problem_distance.pddl"}}),
                             testing::artifact_dir("bad"), sink),
                  WorldError);
-    EXPECT_THROW(MissionRun(exam_spec(), testing::make_world("typo", {{"controllers", {{"*", {{"type", "symbolic"}, {"spread", 1}}}}},
-                                                                {"domain", "pddl/exam_reminder/domain_distance.pddl"},
-                                                                {"problem", "pddl/exam_reminder/problem_distance.pddl"}}),
+    EXPECT_THROW(MissionRun(exam_spec(),
+                            testing::make_world(
+                                "typo", {{"controllers", {{"*", {{"type", "symbolic"}, {"spread", 1}}}}},
+                                         {"domain", "pddl/exam_reminder/domain_distance.pddl"},
+                                         {"problem", "pddl/exam_reminder/problem_distance.pddl"}}),
                             testing::artifact_dir("bad"), sink),
                  WorldError);
 }
 
 TEST(MissionRun, PlansAndProblemsAreArtifacts) {
     RecordingSink sink;
-    MissionRun run(exam_spec(), testing::test_world("exam_symbolic"), testing::artifact_dir("artifacts"), sink);
+    MissionRun run(exam_spec(), testing::test_world("exam_symbolic"), testing::artifact_dir("artifacts"),
+                   sink);
     run.run({});
     std::vector<std::string> kinds;
     for (const Artifact& a : run.artifacts()) {

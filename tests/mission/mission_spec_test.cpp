@@ -1,7 +1,7 @@
 // parse_mission_spec: defaults, every field, and errors that name the field.
-#include <gtest/gtest.h>
-
 #include "server/mission/mission_spec.hpp"
+
+#include <gtest/gtest.h>
 
 namespace plansim::mission {
 namespace {
@@ -81,9 +81,11 @@ TEST(MissionSpec, ErrorsNameTheField) {
     EXPECT_EQ(error_field({{"faults", {{{"at", -1}, {"type", "noise"}}}}}), "faults[0].at");
     EXPECT_EQ(error_field({{"faults", {{{"type", "earthquake"}}}}}), "faults[0].type");
     // A field the fault's type does not take is a typo, not an extra.
-    EXPECT_EQ(error_field({{"faults", {{{"type", "close_door"}, {"door", "door3"}, {"dor", "door3"}}}}}), "faults[0].dor");
+    EXPECT_EQ(error_field({{"faults", {{{"type", "close_door"}, {"door", "door3"}, {"dor", "door3"}}}}}),
+              "faults[0].dor");
     EXPECT_EQ(error_field({{"faults", {{{"type", "noise"}, {"room", "room3"}}}}}), "faults[0].snr_db");
-    EXPECT_EQ(error_field({{"faults", {{{"type", "motor"}, {"wheel", "left"}, {"factor", 1.5}}}}}), "faults[0].factor");
+    EXPECT_EQ(error_field({{"faults", {{{"type", "motor"}, {"wheel", "left"}, {"factor", 1.5}}}}}),
+              "faults[0].factor");
     EXPECT_EQ(error_field({{"render", {{"fps", "ten"}}}}), "render.fps");
     EXPECT_EQ(error_field({{"render", {{"width", 1}}}}), "render.width");
     EXPECT_EQ(error_field({{"seed", -3}}), "seed");

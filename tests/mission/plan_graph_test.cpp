@@ -1,11 +1,12 @@
 // The esterel plan graph of real plans: nodes, duration, causal and
 // interference edges, and the JSON and DOT exports.
+#include "server/mission/plan_graph.hpp"
+
 #include <gtest/gtest.h>
 
 #include "planning/pddl/model.hpp"
 #include "planning/pddl/parser.hpp"
 #include "planning/plan/plan.hpp"
-#include "server/mission/plan_graph.hpp"
 
 namespace plansim::mission {
 namespace {
@@ -110,10 +111,12 @@ TEST(PlanGraph, ConcurrentActionsOfABenchmarkHaveNoFalseOrdering) {
         (:types r)
         (:predicates (ready ?x - r) (done ?x - r))
         (:durative-action work :parameters (?x - r) :duration (= ?duration 5)
-          :condition (at start (ready ?x)) :effect (at end (done ?x)))))", "two");
+          :condition (at start (ready ?x)) :effect (at end (done ?x)))))",
+                                                   "two");
     const pddl::Problem problem = pddl::parse_problem(R"(
       (define (problem p) (:domain two) (:objects a b - r)
-        (:init (ready a) (ready b)) (:goal (and (done a) (done b)))))", "p", domain);
+        (:init (ready a) (ready b)) (:goal (and (done a) (done b)))))",
+                                                      "p", domain);
     const plan::Plan plan = plan::parse_plan("0.000: (work a)  [5.000]\n0.000: (work b)  [5.000]\n", "plan");
     const PlanGraph g(domain, problem, plan);
     EXPECT_EQ(g.edges().size(), 2u);  // the two duration edges

@@ -1,11 +1,11 @@
 // The plansim command line as scripts see it: the built binary run on good and
 // bad inputs, its stdout, stderr and exit code checked (docs/architecture.md, "Command line").
-#include <gtest/gtest.h>
-
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
@@ -94,11 +94,12 @@ protected:
         return at > from;
     };
     std::size_t at = file.size();
-    const bool ok = err.rfind(file + ":", 0) == 0 && (++at, digits(at)) && at < err.size() && err[at++] == ':' &&
-                    digits(at) && err.compare(at, 2, ": ") == 0 && err.size() > at + 3 &&
+    const bool ok = err.rfind(file + ":", 0) == 0 && (++at, digits(at)) && at < err.size() &&
+                    err[at++] == ':' && digits(at) && err.compare(at, 2, ": ") == 0 && err.size() > at + 3 &&
                     err.find('\n') == err.size() - 1;
     if (ok) return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "stderr is not one line '" << file << ":LINE:COL: message': " << err;
+    return ::testing::AssertionFailure()
+           << "stderr is not one line '" << file << ":LINE:COL: message': " << err;
 }
 
 const std::string kPaperDomain = kScenario + "domain.pddl";
@@ -146,7 +147,8 @@ TEST_F(Cli, CheckNeedsADomainForAProblem) {
 }
 
 TEST_F(Cli, CheckReportsEveryBadFileWithItsLocation) {
-    const std::string bad_type = write("bad_type.pddl", "(define (domain x)\n  (:predicates (p ?a - foo)))\n");
+    const std::string bad_type =
+        write("bad_type.pddl", "(define (domain x)\n  (:predicates (p ?a - foo)))\n");
     const std::string unbalanced = write("unbalanced.pddl", "(define (domain x)\n  (:predicates (p ?a)\n");
     const std::string empty = write("empty.pddl", "");
     const std::string missing = (dir_ / "missing.pddl").string();
@@ -236,8 +238,8 @@ TEST_F(Cli, ValidateShowsWhatTheDistanceVariantFixes) {
     // of notify_waypoint, so it accepts that; the distance variant does not.
     const std::string objects = "(:objects wp0 wp1 wp2 - waypoint kenny - robot)\n";
     const std::string goal = "(:goal (notified wp1)))\n";
-    const std::string paper = write("paper.pddl", "(define (problem one_room) (:domain exam_reminder)\n" + objects +
-                                                      "(:init (robot_at kenny wp0))\n" + goal);
+    const std::string paper = write("paper.pddl", "(define (problem one_room) (:domain exam_reminder)\n" +
+                                                      objects + "(:init (robot_at kenny wp0))\n" + goal);
     const std::string distance =
         write("distance.pddl", "(define (problem one_room) (:domain exam_reminder_distance)\n" + objects +
                                    "(:init (robot_at kenny wp0) (= (speed kenny) 0.2)\n"
@@ -245,23 +247,26 @@ TEST_F(Cli, ValidateShowsWhatTheDistanceVariantFixes) {
                                    "  (= (distance wp0 wp1) 14) (= (distance wp1 wp2) 12))\n" +
                                    goal);
     Result r = run({"validate", kPaperDomain, paper,
-                    write("paper.plan", "0.000: (goto_waypoint kenny wp0 wp1)  [10.000]\n"
-                                        "10.001: (notify_waypoint kenny wp1)  [20.000]\n"
-                                        "10.002: (goto_waypoint kenny wp1 wp2)  [10.000]\n")});
+                    write("paper.plan",
+                          "0.000: (goto_waypoint kenny wp0 wp1)  [10.000]\n"
+                          "10.001: (notify_waypoint kenny wp1)  [20.000]\n"
+                          "10.002: (goto_waypoint kenny wp1 wp2)  [10.000]\n")});
     EXPECT_EQ(r.code, 0) << r.out << r.err;
     EXPECT_EQ(r.first_line(), "valid makespan=30.001");
     r = run({"validate", kDistanceDomain, distance,
-             write("distance.plan", "0.000: (goto_waypoint kenny wp0 wp1)  [70.000]\n"
-                                    "70.001: (notify_waypoint kenny wp1)  [20.000]\n"
-                                    "70.002: (goto_waypoint kenny wp1 wp2)  [60.000]\n")});
+             write("distance.plan",
+                   "0.000: (goto_waypoint kenny wp0 wp1)  [70.000]\n"
+                   "70.001: (notify_waypoint kenny wp1)  [20.000]\n"
+                   "70.002: (goto_waypoint kenny wp1 wp2)  [60.000]\n")});
     EXPECT_EQ(r.code, 1) << r.out << r.err;
     EXPECT_EQ(r.first_line().rfind("invalid: ", 0), 0u) << r.out;
     EXPECT_NE(r.out.find("robot_at"), std::string::npos) << r.out;
     // Staying until the notification ends is valid there.
     r = run({"validate", kDistanceDomain, distance,
-             write("stay.plan", "0.000: (goto_waypoint kenny wp0 wp1)  [70.000]\n"
-                                "70.001: (notify_waypoint kenny wp1)  [20.000]\n"
-                                "90.002: (goto_waypoint kenny wp1 wp2)  [60.000]\n")});
+             write("stay.plan",
+                   "0.000: (goto_waypoint kenny wp0 wp1)  [70.000]\n"
+                   "70.001: (notify_waypoint kenny wp1)  [20.000]\n"
+                   "90.002: (goto_waypoint kenny wp1 wp2)  [60.000]\n")});
     EXPECT_EQ(r.code, 0) << r.out << r.err;
     EXPECT_EQ(r.first_line(), "valid makespan=150.002");
 }
@@ -327,10 +332,10 @@ TEST_F(Cli, ValidateAgreesWithTheReferenceOnTheTurtlebotPlan) {
 // --- generate ------------------------------------------------------------------
 
 TEST_F(Cli, GenerateAppliesUpdatesInOrder) {
-    const Result r = run({"generate", kPaperDomain, kPaperProblem,
-                          "(remove-fact (robot_at kenny wp0)) (add-fact (robot_at kenny wp1))",
-                          "(add-fact (notified wp1))", "(add-instance wp6 waypoint)",
-                          "(add-goal (notified wp6))"});
+    const Result r =
+        run({"generate", kPaperDomain, kPaperProblem,
+             "(remove-fact (robot_at kenny wp0)) (add-fact (robot_at kenny wp1))",
+             "(add-fact (notified wp1))", "(add-instance wp6 waypoint)", "(add-goal (notified wp6))"});
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("wp5 wp6 - waypoint"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("(robot_at kenny wp1)"), std::string::npos);
@@ -343,7 +348,8 @@ TEST_F(Cli, GenerateAppliesUpdatesInOrder) {
     // The generated problem reads back with the domain.
     EXPECT_EQ(run({"check", kPaperDomain, write("generated.pddl", r.out)}).code, 0);
     // --all-goals keeps the achieved goal.
-    const Result all = run({"generate", "--all-goals", kPaperDomain, kPaperProblem, "(add-fact (notified wp1))"});
+    const Result all =
+        run({"generate", "--all-goals", kPaperDomain, kPaperProblem, "(add-fact (notified wp1))"});
     ASSERT_EQ(all.code, 0) << all.err;
     EXPECT_NE(all.out.find("(notified wp1)", all.out.find("(:goal")), std::string::npos) << all.out;
 }
@@ -361,21 +367,22 @@ TEST_F(Cli, GenerateWithoutUpdatesReproducesTheProblem) {
         for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
         return n;
     };
-    for (const char* what : {"(connected ", "(= (distance ", "(= (speed kenny) 0.2)", "(robot_at kenny wp0)",
-                             "(notified ", "wp0 wp1 wp2 wp3 wp4 wp5 - waypoint", "(:metric minimize (total-time))"})
+    for (const char* what :
+         {"(connected ", "(= (distance ", "(= (speed kenny) 0.2)", "(robot_at kenny wp0)", "(notified ",
+          "wp0 wp1 wp2 wp3 wp4 wp5 - waypoint", "(:metric minimize (total-time))"})
         EXPECT_EQ(count(printed, what), count(original, what)) << what << "\n" << printed;
 }
 
 TEST_F(Cli, GenerateRejectsUpdatesThatDoNotFit) {
     const std::vector<std::pair<std::string, std::string>> cases{
-        {"(add-fact (robot_at kenny wp9))", "update 1:1:27: "},       // unknown object
-        {"(add-fact (robot_at wp1 kenny))", "update 1:1:21: "},       // wrong type
-        {"(add-fact (robot_at kenny wp1)", "update 1:1:1: "},         // unbalanced
-        {"(frob)", "update 1:1:2: "},                                 // unknown update
-        {"(add-instance wp1 waypoint)", "update 1:1:1: "},            // duplicate
+        {"(add-fact (robot_at kenny wp9))", "update 1:1:27: "},  // unknown object
+        {"(add-fact (robot_at wp1 kenny))", "update 1:1:21: "},  // wrong type
+        {"(add-fact (robot_at kenny wp1)", "update 1:1:1: "},    // unbalanced
+        {"(frob)", "update 1:1:2: "},                            // unknown update
+        {"(add-instance wp1 waypoint)", "update 1:1:1: "},       // duplicate
         {"(add-goal (and (notified wp1) (notified wp7)))", "update 1:1:41: "},
-        {"(set-fluent (speed kenny) 1)", "update 1:1:"},              // no such function here
-        {"(add-fact)", "update 1:1:1: "},                             // arity of the update
+        {"(set-fluent (speed kenny) 1)", "update 1:1:"},  // no such function here
+        {"(add-fact)", "update 1:1:1: "},                 // arity of the update
     };
     for (const auto& [update, prefix] : cases) {
         const Result r = run({"generate", kPaperDomain, kPaperProblem, update});
@@ -384,7 +391,8 @@ TEST_F(Cli, GenerateRejectsUpdatesThatDoNotFit) {
         EXPECT_EQ(r.err.rfind(prefix, 0), 0u) << update << ": " << r.err;
     }
     // The error names the argument it is in.
-    const Result r = run({"generate", kPaperDomain, kPaperProblem, "(add-fact (visited wp1))", "(add-fact (x))"});
+    const Result r =
+        run({"generate", kPaperDomain, kPaperProblem, "(add-fact (visited wp1))", "(add-fact (x))"});
     EXPECT_EQ(r.code, 1);
     EXPECT_EQ(r.err.rfind("update 2:1:", 0), 0u) << r.err;
 }
@@ -412,8 +420,14 @@ TEST_F(Cli, HelpForEverySubcommand) {
 
 TEST_F(Cli, UsageErrorsExitTwo) {
     for (const auto& args : std::vector<std::vector<std::string>>{
-             {}, {"frobnicate"}, {"frobnicate", "--help"}, {"check"}, {"print"}, {"validate", kPaperDomain, kPaperProblem},
-             {"generate", kPaperDomain}, {"check", "--no-such-flag", kPaperDomain},
+             {},
+             {"frobnicate"},
+             {"frobnicate", "--help"},
+             {"check"},
+             {"print"},
+             {"validate", kPaperDomain, kPaperProblem},
+             {"generate", kPaperDomain},
+             {"check", "--no-such-flag", kPaperDomain},
              {"validate", "--tolerance", "-1", kPaperDomain, kPaperProblem, kScenario + "problem.plan"}}) {
         const Result r = run(args);
         EXPECT_EQ(r.code, 2) << (args.empty() ? "(none)" : args[0]);

@@ -26,8 +26,8 @@ const pddl::Domain& domain(bool distance) {
 }
 
 pddl::Problem generated(int rooms, bool distance, uint64_t seed = 1) {
-    return pddl::parse_problem(scenario::exam_reminder_problem(rooms, distance, seed),
-                               "generated.pddl", domain(distance));
+    return pddl::parse_problem(scenario::exam_reminder_problem(rooms, distance, seed), "generated.pddl",
+                               domain(distance));
 }
 
 std::vector<pddl::Atom> sorted(std::vector<pddl::Atom> atoms) {

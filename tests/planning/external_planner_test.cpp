@@ -2,11 +2,13 @@
 // own `plan` subcommand as a well-behaved planner, and shell commands that
 // misbehave the ways real planners do (hang, print nonsense, fail, print
 // several plans, print a lot, leave processes behind).
-#include <gtest/gtest.h>
+#include "planning/planner/external_planner.hpp"
 
 #include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
@@ -20,7 +22,6 @@
 
 #include "planning/pddl/parser.hpp"
 #include "planning/plan/plan.hpp"
-#include "planning/planner/external_planner.hpp"
 #include "planning/validation/validator.hpp"
 #include "tests/planning/roads_fixture.hpp"
 
@@ -99,9 +100,7 @@ bool alive(pid_t pid) {
 }
 
 // A printf of `lines` as the planner's stdout.
-std::string prints(const std::string& lines) {
-    return "printf '%s\\n' " + planner::shell_quote(lines);
-}
+std::string prints(const std::string& lines) { return "printf '%s\\n' " + planner::shell_quote(lines); }
 
 // ---------------------------------------------------------------------------
 // The command line
@@ -201,8 +200,8 @@ TEST_F(ExternalPlanner, LastOfTwoPlanBlocksCounts) {
 // The last block counts even when it is the worse one: here it is invalid,
 // and the valid first block must not be returned in its place.
 TEST_F(ExternalPlanner, LastBlockCountsEvenWhenInvalid) {
-    const PlanResult r = run(prints(std::string("; Plan found\n") + kDirect +
-                                    "\n; Plan found\n0.000: (drive b c)  [5.000]"));
+    const PlanResult r =
+        run(prints(std::string("; Plan found\n") + kDirect + "\n; Plan found\n0.000: (drive b c)  [5.000]"));
     EXPECT_EQ(r.status, PlanStatus::InternalError) << r.message;
     EXPECT_FALSE(r.plan.has_value());
     EXPECT_NE(r.message.find("invalid"), std::string::npos) << r.message;
@@ -281,9 +280,11 @@ TEST_F(ExternalPlanner, MalformedStepIsNotAPlan) {
 // other would leave the planner blocked on a full pipe until the limit.
 TEST_F(ExternalPlanner, LargeOutputOnBothPipesDoesNotDeadlock) {
     const auto t0 = Clock::now();
-    const PlanResult r = run("yes 'progress on stderr' | head -c 4000000 >&2 &\n"
-                             "yes '; progress' | head -c 8000000\necho\n" + prints(kDirect) + "\nwait",
-                             20.0);
+    const PlanResult r =
+        run("yes 'progress on stderr' | head -c 4000000 >&2 &\n"
+            "yes '; progress' | head -c 8000000\necho\n" +
+                prints(kDirect) + "\nwait",
+            20.0);
     const double seconds = since(t0);
     std::printf("[ info     ] 12 MB of output read in %.3f s\n", seconds);
     expect_valid(r, domain_, problem_);
@@ -325,9 +326,9 @@ TEST_F(ExternalPlanner, CancellationKillsThePlanner) {
 // The planner reads exactly the texts given, from a private directory (its
 // working directory too) that is gone once the run is over.
 TEST_F(ExternalPlanner, FilesArePrivateAndRemoved) {
-    const PlanResult r = run("cp {domain} " + out_path("domain") + "; cp {problem} " + out_path("problem") +
-                             "; stat -c %a . > " + out_path("mode") + "; pwd > " + out_path("cwd") + "\n" +
-                             prints(kDirect));
+    const PlanResult r =
+        run("cp {domain} " + out_path("domain") + "; cp {problem} " + out_path("problem") +
+            "; stat -c %a . > " + out_path("mode") + "; pwd > " + out_path("cwd") + "\n" + prints(kDirect));
     expect_valid(r, domain_, problem_);
     EXPECT_EQ(slurp(dir_ / "domain"), kRoadsDomain);
     EXPECT_EQ(slurp(dir_ / "problem"), kProblem);

@@ -74,8 +74,7 @@ TEST_F(KnowledgeBaseTest, DurativeOperatorDetailsSplitByTimeIncludingNumericPart
     EXPECT_EQ(texts(d.at_end_conditions.negative), std::vector<std::string>{"(notified ?to)"});
     EXPECT_EQ(texts(d.at_start_effects.del), std::vector<std::string>{"(robot_at ?r ?from)"});
     EXPECT_TRUE(d.at_start_effects.add.empty());
-    EXPECT_EQ(texts(d.at_end_effects.add),
-              (std::vector<std::string>{"(robot_at ?r ?to)", "(visited ?to)"}));
+    EXPECT_EQ(texts(d.at_end_effects.add), (std::vector<std::string>{"(robot_at ?r ?to)", "(visited ?to)"}));
     ASSERT_EQ(d.at_end_effects.numeric.size(), 1u);
     EXPECT_EQ(d.at_end_effects.numeric[0].op, pddl::AssignOp::Decrease);
 }
@@ -114,8 +113,7 @@ TEST_F(KnowledgeBaseTest, InstancesIncludeSubtypesAndConstants) {
 TEST_F(KnowledgeBaseTest, PropositionsWithWildcards) {
     EXPECT_EQ(kb.propositions().size(), 5u);
     EXPECT_EQ(texts(kb.propositions("robot_at")), std::vector<std::string>{"(robot_at kenny base)"});
-    EXPECT_EQ(texts(kb.propositions("connected", {"wp1"})),
-              std::vector<std::string>{"(connected wp1 wp2)"});
+    EXPECT_EQ(texts(kb.propositions("connected", {"wp1"})), std::vector<std::string>{"(connected wp1 wp2)"});
     EXPECT_EQ(texts(kb.propositions("connected", {"_", "LAB"})),
               std::vector<std::string>{"(connected wp2 lab)"});
     EXPECT_EQ(kb.propositions("connected", {"", ""}).size(), 3u);
@@ -161,8 +159,8 @@ TEST_F(KnowledgeBaseTest, GoalsOpenGoalsMetricAndTimedLiterals) {
 }
 
 TEST_F(KnowledgeBaseTest, QueryStateFromText) {
-    const QueryResult yes = kb.query_state(std::vector<std::string>{
-        "(robot_at kenny base)", "(not (visited wp2))", "(>= (battery kenny) 10)"});
+    const QueryResult yes = kb.query_state(
+        std::vector<std::string>{"(robot_at kenny base)", "(not (visited wp2))", "(>= (battery kenny) 10)"});
     EXPECT_TRUE(yes.all_true);
     EXPECT_EQ(yes.results, (std::vector<bool>{true, true, true}));
     EXPECT_TRUE(yes.false_items.empty());
@@ -178,9 +176,9 @@ TEST_F(KnowledgeBaseTest, QueryStateFromText) {
 
 TEST_F(KnowledgeBaseTest, QueryStateFromConditionsAndQuantifiers) {
     Condition all_connected = kb.parse_condition("(exists (?p - place) (connected ?p lab))");
-    const QueryResult r = kb.query_state(std::vector<Condition>{
-        fact_condition(atom("VISITED", {"BASE"})), all_connected,
-        kb.parse_condition("(forall (?p - waypoint) (visited ?p))")});
+    const QueryResult r =
+        kb.query_state(std::vector<Condition>{fact_condition(atom("VISITED", {"BASE"})), all_connected,
+                                              kb.parse_condition("(forall (?p - waypoint) (visited ?p))")});
     EXPECT_EQ(r.results, (std::vector<bool>{true, true, false}));
     EXPECT_TRUE(kb.query_state(std::vector<Condition>{}).all_true);
 }
@@ -285,35 +283,51 @@ TEST_F(KnowledgeBaseTest, EveryRejectedUpdateLeavesTheKnowledgeBaseUnchanged) {
         {"wrong type", Code::WrongType, [](auto& k) { k.add_fact(atom("visited", {"kenny"})); }},
         {"subtype slot", Code::WrongType, [](auto& k) { k.add_fact(atom("door_open", {"wp1"})); }},
         {"variable in a fact", Code::NotGround, [](auto& k) { k.add_fact(atom("visited", {"?p"})); }},
-        {"remove unknown predicate", Code::UnknownPredicate, [](auto& k) { k.remove_fact(atom("flying", {"kenny"})); }},
-        {"remove with unknown object", Code::UnknownObject, [](auto& k) { k.remove_fact(atom("visited", {"wp9"})); }},
+        {"remove unknown predicate", Code::UnknownPredicate,
+         [](auto& k) { k.remove_fact(atom("flying", {"kenny"})); }},
+        {"remove with unknown object", Code::UnknownObject,
+         [](auto& k) { k.remove_fact(atom("visited", {"wp9"})); }},
         {"duplicate instance", Code::DuplicateInstance, [](auto& k) { k.add_instance("wp1", "waypoint"); }},
-        {"instance named as a constant", Code::DuplicateInstance, [](auto& k) { k.add_instance("base", "waypoint"); }},
+        {"instance named as a constant", Code::DuplicateInstance,
+         [](auto& k) { k.add_instance("base", "waypoint"); }},
         {"instance of unknown type", Code::UnknownType, [](auto& k) { k.add_instance("car1", "car"); }},
         {"instance with a bad name", Code::Invalid, [](auto& k) { k.add_instance("wp 3", "waypoint"); }},
         {"remove unknown instance", Code::UnknownObject, [](auto& k) { k.remove_instance("wp9"); }},
         {"remove a constant", Code::Invalid, [](auto& k) { k.remove_instance("base"); }},
-        {"unknown function", Code::UnknownFunction, [](auto& k) { k.set_fluent(atom("speed", {"kenny"}), 1); }},
+        {"unknown function", Code::UnknownFunction,
+         [](auto& k) { k.set_fluent(atom("speed", {"kenny"}), 1); }},
         {"fluent of wrong type", Code::WrongType, [](auto& k) { k.set_fluent(atom("battery", {"wp1"}), 1); }},
         {"fluent arity", Code::WrongArity, [](auto& k) { k.set_fluent(atom("distance", {"wp1"}), 1); }},
-        {"non-finite value", Code::Invalid, [](auto& k) { k.set_fluent(atom("battery", {"kenny"}), 1.0 / 0.0); }},
-        {"increase undefined", Code::Invalid, [](auto& k) {
-             k.update(Update::set_fluent(atom("distance", {"lab", "base"}), 1, pddl::AssignOp::Increase)); }},
-        {"scale down by zero", Code::Invalid, [](auto& k) {
-             k.update(Update::set_fluent(atom("battery", {"kenny"}), 0, pddl::AssignOp::ScaleDown)); }},
-        {"goal with unknown object", Code::UnknownObject, [](auto& k) { k.add_goal(fact_condition(atom("visited", {"wp9"}))); }},
+        {"non-finite value", Code::Invalid,
+         [](auto& k) { k.set_fluent(atom("battery", {"kenny"}), 1.0 / 0.0); }},
+        {"increase undefined", Code::Invalid,
+         [](auto& k) {
+             k.update(Update::set_fluent(atom("distance", {"lab", "base"}), 1, pddl::AssignOp::Increase));
+         }},
+        {"scale down by zero", Code::Invalid,
+         [](auto& k) {
+             k.update(Update::set_fluent(atom("battery", {"kenny"}), 0, pddl::AssignOp::ScaleDown));
+         }},
+        {"goal with unknown object", Code::UnknownObject,
+         [](auto& k) { k.add_goal(fact_condition(atom("visited", {"wp9"}))); }},
         {"goal from bad text", Code::Pddl, [](auto& k) { k.add_goal("(visited wp9)"); }},
         {"fact from bad text", Code::Pddl, [](auto& k) { k.add_fact("(visited ?p)"); }},
-        {"timed goal", Code::Invalid, [](auto& k) {
+        {"timed goal", Code::Invalid,
+         [](auto& k) {
              Condition t;
              t.kind = Condition::Kind::Timed;
              t.children = {fact_condition(atom("visited", {"wp1"}))};
-             k.add_goal(t); }},
+             k.add_goal(t);
+         }},
         {"metric over unknown function", Code::UnknownFunction, [&](auto& k) { k.set_metric(bad_metric); }},
-        {"timed literal of unknown object", Code::UnknownObject, [](auto& k) {
-             k.add_timed_literal({5, atom("door_open", {"kitchen"}), true}); }},
-        {"timed literal at a negative time", Code::Invalid, [](auto& k) {
-             k.add_timed_literal({-5, atom("door_open", {"lab"}), true}); }},
+        {"timed literal of unknown object", Code::UnknownObject,
+         [](auto& k) {
+             k.add_timed_literal({5, atom("door_open", {"kitchen"}), true});
+         }},
+        {"timed literal at a negative time", Code::Invalid,
+         [](auto& k) {
+             k.add_timed_literal({-5, atom("door_open", {"lab"}), true});
+         }},
     };
     const pddl::Problem before = kb.problem();
     const state::State state_before = kb.state();
@@ -425,11 +439,10 @@ TEST_F(KnowledgeBaseTest, ChangeLogReportsEachAppliedChangeOnce) {
     kb.add_timed_literal({7, atom("door_open", {"lab"}), false});
     kb.unsubscribe(id);
     kb.add_fact("(visited wp2)");
-    EXPECT_EQ(log, (std::vector<std::string>{
-                       "fact added (visited wp1)", "fluent set (= (battery kenny) 50)",
-                       "fact removed (visited wp1)", "goal added (visited wp2)",
-                       "goal removed (visited wp2)",
-                       "timed literal added (at 7 (not (door_open lab)))"}));
+    EXPECT_EQ(log, (std::vector<std::string>{"fact added (visited wp1)", "fluent set (= (battery kenny) 50)",
+                                             "fact removed (visited wp1)", "goal added (visited wp2)",
+                                             "goal removed (visited wp2)",
+                                             "timed literal added (at 7 (not (door_open lab)))"}));
     EXPECT_EQ(kind_name(Change::Kind::FluentSet), "fluent_set");
 }
 
@@ -574,7 +587,8 @@ TEST(KnowledgeBaseFiles, BenchmarksLoadAndAnswer) {
     const auto root = benchmarks_dir();
     if (!std::filesystem::exists(root)) GTEST_SKIP() << "no " << root;
     int checked = 0;
-    for (const char* name : {"tiny-robot", "rosplan-turtlebot", "driverlog-time-2002", "zenotravel-time-2002"}) {
+    for (const char* name :
+         {"tiny-robot", "rosplan-turtlebot", "driverlog-time-2002", "zenotravel-time-2002"}) {
         const auto dir = root / name;
         if (!std::filesystem::exists(benchmark_problem(dir, 1))) continue;
         SCOPED_TRACE(name);

@@ -69,7 +69,9 @@ void expect_problem_error(const std::string& text, const Expected& x) {
 std::string problem_with_init(const std::string& init) {
     return "(define (problem p) (:domain turtlebot)\n"
            "  (:objects kenny - robot wp0 wp1 - waypoint)\n"
-           "  (:init " + init + ")\n"
+           "  (:init " +
+           init +
+           ")\n"
            "  (:goal (visited wp1)))\n";
 }
 
@@ -113,9 +115,9 @@ TEST(Malformed, DeepNestingIsRefusedNotRecursed) {
     std::string deep;
     for (int i = 0; i < 400; ++i) deep += "(not ";
     deep += "(p)" + std::string(400, ')');
-    const Domain d = parse_domain("(define (domain d) (:predicates (p)) (:action a :precondition " + deep +
-                                      " :effect (p)))",
-                                  "deep.pddl");
+    const Domain d = parse_domain(
+        "(define (domain d) (:predicates (p)) (:action a :precondition " + deep + " :effect (p)))",
+        "deep.pddl");
     EXPECT_EQ(parse_domain(to_pddl(d), "again"), d);
 }
 
@@ -126,9 +128,10 @@ TEST(Malformed, NestingJustBelowTheLimitParsesAndPrints) {
     and_chain += "(p)" + std::string(505, ')');
     for (int i = 0; i < 500; ++i) sum += "(+ 1 ";
     sum += "(f)" + std::string(500, ')');
-    const Domain d = parse_domain("(define (domain d) (:predicates (p)) (:functions (f)) (:action a :precondition " +
-                                      and_chain + " :effect (increase (f) " + sum + ")))",
-                                  "deep.pddl");
+    const Domain d =
+        parse_domain("(define (domain d) (:predicates (p)) (:functions (f)) (:action a :precondition " +
+                         and_chain + " :effect (increase (f) " + sum + ")))",
+                     "deep.pddl");
     EXPECT_EQ(parse_domain(to_pddl(d), "again"), d);
 }
 
@@ -172,10 +175,11 @@ TEST(Malformed, UnsupportedFeaturesAreNamed) {
                         {2, 4, "derived predicates (:derived) are not supported"});
     expect_domain_error("(define (domain d) (:predicates (p))\n  (:process heat :parameters ()))",
                         {2, 4, "PDDL+ processes (:process) are not supported"});
-    expect_domain_error("(define (domain d) (:functions (f))\n"
-                        "  (:durative-action a :duration (= ?duration 1)\n"
-                        "    :effect (at end (increase (f) (* #t 2)))))",
-                        {3, 38, "continuous effects (#t) are not supported"});
+    expect_domain_error(
+        "(define (domain d) (:functions (f))\n"
+        "  (:durative-action a :duration (= ?duration 1)\n"
+        "    :effect (at end (increase (f) (* #t 2)))))",
+        {3, 38, "continuous effects (#t) are not supported"});
 }
 
 TEST(Malformed, UndeclaredType) {
@@ -201,8 +205,9 @@ TEST(Malformed, DuplicateDeclarations) {
     expect_domain_error("(define (domain d) (:functions (f)\n  (f)))", {2, 4, "function 'f' declared twice"});
     expect_domain_error("(define (domain d) (:predicates (p ?x ?x)))",
                         {1, 39, "variable ?x declared twice in this list"});
-    expect_domain_error("(define (domain d) (:predicates (p)) (:action a :effect (p))\n  (:action a :effect (p)))",
-                        {2, 12, "action 'a' declared twice"});
+    expect_domain_error(
+        "(define (domain d) (:predicates (p)) (:action a :effect (p))\n  (:action a :effect (p)))",
+        {2, 12, "action 'a' declared twice"});
 }
 
 TEST(Malformed, UndeclaredPredicateFunctionVariableConstant) {
@@ -222,18 +227,22 @@ TEST(Malformed, UndeclaredPredicateFunctionVariableConstant) {
 }
 
 TEST(Malformed, WrongArity) {
-    expect_domain_error("(define (domain d) (:predicates (at ?a ?b))\n"
-                        "  (:action a :parameters (?x ?y ?z) :effect (at ?x ?y ?z)))",
-                        {2, 45, "predicate 'at' takes 2 arguments, got 3"});
-    expect_domain_error("(define (domain d) (:functions (f ?a))\n"
-                        "  (:action a :parameters (?x) :effect (increase (f) 1)))",
-                        {2, 49, "function 'f' takes 1 argument, got 0"});
-    expect_problem_error(problem_with_init("(visited)"), {3, 10, "predicate 'visited' takes 1 argument, got 0"});
+    expect_domain_error(
+        "(define (domain d) (:predicates (at ?a ?b))\n"
+        "  (:action a :parameters (?x ?y ?z) :effect (at ?x ?y ?z)))",
+        {2, 45, "predicate 'at' takes 2 arguments, got 3"});
+    expect_domain_error(
+        "(define (domain d) (:functions (f ?a))\n"
+        "  (:action a :parameters (?x) :effect (increase (f) 1)))",
+        {2, 49, "function 'f' takes 1 argument, got 0"});
+    expect_problem_error(problem_with_init("(visited)"),
+                         {3, 10, "predicate 'visited' takes 1 argument, got 0"});
 }
 
 TEST(Malformed, WrongTypes) {
-    expect_problem_error(problem_with_init("(robot_at kenny kenny)"),
-                         {3, 26, "object 'kenny' of type robot cannot fill parameter ?wp - waypoint of 'robot_at'"});
+    expect_problem_error(
+        problem_with_init("(robot_at kenny kenny)"),
+        {3, 26, "object 'kenny' of type robot cannot fill parameter ?wp - waypoint of 'robot_at'"});
     expect_domain_error(
         "(define (domain d) (:types robot place)\n"
         "  (:predicates (at ?r - robot ?p - place))\n"
@@ -248,15 +257,18 @@ TEST(Malformed, WrongTypes) {
 
 TEST(Malformed, UnknownObject) {
     expect_problem_error(problem_with_init("(robot_at kenny wp9)"), {3, 26, "unknown object 'wp9'"});
-    expect_problem_error(problem_with_init("(robot_at ?x wp1)"), {3, 20, "expected an object but found the variable ?x"});
-    expect_problem_error("(define (problem p) (:domain turtlebot) (:objects wp1 - waypoint)\n"
-                         "  (:goal (visited wp2)))",
-                         {2, 19, "unknown object 'wp2'"});
+    expect_problem_error(problem_with_init("(robot_at ?x wp1)"),
+                         {3, 20, "expected an object but found the variable ?x"});
+    expect_problem_error(
+        "(define (problem p) (:domain turtlebot) (:objects wp1 - waypoint)\n"
+        "  (:goal (visited wp2)))",
+        {2, 19, "unknown object 'wp2'"});
 }
 
 TEST(Malformed, BadNumbers) {
     expect_problem_error(problem_with_init("(= (speed kenny) 1.2.3)"), {3, 27, "malformed number '1.2.3'"});
-    expect_problem_error(problem_with_init("(= (speed kenny) fast)"), {3, 27, "expected a number but found 'fast'"});
+    expect_problem_error(problem_with_init("(= (speed kenny) fast)"),
+                         {3, 27, "expected a number but found 'fast'"});
     expect_problem_error(problem_with_init("(at 1e999 (visited wp0))"), {3, 14, "malformed number '1e999'"});
     expect_problem_error(problem_with_init("(at -1 (visited wp0))"), {3, 14, "a time >= 0"});
     expect_domain_error("(define (domain d) (:functions (f))\n  (:action a :effect (increase (f) 2..5)))",
@@ -281,8 +293,9 @@ TEST(Malformed, ProblemNamesAnotherDomain) {
 TEST(Malformed, ProblemStructure) {
     expect_problem_error("(define (problem p) (:domain turtlebot) (:init))", {1, 48, "expected (:goal ...)"});
     expect_problem_error(problem_with_init("(not (visited wp0))"), {3, 10, "negative facts are not allowed"});
-    expect_problem_error("(define (problem p) (:domain turtlebot)\n  (:goal ()) (:metric cheapest (total-time)))",
-                         {2, 23, "expected 'minimize' or 'maximize' but found 'cheapest'"});
+    expect_problem_error(
+        "(define (problem p) (:domain turtlebot)\n  (:goal ()) (:metric cheapest (total-time)))",
+        {2, 23, "expected 'minimize' or 'maximize' but found 'cheapest'"});
     expect_problem_error("(define (problem p) (:domain turtlebot extra) (:goal ()))",
                          {1, 40, "expected ')' to close (:domain NAME) but found 'extra'"});
 }
@@ -299,16 +312,20 @@ TEST(Malformed, DurativeStructure) {
                         {3, 27, "'over all' is only for conditions"});
     expect_domain_error(head + "    :condition (at start (at end (p))) :effect ()))",
                         {3, 26, "time specifiers cannot be nested"});
-    expect_domain_error("(define (domain d) (:predicates (p))\n  (:action a :precondition (at start (p)) :effect ()))",
-                        {2, 28, "'at start' is only allowed in the condition of a durative action"});
-    expect_domain_error("(define (domain d) (:predicates (p))\n  (:durative-action a :duration (< ?duration 1)))",
-                        {2, 33, "expected (= ?duration ...), (<= ?duration ...) or (>= ?duration ...)"});
+    expect_domain_error(
+        "(define (domain d) (:predicates (p))\n  (:action a :precondition (at start (p)) :effect ()))",
+        {2, 28, "'at start' is only allowed in the condition of a durative action"});
+    expect_domain_error(
+        "(define (domain d) (:predicates (p))\n  (:durative-action a :duration (< ?duration 1)))",
+        {2, 33, "expected (= ?duration ...), (<= ?duration ...) or (>= ?duration ...)"});
     expect_domain_error("(define (domain d) (:predicates (p))\n  (:durative-action a :duration (= ?dur 1)))",
                         {2, 36, "expected ?duration but found '?dur'"});
-    expect_domain_error("(define (domain d) (:predicates (p))\n  (:action a :effect (p) :duration (= ?duration 1)))",
-                        {2, 26, "unknown field ':duration'; expected ':parameters', ':precondition' or ':effect'"});
-    expect_domain_error("(define (domain d) (:functions (f))\n  (:action a :effect (increase (f) ?duration)))",
-                        {2, 36, "?duration is only available"});
+    expect_domain_error(
+        "(define (domain d) (:predicates (p))\n  (:action a :effect (p) :duration (= ?duration 1)))",
+        {2, 26, "unknown field ':duration'; expected ':parameters', ':precondition' or ':effect'"});
+    expect_domain_error(
+        "(define (domain d) (:functions (f))\n  (:action a :effect (increase (f) ?duration)))",
+        {2, 36, "?duration is only available"});
     expect_domain_error("(define (domain d) (:predicates (p))\n  (:action a :precondition :effect (p)))",
                         {2, 28, "expected a value after ':precondition' but found ':effect'"});
 }
@@ -340,8 +357,9 @@ TEST(Fuzz, TenMegabytesOfRandomBytes) {
     for (char& c : noise) c = alphabet[rng() % alphabet.size()];
     only_pddl_errors([&] { parse_domain(noise, "noise"); }, "random PDDL characters as a domain");
     // And as the tail of a valid prefix.
-    only_pddl_errors([&] { parse_domain("(define (domain d) (:predicates " + noise.substr(0, 1 << 20), "noise"); },
-                     "a valid prefix with noise");
+    only_pddl_errors(
+        [&] { parse_domain("(define (domain d) (:predicates " + noise.substr(0, 1 << 20), "noise"); },
+        "a valid prefix with noise");
 }
 
 std::string read(const fs::path& p) {
@@ -373,7 +391,8 @@ std::string mutate(std::string text, std::mt19937& rng, const std::vector<std::s
 }
 
 std::vector<std::string> tokens_of(const std::string& text) {
-    std::vector<std::string> out{"-", "?x", "1.2.3", "either", "and", "not", "at", "start", "(", ")", ":init"};
+    std::vector<std::string> out{"-",  "?x",    "1.2.3", "either", "and",  "not",
+                                 "at", "start", "(",     ")",      ":init"};
     std::istringstream in(text);
     for (std::string t; in >> t && out.size() < 400;) out.push_back(t);
     return out;
@@ -393,7 +412,8 @@ std::vector<Pair> benchmark_pairs() {
         if (e.is_directory() && fs::exists(e.path() / "p01.pddl")) dirs.push_back(e.path());
     std::sort(dirs.begin(), dirs.end());
     for (const fs::path& dir : dirs) {
-        const fs::path domain = fs::exists(dir / "domain-p01.pddl") ? dir / "domain-p01.pddl" : dir / "domain.pddl";
+        const fs::path domain =
+            fs::exists(dir / "domain-p01.pddl") ? dir / "domain-p01.pddl" : dir / "domain.pddl";
         pairs.push_back({read(domain), read(dir / "p01.pddl")});
     }
     return pairs;

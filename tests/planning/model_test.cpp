@@ -1,10 +1,11 @@
 // pddl::load_model: the domain, the problem and the goals in one call, and a
 // fault that says which of them it is in and where, as typed fields.
+#include "planning/pddl/model.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "planning/pddl/model.hpp"
 #include "tests/planning/roads_fixture.hpp"
 
 namespace {
@@ -21,7 +22,8 @@ const char* kTriangle = R"((define (problem triangle) (:domain roads)
 )";
 
 // The error load_model throws, or a failure when it throws none.
-ModelError fault_of(const std::string& domain, const std::string& problem, const std::vector<std::string>& goals) {
+ModelError fault_of(const std::string& domain, const std::string& problem,
+                    const std::vector<std::string>& goals) {
     try {
         pddl::load_model(domain, "domain.pddl", problem, "problem.pddl", goals);
     } catch (const ModelError& e) {
@@ -32,8 +34,8 @@ ModelError fault_of(const std::string& domain, const std::string& problem, const
 }
 
 TEST(LoadModel, ParsesTheDomainTheProblemAndEachGoal) {
-    const pddl::Model m =
-        pddl::load_model(kRoadsDomain, "domain.pddl", kTriangle, "problem.pddl", {"(at b)", "(and (at b) (at c))"});
+    const pddl::Model m = pddl::load_model(kRoadsDomain, "domain.pddl", kTriangle, "problem.pddl",
+                                           {"(at b)", "(and (at b) (at c))"});
     EXPECT_EQ(m.domain.name, "roads");
     EXPECT_EQ(m.problem.name, "triangle");
     EXPECT_EQ(m.problem.file, "problem.pddl");
@@ -42,20 +44,22 @@ TEST(LoadModel, ParsesTheDomainTheProblemAndEachGoal) {
 }
 
 TEST(LoadModel, ADomainFaultNamesTheDomainAndWhere) {
-    const ModelError e = fault_of("(define (domain roads)\n  (:predicates (at ?p))\n  (:action go :effect (far)))",
-                                  kTriangle, {});
+    const ModelError e = fault_of(
+        "(define (domain roads)\n  (:predicates (at ?p))\n  (:action go :effect (far)))", kTriangle, {});
     EXPECT_EQ(e.part(), ModelPart::Domain);
     EXPECT_EQ(e.part_name(), "domain");
     EXPECT_EQ(e.where().file, "domain.pddl");
     EXPECT_EQ(e.where().line, 3);
     EXPECT_GT(e.where().column, 0);
     // what() is the parser's own "FILE:LINE:COL: message".
-    EXPECT_EQ(std::string(e.what()), "domain.pddl:3:" + std::to_string(e.where().column) + ": " + e.message());
+    EXPECT_EQ(std::string(e.what()),
+              "domain.pddl:3:" + std::to_string(e.where().column) + ": " + e.message());
 }
 
 TEST(LoadModel, AProblemFaultNamesTheProblem) {
-    const ModelError e = fault_of(kRoadsDomain, "(define (problem p) (:domain roads)\n  (:objects a - place)\n"
-                                                "  (:init (at nowhere)) (:goal (at a)))",
+    const ModelError e = fault_of(kRoadsDomain,
+                                  "(define (problem p) (:domain roads)\n  (:objects a - place)\n"
+                                  "  (:init (at nowhere)) (:goal (at a)))",
                                   {});
     EXPECT_EQ(e.part(), ModelPart::Problem);
     EXPECT_EQ(e.part_name(), "problem");
@@ -76,7 +80,8 @@ TEST(LoadModel, AGoalFaultNamesTheGoalByItsIndex) {
 
 TEST(LoadModel, AFileThatCannotBeReadIsAFaultOfItsPart) {
     try {
-        pddl::load_model_files(PLANSIM_SOURCE_DIR "/pddl/exam_reminder/domain.pddl", "/nonexistent/problem.pddl");
+        pddl::load_model_files(PLANSIM_SOURCE_DIR "/pddl/exam_reminder/domain.pddl",
+                               "/nonexistent/problem.pddl");
         FAIL() << "the model loaded";
     } catch (const ModelError& e) {
         EXPECT_EQ(e.part(), ModelPart::Problem);

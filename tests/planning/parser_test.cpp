@@ -36,8 +36,7 @@ const char* kTurtlebot = R"(
 Domain domain(const std::string& text) { return parse_domain(text, "test.pddl"); }
 
 // A domain with one instant action whose precondition and effect are given.
-Domain with_action(const std::string& pre, const std::string& eff,
-                   const std::string& extra = "") {
+Domain with_action(const std::string& pre, const std::string& eff, const std::string& extra = "") {
     return domain(R"(
 (define (domain d) (:requirements :adl :fluents)
   (:types robot place - object)
@@ -46,8 +45,10 @@ Domain with_action(const std::string& pre, const std::string& eff,
   (:functions (fuel ?r - robot) (cost) - number)
   )" + extra + R"(
   (:action act :parameters (?r - robot ?p ?q - place)
-    :precondition )" + pre + R"(
-    :effect )" + eff + "))");
+    :precondition )" +
+                  pre + R"(
+    :effect )" + eff +
+                  "))");
 }
 
 const Action& the_action(const Domain& d) { return d.actions.at(0); }
@@ -55,8 +56,8 @@ const Action& the_action(const Domain& d) { return d.actions.at(0); }
 TEST(Parser, ReadsTheSeedPapersDomain) {
     const Domain d = domain(kTurtlebot);
     EXPECT_EQ(d.name, "turtlebot");
-    EXPECT_EQ(d.requirements, (std::vector<Name>{"strips", "typing", "fluents",
-                                                 "disjunctive-preconditions", "durative-actions"}));
+    EXPECT_EQ(d.requirements, (std::vector<Name>{"strips", "typing", "fluents", "disjunctive-preconditions",
+                                                 "durative-actions"}));
     ASSERT_EQ(d.types.size(), 2u);
     EXPECT_EQ(d.types[0], (TypeDecl{"waypoint", {"object"}}));
     ASSERT_EQ(d.predicates.size(), 4u);
@@ -125,13 +126,12 @@ TEST(Parser, ObjectTypeIsImplicitAndMayBeNamed) {
   (:predicates (p ?x ?y - object ?z)))
 )");
     EXPECT_EQ(d.types, (std::vector<TypeDecl>{{"a", {"object"}}, {"b", {"object"}}}));
-    for (const TypedName& p : d.predicates.at(0).parameters)
-        EXPECT_EQ(p.types, std::vector<Name>{"object"});
+    for (const TypedName& p : d.predicates.at(0).parameters) EXPECT_EQ(p.types, std::vector<Name>{"object"});
 }
 
 TEST(Parser, NegativeAndDisjunctivePreconditions) {
-    const Domain d = with_action("(and (not (free ?p)) (or (at ?r ?p) (busy)) (imply (busy) (free ?q)))",
-                                 "()");
+    const Domain d =
+        with_action("(and (not (free ?p)) (or (at ?r ?p) (busy)) (imply (busy) (free ?q)))", "()");
     const Condition& pre = the_action(d).precondition;
     ASSERT_EQ(pre.children.size(), 3u);
     EXPECT_EQ(pre.children[0].kind, Kind::Not);
@@ -223,7 +223,8 @@ Domain with_durative(const std::string& action) {
   (:types robot place)
   (:predicates (at ?r - robot ?p - place) (lit ?p - place) (busy ?r - robot))
   (:functions (dist ?a ?b - place) (speed ?r - robot) (energy ?r - robot))
-  (:durative-action )" + action + "))");
+  (:durative-action )" +
+                  action + "))");
 }
 
 TEST(Parser, DurativeConditionsInsideAndAndForall) {
@@ -277,7 +278,8 @@ TEST(Parser, DurationInequalities) {
             .durative_actions.at(0)
             .duration;
     };
-    const std::vector<DurationConstraint> both = durations("(and (>= ?duration 2) (<= ?duration (energy ?r)))");
+    const std::vector<DurationConstraint> both =
+        durations("(and (>= ?duration 2) (<= ?duration (energy ?r)))");
     ASSERT_EQ(both.size(), 2u);
     EXPECT_EQ(both[0].comparison, Comparison::GreaterEqual);
     EXPECT_EQ(both[1].comparison, Comparison::LessEqual);
@@ -303,7 +305,8 @@ TEST(Parser, ProblemWithObjectsInitFluentsTimedLiteralsGoalAndMetric) {
          (at 10.5 (open a)) (at 20 (not (open a))))
   (:goal (and (at r1 a) (forall (?r - robot) (not (at ?r b)))))
   (:metric maximize (- (+ (* 2 (total-time)) (used)) (fuel r1))))
-)", "p1.pddl", d);
+)",
+                                    "p1.pddl", d);
     EXPECT_EQ(p.name, "p1");
     EXPECT_EQ(p.domain_name, "tr");
     EXPECT_EQ(p.requirements, std::vector<Name>{"timed-initial-literals"});

@@ -164,17 +164,20 @@ TEST(PlanFormat, PlannerOutputBlocksEndAtAnyOtherLine) {
 }
 
 TEST(PlanFormat, ErrorsNameLineColumnAndWhatWasExpected) {
-    EXPECT_EQ(error_of("0.000: (a b"), "p.plan:1:12: expected ')' closing the action, found the end of the line");
+    EXPECT_EQ(error_of("0.000: (a b"),
+              "p.plan:1:12: expected ')' closing the action, found the end of the line");
     EXPECT_EQ(error_of("\n0.000 (a b)"), "p.plan:2:7: expected ':' after the start time, found '('");
     EXPECT_EQ(error_of("0.000: a b)"), "p.plan:1:8: expected '(' opening the action, found 'a'");
     EXPECT_EQ(error_of("0.000: ()"), "p.plan:1:9: expected the action's name, found ')'");
-    EXPECT_EQ(error_of("0.000: (a (b))"),
-              "p.plan:1:11: expected an object name or ')', found '('");
-    EXPECT_EQ(error_of("0.000: (a ?x)"),
-              "p.plan:1:11: expected an object name or ')' (a plan names objects, not variables), found '?x'");
-    EXPECT_EQ(error_of("0.000: (a)  [1.0"), "p.plan:1:17: expected ']' closing the duration, found the end of the line");
+    EXPECT_EQ(error_of("0.000: (a (b))"), "p.plan:1:11: expected an object name or ')', found '('");
+    EXPECT_EQ(
+        error_of("0.000: (a ?x)"),
+        "p.plan:1:11: expected an object name or ')' (a plan names objects, not variables), found '?x'");
+    EXPECT_EQ(error_of("0.000: (a)  [1.0"),
+              "p.plan:1:17: expected ']' closing the duration, found the end of the line");
     EXPECT_EQ(error_of("0.000: (a)  [x]"), "p.plan:1:14: expected a duration (a number), found 'x'");
-    EXPECT_EQ(error_of("0.000: (a)  [1.0] x"), "p.plan:1:19: expected the end of the line after the duration, found 'x'");
+    EXPECT_EQ(error_of("0.000: (a)  [1.0] x"),
+              "p.plan:1:19: expected the end of the line after the duration, found 'x'");
     EXPECT_EQ(error_of("0.000: (a) x"),
               "p.plan:1:12: expected '[' opening the duration, or the end of the line, found 'x'");
     EXPECT_EQ(error_of("1.2.3: (a)"), "p.plan:1:1: expected a start time (a number), found '1.2.3:'");

@@ -4,6 +4,8 @@
 // the plan's shape (which actions, in what temporal relation) and makespan.
 // The controls follow: unsolvable problems, the time limit, cancellation
 // from another thread, determinism, and the exam-reminder scenario.
+#include "planning/planner/planner.hpp"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -15,7 +17,6 @@
 
 #include "planning/pddl/model.hpp"
 #include "planning/plan/plan.hpp"
-#include "planning/planner/planner.hpp"
 #include "planning/validation/validator.hpp"
 #include "tests/planning/roads_fixture.hpp"
 
@@ -551,8 +552,7 @@ TEST(PlannerNumeric, StateDependentDuration) {
 )");
     const Solution s = solve_valid(m);
     ASSERT_TRUE(s.ok);
-    EXPECT_NEAR(only(s.plan(), "(recharge b)").duration.value_or(-1), 4.0, 1e-9)
-        << plan::to_text(s.plan());
+    EXPECT_NEAR(only(s.plan(), "(recharge b)").duration.value_or(-1), 4.0, 1e-9) << plan::to_text(s.plan());
     EXPECT_NEAR(value_of(s, "(energy)"), 4.0, 1e-9);
     EXPECT_NEAR(s.result.makespan, 5.0 + 4.0 + 5.0 + kEps, 1e-6) << plan::to_text(s.plan());
 }
@@ -829,7 +829,8 @@ const char* kRoutesDomain = R"(
 
 std::string routes_problem(const std::string& metric) {
     return "(define (problem go) (:domain routes) (:init (= (cost) 0) (= (energy_used) 0))"
-           " (:goal (arrived)) (:metric " + metric + "))";
+           " (:goal (arrived)) (:metric " +
+           metric + "))";
 }
 
 // The first plan, before any improvement: what the heuristic chose.
@@ -1007,8 +1008,8 @@ Model hard_model() {
     :condition ()
     :effect (and (at end (b)) (at end (not (a))))))
 )",
-                 "(define (problem never) (:domain switches) (:objects" + objects +
-                     " - switch) (:init" + init + ") (:goal (and (a) (b))))");
+                 "(define (problem never) (:domain switches) (:objects" + objects + " - switch) (:init" +
+                     init + ") (:goal (and (a) (b))))");
 }
 
 TEST(PlannerControls, TimeLimitGivesTimeout) {
@@ -1041,9 +1042,10 @@ void expect_prompt_cancellation(int after_ms) {
     const auto returned_at = Clock::now();
     canceller.join();
     const double latency = std::chrono::duration<double>(returned_at - set_at).count();
-    std::printf("[ info     ] cancelled after %d ms of search: returned %.1f ms after the flag was set"
-                " (%zu states evaluated)\n",
-                after_ms, latency * 1000, r.stats.evaluated);
+    std::printf(
+        "[ info     ] cancelled after %d ms of search: returned %.1f ms after the flag was set"
+        " (%zu states evaluated)\n",
+        after_ms, latency * 1000, r.stats.evaluated);
     EXPECT_EQ(r.status, PlanStatus::Cancelled) << planner::to_string(r.status) << ": " << r.message;
     EXPECT_FALSE(r.plan.has_value());
     EXPECT_GE(latency, 0.0) << "returned before the flag was set";
@@ -1073,8 +1075,7 @@ TEST(PlannerControls, SameSeedSameInputSamePlan) {
 // ---------------------------------------------------------------------------
 
 void expect_every_room_notified(const Solution& s) {
-    for (int i = 1; i <= 5; ++i)
-        EXPECT_TRUE(holds(s, "(notified wp" + std::to_string(i) + ")")) << "wp" << i;
+    for (int i = 1; i <= 5; ++i) EXPECT_TRUE(holds(s, "(notified wp" + std::to_string(i) + ")")) << "wp" << i;
 }
 
 TEST(PlannerExamReminder, PaperDomainSolves) {

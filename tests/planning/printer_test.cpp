@@ -50,8 +50,11 @@ TEST(Printer, SmallForms) {
     EXPECT_EQ(to_pddl(std::vector<TypedName>{{"?x", {"object"}}, {"?y", {"t"}}}), "?x - object ?y - t");
     EXPECT_EQ(to_pddl(std::vector<TypedName>{{"?x", {"object"}}, {"?y", {"object"}}}), "?x ?y");
     EXPECT_EQ(to_pddl(std::vector<TypedName>{{"?x", {"a", "b"}}}), "?x - (either a b)");
-    NumericExpr e{NumericExpr::Kind::Divide, 0, {}, {NumericExpr::fluent({"distance", {{"?from"}, {"?to"}}}),
-                                                     NumericExpr::fluent({"speed", {{"?v"}}})}};
+    NumericExpr e{
+        NumericExpr::Kind::Divide,
+        0,
+        {},
+        {NumericExpr::fluent({"distance", {{"?from"}, {"?to"}}}), NumericExpr::fluent({"speed", {{"?v"}}})}};
     EXPECT_EQ(to_pddl(e), "(/ (distance ?from ?to) (speed ?v))");
     EXPECT_EQ(to_pddl(NumericExpr{NumericExpr::Kind::Negate, 0, {}, {NumericExpr::number(2)}}), "(- 2)");
     EXPECT_EQ(to_pddl(NumericExpr{NumericExpr::Kind::Duration, 0, {}, {}}), "?duration");
@@ -107,7 +110,8 @@ TEST(Printer, RoundTripsEveryFeature) {
 TEST(Printer, WholeModelsAreIndented) {
     const Domain d = parse_domain(kFeatures, "features.pddl");
     const std::string text = to_pddl(d);
-    EXPECT_NE(text.find("(define (domain features)\n  (:requirements :typing :adl"), std::string::npos) << text;
+    EXPECT_NE(text.find("(define (domain features)\n  (:requirements :typing :adl"), std::string::npos)
+        << text;
     EXPECT_NE(text.find("\n  (:durative-action drive\n    :parameters (?v - vehicle ?a ?b - place)\n"
                         "    :duration (and (>= ?duration (/ (dist ?a ?b) 2))"),
               std::string::npos)
@@ -175,8 +179,8 @@ void collect(const fs::path& root, const std::string& label, std::vector<CorpusC
             const std::string domain = domain_for(f);
             if (domain.empty()) continue;
             used.push_back(domain);
-            out.push_back({test_name(label + "_" + dir.filename().string() + "_" + f.stem().string()),
-                           domain, f.string()});
+            out.push_back({test_name(label + "_" + dir.filename().string() + "_" + f.stem().string()), domain,
+                           f.string()});
         }
         for (const fs::path& f : files)
             if (f.filename().string().rfind("domain", 0) == 0 &&

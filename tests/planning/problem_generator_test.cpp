@@ -104,8 +104,8 @@ TEST_F(ProblemGeneratorTest, FollowsUpdates) {
 }
 
 TEST_F(ProblemGeneratorTest, AllGoalsAchievedGivesTheEmptyConjunction) {
-    kb.update_array({Update::add_fact(atom("notified", {"wp1"})),
-                     Update::add_fact(atom("notified", {"lab"}))});
+    kb.update_array(
+        {Update::add_fact(atom("notified", {"wp1"})), Update::add_fact(atom("notified", {"lab"}))});
     const Problem p = gen.generate();
     EXPECT_TRUE(p.goal.is_true());
     const std::string text = pddl::to_pddl(p);

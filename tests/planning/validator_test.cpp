@@ -20,8 +20,8 @@ namespace {
 
 using plansim::pddl::Domain;
 using plansim::pddl::Problem;
-using plansim::validation::ValidationResult;
 using plansim::validation::validate;
+using plansim::validation::ValidationResult;
 
 struct Task {
     Domain domain;
@@ -238,8 +238,9 @@ TEST(Validator, NumericReadWriteConflicts) {
 
 TEST(Validator, NumericConditionFails) {
     // r2 has 12 battery: b->c (6) then c->b (6) leaves 0, a third move fails.
-    const auto r = check(rules(), "0: (move r2 b c) [6]\n6.001: (move r2 c b) [6]\n"
-                                  "12.002: (move r2 b c) [6]");
+    const auto r = check(rules(),
+                         "0: (move r2 b c) [6]\n6.001: (move r2 c b) [6]\n"
+                         "12.002: (move r2 b c) [6]");
     EXPECT_FALSE(r.valid);
     EXPECT_EQ(r.step, 2u);
     EXPECT_EQ(r.condition, "(>= (battery r2) (distance b c))");
@@ -257,8 +258,7 @@ TEST(Validator, TimedInitialLiteralEnablesAnAction) {
 TEST(Validator, ConditionalEffectReadsTheStartState) {
     // r1 is at a when mark starts; it leaves before mark ends.
     EXPECT_TRUE(check(rules("(marked a)"), "0: (mark r1 a) [1]").valid);
-    EXPECT_TRUE(check(rules("(marked a)"),
-                      "0: (mark r1 a) [1]\n0.5: (move r1 a b) [5]").valid);
+    EXPECT_TRUE(check(rules("(marked a)"), "0: (mark r1 a) [1]\n0.5: (move r1 a b) [5]").valid);
     EXPECT_FALSE(check(rules("(marked b)"), "0: (mark r1 b) [1]").valid);
 }
 
@@ -272,11 +272,11 @@ TEST(Validator, InstantaneousAction) {
 TEST(Validator, UnusablePlanContentIsInvalidAndNamesTheStep) {
     const Task t = rules();
     const char* cases[] = {
-        "0: (fly r1 a b) [5]",        // unknown action
-        "0: (move r1 a) [5]",         // wrong arity
-        "0: (move r1 a z) [5]",       // unknown object
-        "0: (move a r1 b) [5]",       // wrong type
-        "0: (move r1 a b)",           // no duration
+        "0: (fly r1 a b) [5]",   // unknown action
+        "0: (move r1 a) [5]",    // wrong arity
+        "0: (move r1 a z) [5]",  // unknown object
+        "0: (move a r1 b) [5]",  // wrong type
+        "0: (move r1 a b)",      // no duration
     };
     for (const char* plan : cases) {
         const auto r = check(t, std::string("; header\n") + plan);
@@ -346,8 +346,8 @@ fs::path domain_file(const fs::path& benchmarks, const Row& r) {
 // The disagreement with VAL on one row, or "" when there is none.
 std::string compare_with_val(const fs::path& benchmarks, const Row& row) {
     const Domain d = plansim::pddl::read_domain_file(domain_file(benchmarks, row).string());
-    const Problem p = plansim::pddl::read_problem_file(
-        (benchmarks / row.domain / (row.problem + ".pddl")).string(), d);
+    const Problem p =
+        plansim::pddl::read_problem_file((benchmarks / row.domain / (row.problem + ".pddl")).string(), d);
     const auto plan = plansim::plan::read_plan_file((benchmarks / "plans" / row.plan).string());
     const ValidationResult r = validate(d, p, plan);
     if (std::getenv("PLANSIM_VALIDATOR_VERBOSE"))  // to study the verdicts while iterating
@@ -369,8 +369,8 @@ std::string compare_with_val(const fs::path& benchmarks, const Row& row) {
         return "makespan " + std::to_string(r.makespan) + " vs VAL's value " + row.value;
     if (p.metric && p.metric->expression.kind == plansim::pddl::NumericExpr::Kind::Fluent &&
         (!r.metric || std::fabs(*r.metric - std::stod(row.value)) > 0.001))
-        return "metric (total-time) " + (r.metric ? std::to_string(*r.metric) : "none") +
-               " vs VAL's " + row.value;
+        return "metric (total-time) " + (r.metric ? std::to_string(*r.metric) : "none") + " vs VAL's " +
+               row.value;
     return {};
 }
 

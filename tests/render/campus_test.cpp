@@ -1,9 +1,10 @@
 // The reference campus (assets/worlds/campus, made by sim/'s generator) as
 // the renderer draws it: every waypoint and room in the overview, the robot
 // visible wherever it is.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 
-#include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
 #include "render/demo_tour.hpp"
@@ -14,57 +15,62 @@
 namespace plansim::render {
 namespace {
 
-const std::filesystem::path kCampus = std::filesystem::path(PLANSIM_SOURCE_DIR) / "assets/worlds/campus/world.json";
+const std::filesystem::path kCampus =
+    std::filesystem::path(PLANSIM_SOURCE_DIR) / "assets/worlds/campus/world.json";
 
 // The robot's halo is flat and faces the sky: lit, it keeps its colour (BGR).
 int halo_pixels(const cv::Mat& image, cv::Rect area) {
-  cv::Mat mask;
-  cv::inRange(image(area & cv::Rect({}, image.size())), cv::Scalar(0, 190, 225), cv::Scalar(70, 240, 255), mask);
-  return cv::countNonZero(mask);
+    cv::Mat mask;
+    cv::inRange(image(area & cv::Rect({}, image.size())), cv::Scalar(0, 190, 225), cv::Scalar(70, 240, 255),
+                mask);
+    return cv::countNonZero(mask);
 }
 
 class CampusTest : public ::testing::Test {
- protected:
-  GlContext context_;
-  SceneDescription scene_ = load_scene_description(kCampus);
+protected:
+    GlContext context_;
+    SceneDescription scene_ = load_scene_description(kCampus);
 };
 
 TEST_F(CampusTest, LoadsTheExamRoomsAndTheirWaypoints) {
-  EXPECT_EQ(scene_.name, "campus");
-  EXPECT_EQ(scene_.rooms.size(), 5u);
-  for (const char* name : {"wp0", "wp1", "wp2", "wp3", "wp4", "wp5"})
-    EXPECT_TRUE(std::any_of(scene_.waypoints.begin(), scene_.waypoints.end(), [&](auto& w) { return w.name == name; }))
-        << name;
-  EXPECT_FALSE(scene_.meshes.empty());
+    EXPECT_EQ(scene_.name, "campus");
+    EXPECT_EQ(scene_.rooms.size(), 5u);
+    for (const char* name : {"wp0", "wp1", "wp2", "wp3", "wp4", "wp5"})
+        EXPECT_TRUE(std::any_of(scene_.waypoints.begin(), scene_.waypoints.end(), [&](auto& w) {
+            return w.name == name;
+        })) << name;
+    EXPECT_FALSE(scene_.meshes.empty());
 }
 
 // At every waypoint, the overview shows the robot's halo around it.
 TEST_F(CampusTest, TheRobotIsVisibleAtEveryWaypoint) {
-  SceneRenderer renderer(scene_, {640, 480, 4});
-  const Camera camera(scene_, "overview", hud_insets());
-  for (const auto& waypoint : scene_.waypoints) {
-    FrameState frame;
-    frame.robot = waypoint.pose;
-    const std::string t = waypoint.name;
-    const cv::Mat image = renderer.render(frame, camera);
-    const View view = camera.view(frame, 640.0 / 480);
-    const glm::vec4 clip = view.projection * view.view * glm::vec4(float(frame.robot.x), float(frame.robot.y), 0, 1);
-    const cv::Point at(int((clip.x / clip.w * 0.5 + 0.5) * 640), int((0.5 - clip.y / clip.w * 0.5) * 480));
-    ASSERT_TRUE(cv::Rect(0, 0, 640, 480).contains(at)) << t;
-    EXPECT_GT(halo_pixels(image, {at.x - 12, at.y - 12, 24, 24}), 15) << t;
-    EXPECT_LT(halo_pixels(image, {0, 0, 640, 480}), 400) << t;  // and only there
-  }
+    SceneRenderer renderer(scene_, {640, 480, 4});
+    const Camera camera(scene_, "overview", hud_insets());
+    for (const auto& waypoint : scene_.waypoints) {
+        FrameState frame;
+        frame.robot = waypoint.pose;
+        const std::string t = waypoint.name;
+        const cv::Mat image = renderer.render(frame, camera);
+        const View view = camera.view(frame, 640.0 / 480);
+        const glm::vec4 clip =
+            view.projection * view.view * glm::vec4(float(frame.robot.x), float(frame.robot.y), 0, 1);
+        const cv::Point at(int((clip.x / clip.w * 0.5 + 0.5) * 640),
+                           int((0.5 - clip.y / clip.w * 0.5) * 480));
+        ASSERT_TRUE(cv::Rect(0, 0, 640, 480).contains(at)) << t;
+        EXPECT_GT(halo_pixels(image, {at.x - 12, at.y - 12, 24, 24}), 15) << t;
+        EXPECT_LT(halo_pixels(image, {0, 0, 640, 480}), 400) << t;  // and only there
+    }
 }
 
 TEST_F(CampusTest, EveryNamedCameraRenders) {
-  SceneRenderer renderer(scene_, {320, 240, 0});
-  const DemoTour tour(scene_);
-  for (const auto& fixed : scene_.cameras) {
-    const cv::Mat image = renderer.render(tour.frame(10), Camera(scene_, fixed.name));
-    cv::Scalar mean, stddev;
-    cv::meanStdDev(image, mean, stddev);
-    EXPECT_GT(stddev[1], 8) << fixed.name;  // not a blank picture
-  }
+    SceneRenderer renderer(scene_, {320, 240, 0});
+    const DemoTour tour(scene_);
+    for (const auto& fixed : scene_.cameras) {
+        const cv::Mat image = renderer.render(tour.frame(10), Camera(scene_, fixed.name));
+        cv::Scalar mean, stddev;
+        cv::meanStdDev(image, mean, stddev);
+        EXPECT_GT(stddev[1], 8) << fixed.name;  // not a blank picture
+    }
 }
 
 }  // namespace

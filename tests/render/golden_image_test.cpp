@@ -3,9 +3,10 @@
 // To regenerate the references after an intended change of the picture:
 //   PLANSIM_UPDATE_GOLDEN=1 ctest --test-dir build-render -R GoldenImage
 // then look at tests/render/golden/*.png and commit them.
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 
-#include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -20,17 +21,17 @@ namespace plansim::render {
 namespace {
 
 struct Difference {
-  double psnr = 0;
-  double changed = 0;  // fraction of pixels off by more than 40 in some channel
+    double psnr = 0;
+    double changed = 0;  // fraction of pixels off by more than 40 in some channel
 };
 
 Difference compare(const cv::Mat& a, const cv::Mat& b) {
-  cv::Mat diff, channel_max;
-  cv::absdiff(a, b, diff);
-  cv::Mat channels[3];
-  cv::split(diff, channels);
-  channel_max = cv::max(channels[0], cv::max(channels[1], channels[2]));
-  return {cv::PSNR(a, b), double(cv::countNonZero(channel_max > 40)) / double(a.total())};
+    cv::Mat diff, channel_max;
+    cv::absdiff(a, b, diff);
+    cv::Mat channels[3];
+    cv::split(diff, channels);
+    channel_max = cv::max(channels[0], cv::max(channels[1], channels[2]));
+    return {cv::PSNR(a, b), double(cv::countNonZero(channel_max > 40)) / double(a.total())};
 }
 
 // A picture matches its reference when it differs only along edges, where
@@ -38,69 +39,71 @@ Difference compare(const cv::Mat& a, const cv::Mat& b) {
 constexpr double kMostChanged = 0.003;
 
 void expect_matches_golden(const cv::Mat& image, const std::string& name) {
-  const auto path = testing::golden_dir() / name;
-  if (std::getenv("PLANSIM_UPDATE_GOLDEN")) {
-    ASSERT_TRUE(cv::imwrite(path.string(), image));
-    GTEST_SKIP() << "wrote " << path;
-  }
-  const cv::Mat golden = cv::imread(path.string(), cv::IMREAD_COLOR);
-  ASSERT_FALSE(golden.empty()) << "no reference " << path << " (PLANSIM_UPDATE_GOLDEN=1 writes it)";
-  ASSERT_EQ(golden.size(), image.size());
-  const Difference d = compare(image, golden);
-  EXPECT_GE(d.psnr, 32.0) << name;
-  EXPECT_LT(d.changed, kMostChanged) << name;
-  if (::testing::Test::HasFailure()) cv::imwrite((testing::scratch_dir("golden_failure") / name).string(), image);
+    const auto path = testing::golden_dir() / name;
+    if (std::getenv("PLANSIM_UPDATE_GOLDEN")) {
+        ASSERT_TRUE(cv::imwrite(path.string(), image));
+        GTEST_SKIP() << "wrote " << path;
+    }
+    const cv::Mat golden = cv::imread(path.string(), cv::IMREAD_COLOR);
+    ASSERT_FALSE(golden.empty()) << "no reference " << path << " (PLANSIM_UPDATE_GOLDEN=1 writes it)";
+    ASSERT_EQ(golden.size(), image.size());
+    const Difference d = compare(image, golden);
+    EXPECT_GE(d.psnr, 32.0) << name;
+    EXPECT_LT(d.changed, kMostChanged) << name;
+    if (::testing::Test::HasFailure())
+        cv::imwrite((testing::scratch_dir("golden_failure") / name).string(), image);
 }
 
 class GoldenImage : public ::testing::Test {
- protected:
-  GlContext context_;
-  SceneDescription scene_ = load_scene_description(testing::mini_world());
-  DemoTour tour_{scene_};
+protected:
+    GlContext context_;
+    SceneDescription scene_ = load_scene_description(testing::mini_world());
+    DemoTour tour_{scene_};
 };
 
 // The recorder's default: 640x480, no MSAA, overview with the HUD.
 TEST_F(GoldenImage, OverviewWithHud) {
-  SceneRenderer renderer(scene_, RecorderOptions().render);
-  const double t = 14;
-  cv::Mat image = renderer.render(tour_.frame(t), Camera(scene_, "overview", hud_insets()));
-  draw_hud(image, t, tour_.hud(t, 4));
-  expect_matches_golden(image, "overview_hud_t14.png");
+    SceneRenderer renderer(scene_, RecorderOptions().render);
+    const double t = 14;
+    cv::Mat image = renderer.render(tour_.frame(t), Camera(scene_, "overview", hud_insets()));
+    draw_hud(image, t, tour_.hud(t, 4));
+    expect_matches_golden(image, "overview_hud_t14.png");
 }
 
 TEST_F(GoldenImage, FollowCamera) {
-  SceneRenderer renderer(scene_, {320, 240, 4});
-  expect_matches_golden(renderer.render(tour_.frame(21), Camera(scene_, "follow")), "follow_t21.png");
+    SceneRenderer renderer(scene_, {320, 240, 4});
+    expect_matches_golden(renderer.render(tour_.frame(21), Camera(scene_, "follow")), "follow_t21.png");
 }
 
 TEST_F(GoldenImage, NamedCamera) {
-  SceneRenderer renderer(scene_, {320, 240, 4});
-  expect_matches_golden(renderer.render(tour_.frame(3), Camera(scene_, "room1")), "camera_room1_t3.png");
+    SceneRenderer renderer(scene_, {320, 240, 4});
+    expect_matches_golden(renderer.render(tour_.frame(3), Camera(scene_, "room1")), "camera_room1_t3.png");
 }
 
 TEST_F(GoldenImage, FaultsInTheOverview) {
-  SceneRenderer renderer(scene_, {480, 360, 4});
-  FrameState frame = tour_.frame(3);
-  frame.closed_doors = {"door1"};
-  frame.blocked_corridors = {"east"};
-  frame.obstacles = {{{6.0, 1.0}, {0.8, 0.8, 0.9}, 0.4}};
-  expect_matches_golden(renderer.render(frame, Camera(scene_, "overview")), "faults_overview_t3.png");
+    SceneRenderer renderer(scene_, {480, 360, 4});
+    FrameState frame = tour_.frame(3);
+    frame.closed_doors = {"door1"};
+    frame.blocked_corridors = {"east"};
+    frame.obstacles = {{{6.0, 1.0}, {0.8, 0.8, 0.9}, 0.4}};
+    expect_matches_golden(renderer.render(frame, Camera(scene_, "overview")), "faults_overview_t3.png");
 }
 
 // The comparison can fail: the robot 1.5 m away from where the reference has
 // it is a different picture.
 TEST_F(GoldenImage, AMovedRobotDoesNotMatch) {
-  SceneRenderer renderer(scene_, RecorderOptions().render);
-  const cv::Mat golden = cv::imread((testing::golden_dir() / "overview_hud_t14.png").string(), cv::IMREAD_COLOR);
-  ASSERT_FALSE(golden.empty());
-  const double t = 14;
-  FrameState frame = tour_.frame(t);
-  frame.robot.x += 1.5;
-  cv::Mat image = renderer.render(frame, Camera(scene_, "overview", hud_insets()));
-  draw_hud(image, t, tour_.hud(t, 4));
-  const Difference d = compare(image, golden);
-  EXPECT_GT(d.changed, kMostChanged) << "psnr " << d.psnr;
-  EXPECT_LT(d.psnr, 40) << "changed " << d.changed;
+    SceneRenderer renderer(scene_, RecorderOptions().render);
+    const cv::Mat golden =
+        cv::imread((testing::golden_dir() / "overview_hud_t14.png").string(), cv::IMREAD_COLOR);
+    ASSERT_FALSE(golden.empty());
+    const double t = 14;
+    FrameState frame = tour_.frame(t);
+    frame.robot.x += 1.5;
+    cv::Mat image = renderer.render(frame, Camera(scene_, "overview", hud_insets()));
+    draw_hud(image, t, tour_.hud(t, 4));
+    const Difference d = compare(image, golden);
+    EXPECT_GT(d.changed, kMostChanged) << "psnr " << d.psnr;
+    EXPECT_LT(d.psnr, 40) << "changed " << d.changed;
 }
 
 }  // namespace

@@ -1,9 +1,10 @@
 #include "render/mission_recorder.hpp"
 
+#include <gtest/gtest.h>
+
 #include <fstream>
 #include <iterator>
 
-#include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
@@ -16,78 +17,78 @@ namespace plansim::render {
 namespace {
 
 RecorderOptions small_options(const std::filesystem::path& dir) {
-  RecorderOptions options;
-  options.render = {320, 240, 4};
-  options.fps = 10;
-  options.playback_speed = 2;  // a frame every 0.2 sim seconds
-  options.video = dir / "mission.mp4";
-  options.snapshot_dir = dir / "snapshots";
-  options.snapshot_every_s = 4;
-  return options;
+    RecorderOptions options;
+    options.render = {320, 240, 4};
+    options.fps = 10;
+    options.playback_speed = 2;  // a frame every 0.2 sim seconds
+    options.video = dir / "mission.mp4";
+    options.snapshot_dir = dir / "snapshots";
+    options.snapshot_every_s = 4;
+    return options;
 }
 
 // Observes the tour every `step` sim seconds from 0 to `until`.
 RecordingSummary record(const SceneDescription& scene, RecorderOptions options, double step, double until) {
-  const DemoTour tour(scene);
-  MissionRecorder recorder(scene, options);
-  for (long i = 0; double(i) * step <= until + 1e-9; ++i) {
-    const double t = double(i) * step;
-    recorder.observe(t, tour.frame(t), tour.hud(t, options.playback_speed));
-  }
-  return recorder.finish();
+    const DemoTour tour(scene);
+    MissionRecorder recorder(scene, options);
+    for (long i = 0; double(i) * step <= until + 1e-9; ++i) {
+        const double t = double(i) * step;
+        recorder.observe(t, tour.frame(t), tour.hud(t, options.playback_speed));
+    }
+    return recorder.finish();
 }
 
 std::string bytes_of(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
+    std::ifstream in(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
 }
 
 class MissionRecorderTest : public ::testing::Test {
- protected:
-  SceneDescription scene_ = load_scene_description(testing::mini_world());
+protected:
+    SceneDescription scene_ = load_scene_description(testing::mini_world());
 };
 
 // 10 sim seconds at 2 sim s per video s and 10 fps: frames at 0, 0.2, ... 10.0.
 TEST_F(MissionRecorderTest, PicksFramesByFpsAndPlaybackSpeed) {
-  const auto dir = testing::scratch_dir("recorder_frames");
-  const RecordingSummary summary = record(scene_, small_options(dir), 0.05, 10.0);
-  EXPECT_EQ(summary.frames, 51);
-  EXPECT_DOUBLE_EQ(summary.video_seconds, 5.1);
-  EXPECT_EQ(summary.video, dir / "mission.mp4");
-  EXPECT_EQ(testing::decoded_frames(summary.video), 51);
-  auto probe = testing::ffprobe(summary.video);
-  EXPECT_EQ(probe["nb_read_frames"], "51");
-  EXPECT_NEAR(std::stod(probe["duration"]), 5.1, 0.11);
+    const auto dir = testing::scratch_dir("recorder_frames");
+    const RecordingSummary summary = record(scene_, small_options(dir), 0.05, 10.0);
+    EXPECT_EQ(summary.frames, 51);
+    EXPECT_DOUBLE_EQ(summary.video_seconds, 5.1);
+    EXPECT_EQ(summary.video, dir / "mission.mp4");
+    EXPECT_EQ(testing::decoded_frames(summary.video), 51);
+    auto probe = testing::ffprobe(summary.video);
+    EXPECT_EQ(probe["nb_read_frames"], "51");
+    EXPECT_NEAR(std::stod(probe["duration"]), 5.1, 0.11);
 }
 
 // A loop stepping coarser than the frame interval repeats its state, so the
 // video still runs at sim time / playback speed; the last state ends it.
 TEST_F(MissionRecorderTest, CoarseStepsRepeatFramesAndTheLastStateIsShown) {
-  const auto dir = testing::scratch_dir("recorder_coarse");
-  const RecordingSummary summary = record(scene_, small_options(dir), 0.5, 10.0);
-  EXPECT_EQ(summary.frames, 51);  // 0.2 s frames up to 10.0, the state at 10.0 among them
-  EXPECT_EQ(testing::decoded_frames(summary.video), 51);
+    const auto dir = testing::scratch_dir("recorder_coarse");
+    const RecordingSummary summary = record(scene_, small_options(dir), 0.5, 10.0);
+    EXPECT_EQ(summary.frames, 51);  // 0.2 s frames up to 10.0, the state at 10.0 among them
+    EXPECT_EQ(testing::decoded_frames(summary.video), 51);
 }
 
 TEST_F(MissionRecorderTest, SnapshotsEveryKSimSecondsAndOnRequest) {
-  const auto dir = testing::scratch_dir("recorder_snapshots");
-  auto options = small_options(dir);
-  const DemoTour tour(scene_);
-  MissionRecorder recorder(scene_, options);
-  for (int i = 0; i <= 100; ++i) {
-    const double t = i * 0.1;
-    recorder.observe(t, tour.frame(t), tour.hud(t, 2));
-  }
-  const SnapshotRecord asked = recorder.snapshot(10, tour.frame(10), tour.hud(10, 2));
-  EXPECT_TRUE(std::filesystem::exists(asked.path));  // written before snapshot() returns
-  const RecordingSummary summary = recorder.finish();
-  ASSERT_EQ(summary.snapshots.size(), 4u);  // at 0, 4, 8 and the one asked for
-  EXPECT_DOUBLE_EQ(summary.snapshots[1].sim_time, 4.0);
-  EXPECT_DOUBLE_EQ(summary.snapshots[2].sim_time, 8.0);
-  for (const auto& s : summary.snapshots) {
-    const cv::Mat image = cv::imread(s.path.string());
-    EXPECT_EQ(image.size(), cv::Size(320, 240)) << s.path;
-  }
+    const auto dir = testing::scratch_dir("recorder_snapshots");
+    auto options = small_options(dir);
+    const DemoTour tour(scene_);
+    MissionRecorder recorder(scene_, options);
+    for (int i = 0; i <= 100; ++i) {
+        const double t = i * 0.1;
+        recorder.observe(t, tour.frame(t), tour.hud(t, 2));
+    }
+    const SnapshotRecord asked = recorder.snapshot(10, tour.frame(10), tour.hud(10, 2));
+    EXPECT_TRUE(std::filesystem::exists(asked.path));  // written before snapshot() returns
+    const RecordingSummary summary = recorder.finish();
+    ASSERT_EQ(summary.snapshots.size(), 4u);  // at 0, 4, 8 and the one asked for
+    EXPECT_DOUBLE_EQ(summary.snapshots[1].sim_time, 4.0);
+    EXPECT_DOUBLE_EQ(summary.snapshots[2].sim_time, 8.0);
+    for (const auto& s : summary.snapshots) {
+        const cv::Mat image = cv::imread(s.path.string());
+        EXPECT_EQ(image.size(), cv::Size(320, 240)) << s.path;
+    }
 }
 
 // Same observations, the same snapshots byte for byte, and a video of the
@@ -95,26 +96,26 @@ TEST_F(MissionRecorderTest, SnapshotsEveryKSimSecondsAndOnRequest) {
 // identical output, but one run in a loaded CI differed, so the video is
 // compared frame by frame after decoding, within what encoding can change.
 TEST_F(MissionRecorderTest, IsDeterministic) {
-  const auto options_a = small_options(testing::scratch_dir("recorder_det_a"));
-  const auto options_b = small_options(testing::scratch_dir("recorder_det_b"));
-  const auto a = record(scene_, options_a, 0.1, 8.0);
-  const auto b = record(scene_, options_b, 0.1, 8.0);
-  EXPECT_GT(bytes_of(a.video).size(), 1000u);
-  cv::VideoCapture va(a.video.string()), vb(b.video.string());
-  ASSERT_TRUE(va.isOpened() && vb.isOpened());
-  int frames = 0;
-  for (cv::Mat fa, fb; va.read(fa);) {
-    ASSERT_TRUE(vb.read(fb)) << "the second video ends at frame " << frames;
-    EXPECT_GE(cv::PSNR(fa, fb), 40.0) << "frame " << frames;
-    ++frames;
-  }
-  cv::Mat extra;
-  EXPECT_FALSE(vb.read(extra)) << "the second video has more than " << frames << " frames";
-  EXPECT_GT(frames, 10);
-  ASSERT_EQ(a.snapshots.size(), 3u);
-  ASSERT_EQ(b.snapshots.size(), 3u);
-  for (std::size_t i = 0; i < a.snapshots.size(); ++i)
-    EXPECT_EQ(bytes_of(a.snapshots[i].path), bytes_of(b.snapshots[i].path)) << i;
+    const auto options_a = small_options(testing::scratch_dir("recorder_det_a"));
+    const auto options_b = small_options(testing::scratch_dir("recorder_det_b"));
+    const auto a = record(scene_, options_a, 0.1, 8.0);
+    const auto b = record(scene_, options_b, 0.1, 8.0);
+    EXPECT_GT(bytes_of(a.video).size(), 1000u);
+    cv::VideoCapture va(a.video.string()), vb(b.video.string());
+    ASSERT_TRUE(va.isOpened() && vb.isOpened());
+    int frames = 0;
+    for (cv::Mat fa, fb; va.read(fa);) {
+        ASSERT_TRUE(vb.read(fb)) << "the second video ends at frame " << frames;
+        EXPECT_GE(cv::PSNR(fa, fb), 40.0) << "frame " << frames;
+        ++frames;
+    }
+    cv::Mat extra;
+    EXPECT_FALSE(vb.read(extra)) << "the second video has more than " << frames << " frames";
+    EXPECT_GT(frames, 10);
+    ASSERT_EQ(a.snapshots.size(), 3u);
+    ASSERT_EQ(b.snapshots.size(), 3u);
+    for (std::size_t i = 0; i < a.snapshots.size(); ++i)
+        EXPECT_EQ(bytes_of(a.snapshots[i].path), bytes_of(b.snapshots[i].path)) << i;
 }
 
 // Frames reach the file while the mission runs. FFmpeg's MP4 muxer writes in
@@ -122,52 +123,52 @@ TEST_F(MissionRecorderTest, IsDeterministic) {
 // enough data; after 300 observed frames, at most two queues of 8 in flight,
 // chunks are on disk before finish().
 TEST_F(MissionRecorderTest, WritesTheVideoWhileTheMissionRuns) {
-  const auto dir = testing::scratch_dir("recorder_streaming");
-  auto options = small_options(dir);
-  options.render = {640, 480, 0};
-  options.camera = "follow";
-  options.playback_speed = 1;  // a frame every 0.1 s
-  options.snapshot_every_s = 0;
-  const DemoTour tour(scene_);
-  MissionRecorder recorder(scene_, options);
-  for (int i = 0; i < 300; ++i) recorder.observe(i * 0.1, tour.frame(i * 0.1), tour.hud(i * 0.1, 1));
-  EXPECT_GE(std::filesystem::file_size(dir / "mission.mp4"), 256u * 1024);
-  EXPECT_EQ(recorder.finish().frames, 300);
+    const auto dir = testing::scratch_dir("recorder_streaming");
+    auto options = small_options(dir);
+    options.render = {640, 480, 0};
+    options.camera = "follow";
+    options.playback_speed = 1;  // a frame every 0.1 s
+    options.snapshot_every_s = 0;
+    const DemoTour tour(scene_);
+    MissionRecorder recorder(scene_, options);
+    for (int i = 0; i < 300; ++i) recorder.observe(i * 0.1, tour.frame(i * 0.1), tour.hud(i * 0.1, 1));
+    EXPECT_GE(std::filesystem::file_size(dir / "mission.mp4"), 256u * 1024);
+    EXPECT_EQ(recorder.finish().frames, 300);
 }
 
 TEST_F(MissionRecorderTest, WebmFallbackWhenAskedFor) {
-  const auto dir = testing::scratch_dir("recorder_webm");
-  auto options = small_options(dir);
-  options.codec = VideoCodec::vp8_webm;
-  options.snapshot_every_s = 0;
-  const RecordingSummary summary = record(scene_, options, 0.1, 4.0);
-  EXPECT_EQ(summary.video, dir / "mission.webm");
-  EXPECT_EQ(summary.codec, VideoCodec::vp8_webm);
-  EXPECT_EQ(summary.frames, 21);
-  EXPECT_EQ(testing::ffprobe(summary.video)["nb_read_frames"], "21");
+    const auto dir = testing::scratch_dir("recorder_webm");
+    auto options = small_options(dir);
+    options.codec = VideoCodec::vp8_webm;
+    options.snapshot_every_s = 0;
+    const RecordingSummary summary = record(scene_, options, 0.1, 4.0);
+    EXPECT_EQ(summary.video, dir / "mission.webm");
+    EXPECT_EQ(summary.codec, VideoCodec::vp8_webm);
+    EXPECT_EQ(summary.frames, 21);
+    EXPECT_EQ(testing::ffprobe(summary.video)["nb_read_frames"], "21");
 }
 
 TEST_F(MissionRecorderTest, RefusesBadOptionsAndTimeGoingBack) {
-  const auto dir = testing::scratch_dir("recorder_refuse");
-  auto options = small_options(dir);
-  options.camera = "roof";
-  EXPECT_THROW(MissionRecorder(scene_, options), std::invalid_argument);
-  options = small_options(dir);
-  options.fps = 0;
-  EXPECT_THROW(MissionRecorder(scene_, options), std::invalid_argument);
-  options = small_options(dir);
-  options.snapshot_dir.clear();
-  EXPECT_THROW(MissionRecorder(scene_, options), std::invalid_argument);
+    const auto dir = testing::scratch_dir("recorder_refuse");
+    auto options = small_options(dir);
+    options.camera = "roof";
+    EXPECT_THROW(MissionRecorder(scene_, options), std::invalid_argument);
+    options = small_options(dir);
+    options.fps = 0;
+    EXPECT_THROW(MissionRecorder(scene_, options), std::invalid_argument);
+    options = small_options(dir);
+    options.snapshot_dir.clear();
+    EXPECT_THROW(MissionRecorder(scene_, options), std::invalid_argument);
 
-  SceneDescription broken = scene_;
-  broken.meshes = {{dir / "missing.obj"}};
-  EXPECT_THROW(MissionRecorder(broken, small_options(dir)), std::runtime_error);
+    SceneDescription broken = scene_;
+    broken.meshes = {{dir / "missing.obj"}};
+    EXPECT_THROW(MissionRecorder(broken, small_options(dir)), std::runtime_error);
 
-  MissionRecorder recorder(scene_, small_options(dir));
-  recorder.observe(5, {}, {});
-  EXPECT_THROW(recorder.observe(4, {}, {}), std::invalid_argument);
-  recorder.finish();
-  EXPECT_THROW(recorder.observe(6, {}, {}), std::logic_error);
+    MissionRecorder recorder(scene_, small_options(dir));
+    recorder.observe(5, {}, {});
+    EXPECT_THROW(recorder.observe(4, {}, {}), std::invalid_argument);
+    recorder.finish();
+    EXPECT_THROW(recorder.observe(6, {}, {}), std::logic_error);
 }
 
 }  // namespace
