@@ -270,6 +270,18 @@ TEST(HttpMissions, SpecErrorsNameTheField) {
         "/missions", {{"world", "exam_symbolic"}, {"planner", {{"command", "popf {domain} {problem}"}}}});
     EXPECT_EQ(command.status, 400);
     EXPECT_EQ(command.json()["error"]["field"], "planner.command");
+    // Faults and the camera are checked against the world when they are given,
+    // not by a mission that fails later.
+    for (const auto& [body, field] : std::vector<std::pair<json, std::string>>{
+             {{{"faults", {{{"type", "close_door"}, {"door", "door9"}}}}}, "faults[0].door"},
+             {{{"faults", {{{"type", "block_path"}, {"from", "wp1"}, {"to", "wp99"}}}}}, "faults[0].to"},
+             {{{"faults", {{{"type", "noise"}, {"room", "attic"}, {"snr_db", 0}}}}}, "faults[0].room"},
+             {{{"faults", {{{"type", "close_door"}, {"door", "door3"}, {"dor", "door3"}}}}}, "faults[0].dor"},
+             {{{"render", {{"camera", "nowhere"}}}}, "render.camera"}}) {
+        Response r = post("/missions", body);
+        EXPECT_EQ(r.status, 400) << body.dump() << " -> " << r.body;
+        EXPECT_EQ(r.json()["error"]["field"], field) << r.body;
+    }
     EXPECT_EQ(get("/missions/m999999").status, 404);
     EXPECT_EQ(post("/missions/m999999/cancel", json::object()).status, 404);
     EXPECT_EQ(get("/missions?limit=0").status, 400);
