@@ -5,5 +5,8 @@
 #ifndef GL_GLEXT_PROTOTYPES
 #define GL_GLEXT_PROTOTYPES 1
 #endif
-#include <GL/glext.h>
+// osmesa.h brings gl.h, which glext.h needs first: keep this order.
+// clang-format off
 #include <GL/osmesa.h>
+#include <GL/glext.h>
+// clang-format on
