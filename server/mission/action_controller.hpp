@@ -6,6 +6,7 @@
 
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -49,6 +50,9 @@ public:
     // The sim time it next needs to be stepped at (infinity: only when asked).
     virtual double next_wake() const = 0;
     virtual Progress step(double now) = 0;
+    // The sim time the action last got measurably closer to done (a drive
+    // nearer its goal), for the Dispatcher's watchdog; none when it cannot tell.
+    virtual std::optional<double> progressed_at() const { return std::nullopt; }
     // Stop acting (the Dispatcher cancelled it); no further step follows.
     virtual void cancel(double now) = 0;
 };

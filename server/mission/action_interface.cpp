@@ -128,6 +128,10 @@ void ActionInterface::cancel(double now, const std::string& reason) {
     outcome_ = Outcome::cancelled;
 }
 
+std::optional<double> ActionInterface::progressed_at() const {
+    return execution_ ? execution_->progressed_at() : std::nullopt;
+}
+
 double ActionInterface::next_wake() const {
     return outcome_ == Outcome::running && execution_ ? execution_->next_wake() : kNever;
 }

@@ -32,6 +32,7 @@ public:
     void cancel(double now, const std::string& reason);
 
     double next_wake() const;
+    std::optional<double> progressed_at() const;
     Outcome outcome() const { return outcome_; }
     const std::string& reason() const { return reason_; }
     const GroundAction& action() const { return action_; }

@@ -61,6 +61,20 @@ void Dispatcher::dispatch(std::size_t step, double now) {
     if (outcome == ActionInterface::Outcome::failed) fail("action_failed", *slot.action);
 }
 
+bool Dispatcher::still_progressing(Slot& slot, double now) const {
+    const std::optional<double> progressed = slot.action->progressed_at();
+    if (!progressed || now - *progressed >= options_.stall_s) return false;
+    slot.deadline = *progressed + options_.stall_s;  // look again once it could have stalled
+    return true;
+}
+
+std::string Dispatcher::overrun_reason(const ActionInterface& a) const {
+    std::string why = "ran past its planned duration of " + pddl::format_number(a.action().duration()) +
+                      " s by more than " + pddl::format_number(options_.overrun_fraction * 100) + "%";
+    if (a.progressed_at()) why += " and made no progress for " + pddl::format_number(options_.stall_s) + " s";
+    return why;
+}
+
 void Dispatcher::step(double now) {
     // Over-all conditions must hold up to now, so they are judged before the
     // happenings of this instant (an invariant may end where another action's
@@ -69,11 +83,9 @@ void Dispatcher::step(double now) {
     for (std::size_t i = 0; i < slots_.size(); ++i) {
         Slot& slot = slots_[i];
         if (!slot.action || slot.action->outcome() != ActionInterface::Outcome::running) continue;
-        if (now + kTimeEpsilon >= slot.deadline && now < slot.action->next_wake()) {
-            slot.action->cancel(now, "ran past its planned duration of " +
-                                         pddl::format_number(slot.action->action().duration()) +
-                                         " s by more than " +
-                                         pddl::format_number(options_.overrun_fraction * 100) + "%");
+        if (now + kTimeEpsilon >= slot.deadline && now < slot.action->next_wake() &&
+            !still_progressing(slot, now)) {
+            slot.action->cancel(now, overrun_reason(*slot.action));
             fail("timeout", *slot.action);
             continue;
         }

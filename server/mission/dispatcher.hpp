@@ -21,7 +21,12 @@
 namespace plansim::mission {
 
 struct DispatchOptions {
+    // An action running longer than its planned duration times
+    // (1 + overrun_fraction) is cancelled, unless it is still making progress
+    // (a drive getting closer to its goal): that one is cancelled only once it
+    // has made none for stall_s. A planned duration is an estimate.
     double overrun_fraction = 0.5;
+    double stall_s = 10;
     double late_tolerance = 0.01;  // seconds after its planned time a step counts as late
 };
 
@@ -82,6 +87,9 @@ private:
     bool dependencies_met(std::size_t step) const;
     void check_invariants(double now);
     void fail(std::string cause, const ActionInterface& a);
+    // True, with the deadline moved on, when the overdue action still makes progress.
+    bool still_progressing(Slot& slot, double now) const;
+    std::string overrun_reason(const ActionInterface& a) const;
 
     const plan::Plan& plan_;
     const PlanGraph& graph_;

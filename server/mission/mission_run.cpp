@@ -272,6 +272,7 @@ MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeW
     const PlanGraph graph(kb_->domain(), attempt.problem, plan);
     DispatchOptions options;
     options.overrun_fraction = spec_.overrun_fraction;
+    options.stall_s = spec_.stall_s;
     Dispatcher dispatcher(
         plan, graph, clock_.now(),
         [this](const std::string& op) -> ActionController& { return *controllers_.at(op); }, writer, log_,

@@ -68,6 +68,7 @@ void read_dispatch(ObjectReader& r, MissionSpec& spec) {
     if (!v) return;
     ObjectReader dispatch(*v, "dispatch");
     read(dispatch.number("overrun_fraction", 0, 100), spec.overrun_fraction);
+    read(dispatch.number("stall_s", 0.1, kForever), spec.stall_s);
     dispatch.finish();
 }
 
@@ -142,7 +143,7 @@ nlohmann::json to_json(const MissionSpec& spec) {
         {"goals", spec.goals},
         {"replan", {{"strategy", to_string(spec.replan_strategy)}, {"max_replans", spec.max_replans}}},
         {"planner", {{"time_limit_s", spec.planner_time_limit_s}}},
-        {"dispatch", {{"overrun_fraction", spec.overrun_fraction}}},
+        {"dispatch", {{"overrun_fraction", spec.overrun_fraction}, {"stall_s", spec.stall_s}}},
         {"faults", faults},
         {"render",
          {{"video", spec.render.video},

@@ -61,6 +61,9 @@ struct MissionSpec {
     // The Dispatcher cancels an action running longer than its planned
     // duration times (1 + overrun_fraction).
     double overrun_fraction = 0.5;
+    // ... unless it made progress within the last stall_s (a drive still
+    // approaching its goal): planned durations are estimates.
+    double stall_s = 10;
     // Exogenous events in the simulated world, typed once here; each has an
     // id ("fault<N>" when the client gives none) and a time (0 when none).
     std::vector<sim::FaultSpec> faults;

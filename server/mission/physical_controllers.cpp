@@ -59,6 +59,11 @@ public:
         return Progress::running();
     }
     void cancel(double) override { world_.simulation().cancel_navigation(); }
+    std::optional<double> progressed_at() const override {
+        const sim::NavigationStatus& nav = world_.simulation().navigation();
+        if (nav.state != sim::NavigationState::running) return std::nullopt;
+        return nav.progress_at;
+    }
 
 private:
     Progress retreat(const sim::NavigationStatus& nav) const {

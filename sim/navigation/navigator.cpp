@@ -54,7 +54,7 @@ void Navigator::start(Pose2 goal, std::string goal_name, double now, Pose2 pose,
     deadline_ =
         now + (options_.timeout > 0 ? options_.timeout : 60 + 3 * status_.planned_length / robot_.max_speed);
     best_remaining_ = follower_.remaining(pose);
-    best_at_ = now;
+    best_at_ = status_.progress_at = now;
     stalls_ = 0;
     status_.reason = "following a path of " + std::to_string(status_.planned_length).substr(0, 5) + " m";
 }
@@ -100,7 +100,7 @@ bool Navigator::replan(double now, Pose2 pose, const OccupancyGrid& map, const s
     }
     follower_.set_path(*path, status_.goal);
     best_remaining_ = follower_.remaining(pose);
-    best_at_ = now;
+    best_at_ = status_.progress_at = now;
     status_.reason = why + "; re-planned a path of " + std::to_string(path_length(*path)).substr(0, 5) + " m";
     return true;
 }
@@ -127,7 +127,7 @@ Twist Navigator::update(double now, double dt, Pose2 pose, const OccupancyGrid& 
         std::abs(std::remainder(status_.goal.yaw - pose.yaw, 2 * std::numbers::pi)) * 0.1;
     if (remaining < best_remaining_ - 0.1) {
         best_remaining_ = remaining;
-        best_at_ = now;
+        best_at_ = status_.progress_at = now;
         stalls_ = 0;
     } else if (now - best_at_ > options_.progress_timeout) {
         const std::string why =

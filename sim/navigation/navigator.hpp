@@ -32,6 +32,7 @@ struct NavigationStatus {
     double started_at = 0, finished_at = 0;  // sim time
     int replans = 0;
     double planned_length = 0;  // of the first path, m
+    double progress_at = 0;     // sim time it last got 0.1 m closer to the goal (or started, or re-planned)
 };
 
 class Navigator {

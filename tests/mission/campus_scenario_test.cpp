@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <thread>
 
@@ -21,7 +22,14 @@ using testing::RecordingSink;
 
 const std::filesystem::path kCampus = std::filesystem::path(PLANSIM_SOURCE_DIR) / "assets/worlds/campus";
 
+std::string source_text(const std::string& relative) {
+    std::ifstream in(std::filesystem::path(PLANSIM_SOURCE_DIR) / relative);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 struct CampusRun {
+    // The domain the mission's plans are validated against.
+    std::string domain_file = "pddl/exam_reminder/domain_distance.pddl";
     RecordingSink sink;
     MissionOutcome outcome;
     std::vector<nlohmann::json> plans;
@@ -52,7 +60,7 @@ void run_campus(const nlohmann::json& body, const std::string& name, CampusRun& 
     out.artifacts = run.artifacts();
     // Every plan executed is valid for the problem it was made from.
     const pddl::Domain domain =
-        pddl::read_domain_file(std::string(PLANSIM_SOURCE_DIR) + "/pddl/exam_reminder/domain_distance.pddl");
+        pddl::read_domain_file(std::string(PLANSIM_SOURCE_DIR) + "/" + out.domain_file);
     for (const nlohmann::json& p : out.plans) {
         if (!p.contains("plan_text")) continue;
         const pddl::Problem problem =
@@ -98,6 +106,27 @@ TEST(CampusScenario, FiveRoomsVisitedAndEveryNotificationRecognised) {
         }
     EXPECT_EQ(transcripts, 5u);
     EXPECT_GT(r.outcome.sim_duration, 300);
+}
+
+// The paper's own model (fixed 10 s drives, pddl/exam_reminder/domain.pddl)
+// on the campus: the drives take longer than the model says, and a drive
+// still getting closer to its room is not cancelled for it; the rest of the
+// plan runs as late as the drives make it.
+TEST(CampusScenario, ThePapersFixedDurationModelSucceeds) {
+    CampusRun r;
+    r.domain_file = "pddl/exam_reminder/domain.pddl";
+    run_campus({{"domain", source_text("pddl/exam_reminder/domain.pddl")},
+                {"problem", source_text("pddl/exam_reminder/problem.pddl")}},
+               "campus_paper_model", r);
+    ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason << "\n" << r.trouble();
+    EXPECT_EQ(r.count("action_achieved", "(notify_waypoint"), 5u);
+    // No drive is cancelled for running past the model's 10 s. (Two re-plans
+    // remain: this model lets kenny drive off while he still speaks, and the
+    // notification's at-end (robot_at) then starts a second drive that takes
+    // over the first one's navigation; issue 13 takes that on.)
+    EXPECT_EQ(r.count("action_cancelled", ""), 0u) << r.trouble();
+    // The model's estimate was wrong, and the log says so.
+    EXPECT_FALSE(r.sink.of_type("action_late").empty());
 }
 
 // Same seed, same mission: the same event log, to the event (wall time aside),

@@ -33,7 +33,7 @@ TEST(MissionSpec, ReadsEveryField) {
       "world": "campus", "goals": ["(notified wp1)", "(notified wp2)"],
       "replan": {"strategy": "validate", "max_replans": 2},
       "planner": {"time_limit_s": 3, "command": "popf {domain} {problem}"},
-      "dispatch": {"overrun_fraction": 0.25},
+      "dispatch": {"overrun_fraction": 0.25, "stall_s": 4},
       "faults": [{"at": 40.0, "type": "block_path", "from": "wp2", "to": "wp3"},
                  {"id": "loud", "at": 0, "type": "noise", "waypoint": "wp3", "snr_db": -5}],
       "render": {"video": true, "width": 320, "height": 240, "fps": 5, "playback_speed": 8,
@@ -46,6 +46,7 @@ TEST(MissionSpec, ReadsEveryField) {
     EXPECT_DOUBLE_EQ(spec.planner_time_limit_s, 3);
     EXPECT_EQ(*spec.planner_command, "popf {domain} {problem}");
     EXPECT_DOUBLE_EQ(spec.overrun_fraction, 0.25);
+    EXPECT_DOUBLE_EQ(spec.stall_s, 4);
     ASSERT_EQ(spec.faults.size(), 2u);
     EXPECT_EQ(spec.faults[0].id, "fault1");
     EXPECT_EQ(spec.faults[0].type, sim::FaultType::block_path);
@@ -77,6 +78,7 @@ TEST(MissionSpec, ErrorsNameTheField) {
     EXPECT_EQ(error_field({{"planner", {{"time_limit_s", 0}}}}), "planner.time_limit_s");
     EXPECT_EQ(error_field({{"planner", {{"command", "popf"}}}}), "planner.command");
     EXPECT_EQ(error_field({{"dispatch", {{"overrun", 1}}}}), "dispatch.overrun");
+    EXPECT_EQ(error_field({{"dispatch", {{"stall_s", 0}}}}), "dispatch.stall_s");
     EXPECT_EQ(error_field({{"faults", {{{"at", 1}}}}}), "faults[0].type");
     EXPECT_EQ(error_field({{"faults", {{{"at", -1}, {"type", "noise"}}}}}), "faults[0].at");
     EXPECT_EQ(error_field({{"faults", {{{"type", "earthquake"}}}}}), "faults[0].type");
