@@ -256,6 +256,29 @@ TEST(CampusScenario, NoWayRoundFailsWithTheReason) {
     EXPECT_EQ(r.count("action_achieved", "(notify_waypoint kenny wp3)"), 0u);
 }
 
+// Issue 13's table, the rows the progress-aware watchdog answers: a robot
+// carried off mid-drive re-plans its path from where it is and drives on; a
+// weak wheel makes the drives slow, not cancelled.
+TEST(CampusScenario, KidnappedRobotDrivesOnAndFinishesTheMission) {
+    CampusRun r;
+    run_campus(nlohmann::json::parse(R"({"faults": [{"type": "kidnap", "to": "wp4", "at": 120}]})"),
+               "campus_kidnap", r);
+    ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason << "\n" << r.trouble();
+    EXPECT_EQ(r.count("action_achieved", "(notify_waypoint"), 5u);
+    EXPECT_FALSE(r.sink.of_type("sim_kidnap_detected").empty());
+}
+
+TEST(CampusScenario, WeakWheelMakesDrivesSlowNotCancelled) {
+    CampusRun r;
+    run_campus(
+        nlohmann::json::parse(R"({"faults": [{"type": "motor", "wheel": "left", "factor": 0.3, "at": 30}]})"),
+        "campus_weak_wheel", r);
+    ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason << "\n" << r.trouble();
+    EXPECT_EQ(r.count("action_achieved", "(notify_waypoint"), 5u);
+    EXPECT_EQ(r.count("action_cancelled", ""), 0u) << r.trouble();
+    EXPECT_EQ(r.outcome.replans, 0) << r.trouble();
+}
+
 // c. A noisy room: the notification is not recognised, the action fails and
 // the re-plan retries it; once the room is quiet again, it is heard.
 TEST(CampusScenario, NoisyRoomIsNotifiedAgainOnceQuiet) {
