@@ -135,7 +135,7 @@ void MissionManager::check_world_fit(const mission::MissionSpec& spec, const Wor
     for (std::size_t i = 0; i < spec.faults.size(); ++i) try {
             sim::check_fault(spec.faults[i], *geometry, "faults[" + std::to_string(i) + "]");
         } catch (const sim::FieldError& e) {
-            throw mission::SpecError(e.field(), e.message());
+            throw mission::SpecError(e);
         }
     const std::string& camera = spec.render.camera;
     const auto& cameras = geometry->cameras;

@@ -195,10 +195,8 @@ void add_mission_resources(Router& router, std::shared_ptr<Missions> ms) {
                     json body = json_body(req);
                     auto run = ms->live(id);
                     sim::FaultSpec fault;
-                    try {
+                    try {  // parse_fault's FieldError is the router's 400
                         fault = run->inject_fault(sim::parse_fault(body, ""));
-                    } catch (const sim::FieldError& e) {
-                        throw ApiError::invalid_field(e.field(), e.message());
                     } catch (const mission::SpecError& e) {
                         throw spec_error(e);
                     }

@@ -61,7 +61,7 @@ void Dispatcher::dispatch(std::size_t step, double now) {
     if (outcome == ActionInterface::Outcome::failed) fail("action_failed", *slot.action);
 }
 
-bool Dispatcher::still_progressing(Slot& slot, double now) const {
+bool Dispatcher::postpone_if_progressing(Slot& slot, double now) const {
     const std::optional<double> progressed = slot.action->progressed_at();
     if (!progressed || now - *progressed >= options_.stall_s) return false;
     slot.deadline = *progressed + options_.stall_s;  // look again once it could have stalled
@@ -84,7 +84,7 @@ void Dispatcher::step(double now) {
         Slot& slot = slots_[i];
         if (!slot.action || slot.action->outcome() != ActionInterface::Outcome::running) continue;
         if (now + kTimeEpsilon >= slot.deadline && now < slot.action->next_wake() &&
-            !still_progressing(slot, now)) {
+            !postpone_if_progressing(slot, now)) {
             slot.action->cancel(now, overrun_reason(*slot.action));
             fail("timeout", *slot.action);
             continue;

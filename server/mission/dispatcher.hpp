@@ -87,8 +87,8 @@ private:
     bool dependencies_met(std::size_t step) const;
     void check_invariants(double now);
     void fail(std::string cause, const ActionInterface& a);
-    // True, with the deadline moved on, when the overdue action still makes progress.
-    bool still_progressing(Slot& slot, double now) const;
+    // Moves the overdue action's deadline on and says true when it still makes progress.
+    bool postpone_if_progressing(Slot& slot, double now) const;
     std::string overrun_reason(const ActionInterface& a) const;
 
     const plan::Plan& plan_;

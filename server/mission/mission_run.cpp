@@ -372,7 +372,7 @@ sim::FaultSpec MissionRun::inject_fault(sim::FaultSpec fault) {
     try {
         sim::check_fault(fault, simulated_->spec(), "");  // on the caller's thread, so the caller hears of it
     } catch (const sim::FieldError& e) {
-        throw SpecError(e.field(), e.message());
+        throw SpecError(e);
     }
     std::lock_guard lock(faults_mutex_);
     // Numbered on from the spec's own faults, so every fault of a mission has its own id.

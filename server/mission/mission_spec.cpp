@@ -123,7 +123,7 @@ MissionSpec parse_mission_spec(const nlohmann::json& body) try {
     r.finish();
     return spec;
 } catch (const sim::FieldError& e) {
-    throw SpecError(e.field(), e.message());
+    throw SpecError(e);
 }
 
 std::string_view to_string(ReplanStrategy strategy) {

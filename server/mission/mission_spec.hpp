@@ -26,6 +26,8 @@ public:
         : std::runtime_error(field + ": " + message), field_(std::move(field)), where_(std::move(where)) {}
     // PDDL of the spec (its domain, problem or goals[i]) that does not parse.
     explicit SpecError(const pddl::ModelError& e) : SpecError(e.part_name(), e.what(), e.where()) {}
+    // A JSON field of the spec (or a fault) that does not fit, as sim/'s reader found it.
+    explicit SpecError(const sim::FieldError& e) : SpecError(e.field(), e.message()) {}
     const std::string& field() const { return field_; }
     // Where in the field's PDDL the fault is; none when the field is not PDDL
     // or its fault has no place in it.

@@ -42,7 +42,7 @@ void SimulatedWorld::inject(const sim::FaultSpec& fault, const std::string& wher
     try {
         simulation_.inject(std::move(at_now), where);
     } catch (const sim::FieldError& e) {
-        throw SpecError(e.field(), e.message());
+        throw SpecError(e);
     }
 }
 

@@ -102,6 +102,10 @@ void read_fields(ObjectReader& r, FaultSpec& f) {
 
 json pose_json(Pose2 p) { return json::array({p.x, p.y, p.yaw}); }
 
+std::string field_path(const std::string& where, const std::string& key) {
+    return where.empty() ? key : where + "." + key;
+}
+
 }  // namespace
 
 FaultSpec parse_fault(const json& value, const std::string& where) try {
@@ -148,7 +152,7 @@ json to_json(const FaultSpec& f) {
 }
 
 void check_fault(const FaultSpec& f, const WorldSpec& world, const std::string& where) {
-    const auto field = [&](const std::string& key) { return where.empty() ? key : where + "." + key; };
+    const auto field = [&](const std::string& key) { return field_path(where, key); };
     const auto has_waypoint = [&](const std::string& wp) {
         return std::any_of(world.waypoints.begin(), world.waypoints.end(),
                            [&](const auto& w) { return w.name == wp; });
@@ -177,9 +181,7 @@ void check_fault(const FaultSpec& f, const WorldSpec& world, const std::string& 
             return;
         case FaultType::noise:
             if (f.room.empty()) return require_waypoint(f.waypoint, "waypoint");
-            if (std::none_of(world.rooms.begin(), world.rooms.end(),
-                             [&](const auto& r) { return r.name == f.room; }))
-                fail(field("room"), "world " + world.name + " has no room " + f.room);
+            noisy_waypoint(f, world, where);  // throws for a room the world lacks
             return;
         case FaultType::obstacle:
         case FaultType::clear:
@@ -187,11 +189,11 @@ void check_fault(const FaultSpec& f, const WorldSpec& world, const std::string& 
     }
 }
 
-const std::string& noisy_waypoint(const FaultSpec& noise, const WorldSpec& world) {
+const std::string& noisy_waypoint(const FaultSpec& noise, const WorldSpec& world, const std::string& where) {
     if (noise.room.empty()) return noise.waypoint;
     for (const RoomSpec& r : world.rooms)
         if (r.name == noise.room) return r.waypoint;
-    fail("room", "world " + world.name + " has no room " + noise.room);
+    fail(field_path(where, "room"), "world " + world.name + " has no room " + noise.room);
 }
 
 namespace faults {

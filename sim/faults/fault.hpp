@@ -65,8 +65,10 @@ nlohmann::json to_json(const FaultSpec& fault);
 // Throws FaultError naming the field under `where` when the fault names a
 // door, corridor, waypoint or room the world does not have.
 void check_fault(const FaultSpec& fault, const WorldSpec& world, const std::string& where = "fault");
-// The waypoint a noise fault makes noisy (its room's, when it names a room).
-const std::string& noisy_waypoint(const FaultSpec& noise, const WorldSpec& world);
+// The waypoint a noise fault makes noisy (its room's, when it names a room);
+// throws FaultError naming `where`.room for a room the world lacks.
+const std::string& noisy_waypoint(const FaultSpec& noise, const WorldSpec& world,
+                                  const std::string& where = "");
 
 std::string_view to_string(FaultType type);
 
