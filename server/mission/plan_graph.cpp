@@ -83,6 +83,8 @@ PlanGraph::PlanGraph(const pddl::Domain& domain, const pddl::Problem& problem, c
             changes = {};  // an invalid plan: the graph keeps the edges it can know
         }
         replayed[id].at = a.footprint(t, changes);
+        for (const pddl::Atom& d : changes.deletes) last_adder_.erase(d);
+        for (const pddl::Atom& add : changes.adds) last_adder_[add] = id;
         if (t == TimeSpec::AtStart) replayed[id].over_all = a.footprint(TimeSpec::OverAll, {});
     }
 
@@ -154,6 +156,12 @@ std::vector<std::size_t> PlanGraph::predecessors(std::size_t node) const {
     for (const PlanEdge& e : edges_)
         if (e.to == node) out.push_back(e.from);
     return out;
+}
+
+std::optional<std::size_t> PlanGraph::achiever(const pddl::Atom& fact) const {
+    const auto adder = last_adder_.find(fact);
+    if (adder == last_adder_.end()) return std::nullopt;
+    return nodes_[adder->second].step;
 }
 
 nlohmann::json PlanGraph::to_json() const {

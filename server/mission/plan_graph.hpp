@@ -13,6 +13,8 @@
 
 #include <cstddef>
 #include <limits>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +54,9 @@ public:
     static std::size_t end_node(std::size_t step) { return 2 * step + 1; }
     // The nodes with an edge into `node`.
     std::vector<std::size_t> predecessors(std::size_t node) const;
+    // The step whose effect makes `fact` true last in the plan (a goal's
+    // achiever); none when no step adds it.
+    std::optional<std::size_t> achiever(const pddl::Atom& fact) const;
 
     nlohmann::json to_json() const;
     std::string to_dot() const;  // Graphviz
@@ -61,6 +66,7 @@ private:
 
     std::vector<PlanNode> nodes_;
     std::vector<PlanEdge> edges_;
+    std::map<pddl::Atom, std::size_t> last_adder_;  // fact -> the node that last made it true
 };
 
 std::string_view to_string(PlanEdge::Kind kind);
