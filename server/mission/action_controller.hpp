@@ -61,6 +61,11 @@ class ActionController {
 public:
     virtual ~ActionController() = default;
     virtual std::unique_ptr<ActionExecution> execute(const ActionRequest& request) = 0;
+    // It drives one thing (the robot's base, for navigation): two of its
+    // actions never run at once, whatever the plan allows (a model whose
+    // notification gives robot_at back at its end lets a plan start a second
+    // drive while the first is on its way); the second waits for the first.
+    virtual bool exclusive() const { return false; }
 };
 
 inline constexpr double kNever = std::numeric_limits<double>::infinity();

@@ -29,13 +29,31 @@ bool Dispatcher::dependencies_met(std::size_t step) const {
     return true;
 }
 
+bool Dispatcher::controller_busy(std::size_t step) const {
+    const ActionController& controller = controllers_(plan_.steps[step].action.name);
+    if (!controller.exclusive()) return false;
+    return std::any_of(slots_.begin(), slots_.end(), [&](const Slot& s) {
+        return s.action && s.action->outcome() == ActionInterface::Outcome::running &&
+               &controllers_(s.action->action().op()) == &controller;
+    });
+}
+
 std::vector<std::size_t> Dispatcher::ready(double now) const {
     std::vector<std::size_t> out;
     if (failure_) return out;
     for (std::size_t i = 0; i < slots_.size(); ++i)
-        if (!slots_[i].action && planned_time(i) <= now + kTimeEpsilon && dependencies_met(i))
+        if (!slots_[i].action && planned_time(i) <= now + kTimeEpsilon && dependencies_met(i) &&
+            !controller_busy(i) && !claimed_by(out, i))
             out.push_back(i);
     return out;
+}
+
+// Two steps due at once on one exclusive controller: the first in plan order goes.
+bool Dispatcher::claimed_by(const std::vector<std::size_t>& ready, std::size_t step) const {
+    const ActionController& controller = controllers_(plan_.steps[step].action.name);
+    return controller.exclusive() && std::any_of(ready.begin(), ready.end(), [&](std::size_t r) {
+               return &controllers_(plan_.steps[r].action.name) == &controller;
+           });
 }
 
 void Dispatcher::dispatch(std::size_t step, double now) {
@@ -107,7 +125,7 @@ void Dispatcher::check_invariants(double now) {
 }
 
 void Dispatcher::fail(std::string cause, const ActionInterface& a) {
-    if (!failure_) failure_ = DispatchFailure{std::move(cause), a.action().text(), a.reason()};
+    if (!failure_) failure_ = DispatchFailure{std::move(cause), a.action().text(), a.reason(), a.plan_step()};
 }
 
 double Dispatcher::next_time(double now) const {
@@ -115,7 +133,9 @@ double Dispatcher::next_time(double now) const {
     for (std::size_t i = 0; i < slots_.size(); ++i) {
         const Slot& slot = slots_[i];
         if (!slot.action) {
-            if (!failure_ && dependencies_met(i)) next = std::min(next, std::max(now, planned_time(i)));
+            // One waiting for a busy controller goes when that controller's action ends.
+            if (!failure_ && dependencies_met(i) && !controller_busy(i))
+                next = std::min(next, std::max(now, planned_time(i)));
         } else if (slot.action->outcome() == ActionInterface::Outcome::running) {
             next = std::min({next, slot.action->next_wake(), slot.deadline});
         }
@@ -141,7 +161,7 @@ void Dispatcher::cancel_all(double now, const std::string& reason) {
 }
 
 void Dispatcher::abandon(const std::string& reason) {
-    if (!failure_) failure_ = DispatchFailure{"plan_invalid", "", reason};
+    if (!failure_) failure_ = DispatchFailure{"plan_invalid", "", reason, std::nullopt};
 }
 
 std::vector<plan::PlanStep> Dispatcher::remaining_steps() const {

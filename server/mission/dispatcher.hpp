@@ -2,7 +2,8 @@
 // planned time (plan start + step time), and not before the nodes its start
 // depends on in the plan graph have happened — ROSPlan's esterel dispatch,
 // with the timing its simple dispatcher ignores. Actions overlap as the plan
-// says; a step dispatched after its planned time is reported late; an action
+// says, except on an exclusive controller (the robot's base), whose actions
+// run one at a time; a step dispatched after its planned time is reported late; an action
 // running past its planned duration by more than a fraction is cancelled.
 // After a failure the Dispatcher dispatches nothing more and lets the running
 // actions end, so that the knowledge base is left as the world really is.
@@ -34,6 +35,7 @@ struct DispatchFailure {
     std::string cause;   // action_failed | precondition_false | timeout | plan_invalid
     std::string action;  // "(goto_waypoint kenny wp2 wp3)"
     std::string reason;
+    std::optional<std::size_t> step;  // the plan step that failed; none for plan_invalid
 };
 
 // A running action's effects still to come, for validating the rest of the plan.
@@ -85,6 +87,8 @@ private:
     };
     double planned_time(std::size_t step) const { return plan_start_ + plan_.steps[step].time; }
     bool dependencies_met(std::size_t step) const;
+    bool controller_busy(std::size_t step) const;
+    bool claimed_by(const std::vector<std::size_t>& ready, std::size_t step) const;
     void check_invariants(double now);
     void fail(std::string cause, const ActionInterface& a);
     // Moves the overdue action's deadline on and says true when it still makes progress.

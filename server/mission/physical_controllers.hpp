@@ -35,6 +35,7 @@ public:
     // `domain` tells whether the connected predicate exists to learn about.
     NavigateController(SimulatedWorld& world, const pddl::Domain& domain, NavigateOptions options);
     std::unique_ptr<ActionExecution> execute(const ActionRequest& request) override;
+    bool exclusive() const override { return true; }
 
 private:
     SimulatedWorld& world_;
