@@ -46,6 +46,7 @@ std::string format(const char* pattern, double value) {
 
 cv::Scalar status_color(const std::string& status) {
     if (status == "succeeded") return {80, 175, 76};
+    if (status == "partially_succeeded") return {0, 190, 230};  // amber: done, with goals dropped
     if (status == "failed" || status == "cancelled" || status == "interrupted") return {53, 57, 229};
     if (status == "replanning") return kReplanColor;
     return {243, 150, 33};

@@ -266,7 +266,7 @@ void MissionManager::run_job(Job& job) {
             for (const auto& a : job.run->artifacts())
                 store_.add_artifact(job.id, {a.kind, a.path.lexically_proximate(dir), a.sim_time});
         }
-        store_.finish(job.id, status, outcome.reason, outcome.sim_duration, outcome.replans);
+        store_.finish(job.id, status, outcome.reason, outcome.sim_duration, outcome.replans, outcome.goals);
     } catch (const std::exception& e) {
         spdlog::error("mission {}: end not stored: {}", job.id, e.what());
     }

@@ -17,8 +17,10 @@ const char* kId = "(m[0-9]+)";
 
 json or_null(const std::string& s) { return s.empty() ? json(nullptr) : json(s); }
 
-json mission_json(const MissionRecord& r, bool live) {
+// `run`: the mission's live run, whose goals are newer than the stored ones.
+json mission_json(const MissionRecord& r, const std::shared_ptr<mission::MissionRun>& run) {
     std::string url = "/missions/" + r.id;
+    const bool live = run != nullptr;
     return {{"id", r.id},
             {"url", url},
             {"status", r.status},
@@ -30,6 +32,7 @@ json mission_json(const MissionRecord& r, bool live) {
             {"finished_at", or_null(r.finished_at)},
             {"sim_duration", r.sim_duration},
             {"replans", r.replans},
+            {"goals", run ? run->goals() : r.goals},
             {"live", live},
             {"links",
              {{"self", url},
@@ -138,7 +141,7 @@ void add_mission_resources(Router& router, std::shared_ptr<Missions> ms) {
             throw ApiError::busy(503, std::string(e.what()) + "; retry later", e.retry_after_s());
         }
         res.set_header("Location", "/missions/" + r.id);
-        send_json(res, 202, mission_json(r, true));
+        send_json(res, 202, mission_json(r, ms->manager().live(r.id)));
     });
     router.get("/missions", [ms](const httplib::Request& req, httplib::Response& res) {
         server::MissionFilter f;
@@ -155,13 +158,12 @@ void add_mission_resources(Router& router, std::shared_ptr<Missions> ms) {
         std::int64_t total = 0;
         json list = json::array();
         for (const auto& r : ms->manager().store().list(f, total))
-            list.push_back(mission_json(r, ms->manager().live(r.id) != nullptr));
+            list.push_back(mission_json(r, ms->manager().live(r.id)));
         send_json(res, 200, {{"missions", list}, {"total", total}, {"limit", f.limit}, {"offset", f.offset}});
     });
     router.get(std::string("/missions/") + kId, [ms](const httplib::Request& req, httplib::Response& res) {
         std::string id = req.matches[1];
-        bool live = ms->manager().live(id) != nullptr;
-        send_json(res, 200, mission_json(ms->record(id), live));
+        send_json(res, 200, mission_json(ms->record(id), ms->manager().live(id)));
     });
     router.post(std::string("/missions/") + kId + "/cancel",
                 [ms](const httplib::Request& req, httplib::Response& res) {
@@ -174,7 +176,7 @@ void add_mission_resources(Router& router, std::shared_ptr<Missions> ms) {
                                                      ms->record(id).status + ")");
                         default: break;
                     }
-                    send_json(res, 202, mission_json(ms->record(id), ms->manager().live(id) != nullptr));
+                    send_json(res, 202, mission_json(ms->record(id), ms->manager().live(id)));
                 });
     router.get(std::string("/missions/") + kId + "/plans",
                [ms](const httplib::Request& req, httplib::Response& res) {

@@ -4,6 +4,7 @@ add_library(plansim_mission STATIC
   action_interface.cpp
   dispatcher.cpp
   events.cpp
+  goal_ledger.cpp
   ground_action.cpp
   knowledge_writer.cpp
   mission_recording.cpp
@@ -16,5 +17,6 @@ add_library(plansim_mission STATIC
   pose_sensing.cpp
   simulated_world.cpp
   symbolic_controller.cpp
+  unreachable_cause.cpp
   world.cpp)
 target_link_libraries(plansim_mission PUBLIC plansim_planning plansim_sim plansim_speech plansim_render nlohmann_json::nlohmann_json Threads::Threads)

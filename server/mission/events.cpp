@@ -13,6 +13,7 @@ std::string_view to_string(MissionStatus status) {
         case MissionStatus::executing: return "executing";
         case MissionStatus::replanning: return "replanning";
         case MissionStatus::succeeded: return "succeeded";
+        case MissionStatus::partially_succeeded: return "partially_succeeded";
         case MissionStatus::failed: return "failed";
         case MissionStatus::cancelled: return "cancelled";
         case MissionStatus::interrupted: return "interrupted";
@@ -27,8 +28,9 @@ std::optional<MissionStatus> parse_mission_status(std::string_view word) {
 }
 
 bool is_final(MissionStatus status) {
-    return status == MissionStatus::succeeded || status == MissionStatus::failed ||
-           status == MissionStatus::cancelled || status == MissionStatus::interrupted;
+    return status == MissionStatus::succeeded || status == MissionStatus::partially_succeeded ||
+           status == MissionStatus::failed || status == MissionStatus::cancelled ||
+           status == MissionStatus::interrupted;
 }
 
 nlohmann::json to_json(const MissionEvent& event) {

@@ -24,6 +24,7 @@ enum class MissionStatus {
     executing,
     replanning,
     succeeded,
+    partially_succeeded,  // goals dropped as unachievable, every other goal achieved
     failed,
     cancelled,
     interrupted
@@ -32,8 +33,9 @@ enum class MissionStatus {
 // Every status, in the order a mission may pass through them: the one list
 // the store, the routes and the OpenAPI document's MissionStatus follow.
 inline constexpr std::array kMissionStatuses = {
-    MissionStatus::queued,    MissionStatus::planning, MissionStatus::executing, MissionStatus::replanning,
-    MissionStatus::succeeded, MissionStatus::failed,   MissionStatus::cancelled, MissionStatus::interrupted};
+    MissionStatus::queued,     MissionStatus::planning,  MissionStatus::executing,
+    MissionStatus::replanning, MissionStatus::succeeded, MissionStatus::partially_succeeded,
+    MissionStatus::failed,     MissionStatus::cancelled, MissionStatus::interrupted};
 std::string_view to_string(MissionStatus status);
 // None for a word that names no status.
 std::optional<MissionStatus> parse_mission_status(std::string_view word);

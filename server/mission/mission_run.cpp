@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "planning/knowledge/problem_generator.hpp"
 #include "planning/pddl/model.hpp"
 #include "planning/pddl/printer.hpp"
 #include "planning/planner/external_planner.hpp"
+#include "planning/planner/goal_reachability.hpp"
 #include "planning/planner/planner.hpp"
 #include "server/mission/dispatcher.hpp"
 #include "server/mission/knowledge_writer.hpp"
@@ -19,6 +21,7 @@
 #include "server/mission/pose_sensing.hpp"
 #include "server/mission/simulated_world.hpp"
 #include "server/mission/symbolic_controller.hpp"
+#include "server/mission/unreachable_cause.hpp"
 
 namespace plansim::mission {
 namespace {
@@ -42,6 +45,7 @@ struct MissionRun::Execution {
     enum class End { goals_reached, plan_done, failed, cancelled };
     End end = End::plan_done;
     std::string reason;
+    std::optional<DispatchFailure> failure;
 };
 
 MissionRun::MissionRun(MissionSpec spec, std::filesystem::path world_dir, std::filesystem::path artifact_dir,
@@ -49,7 +53,8 @@ MissionRun::MissionRun(MissionSpec spec, std::filesystem::path world_dir, std::f
     : spec_(std::move(spec)),
       world_(load_world(world_dir)),
       artifact_dir_(std::move(artifact_dir)),
-      log_(sink) {
+      log_(sink),
+      ledger_(spec_.max_attempts_per_goal, log_) {
     std::string domain_text, problem_text, domain_file = "domain", problem_file = "problem";
     if (spec_.domain) {
         domain_text = *spec_.domain;
@@ -155,8 +160,20 @@ MissionOutcome MissionRun::finish(MissionStatus status, std::string reason, int 
                  {"reason", reason},
                  {"sim_duration", clock_.now()},
                  {"replans", replans},
-                 {"plans", plan_count}});
-    return {status, std::move(reason), clock_.now(), replans};
+                 {"plans", plan_count},
+                 {"goals", ledger_.to_json()}});
+    return {status, std::move(reason), clock_.now(), replans, ledger_.to_json()};
+}
+
+// No goal is pending any more: the outcome follows from what was achieved and dropped.
+MissionOutcome MissionRun::settle(int replans) {
+    if (!ledger_.any(GoalStatus::dropped))
+        return finish(MissionStatus::succeeded, "every goal holds", replans);
+    const std::string dropped = "dropped " + ledger_.dropped_summary();
+    if (!ledger_.any(GoalStatus::achieved))
+        return finish(MissionStatus::failed, "no goal could be achieved: " + dropped, replans);
+    return finish(MissionStatus::partially_succeeded, "every goal still achievable holds; " + dropped,
+                  replans);
 }
 
 MissionOutcome MissionRun::run(std::stop_token stop) {
@@ -175,17 +192,27 @@ MissionOutcome MissionRun::run(std::stop_token stop) {
     while (true) {
         if (stop.stop_requested()) return finish(MissionStatus::cancelled, "cancelled", replans);
         apply_timed_literals(writer);
-        const PlanAttempt attempt = make_plan(cause, cancel_planner);
+        if (!goals_left(writer, stop)) return settle(replans);
+        PlanAttempt attempt = make_plan(cause, ledger_.plan_goals(), cancel_planner);
         if (stop.stop_requested())
             return finish(MissionStatus::cancelled, "cancelled while planning", replans);
-        if (!attempt.plan) return finish(MissionStatus::failed, "no plan: " + attempt.failure, replans);
+        if (!attempt.plan) {
+            if (!attempt.unsolvable)
+                return finish(MissionStatus::failed, "no plan: " + attempt.failure, replans);
+            oversubscribe(attempt.failure, cancel_planner);
+            publish_goals();
+            cause = "goals dropped: " + attempt.failure;
+            continue;  // plans for the goals left, or settles
+        }
         set_status(MissionStatus::executing);
         const Execution e = execute(attempt, writer, stop, next_id);
         if (e.end == Execution::End::cancelled) return finish(MissionStatus::cancelled, e.reason, replans);
-        if (kb_->goals_open().empty()) return finish(MissionStatus::succeeded, "every goal holds", replans);
-        const std::string why = e.end == Execution::End::plan_done
-                                    ? "the plan was carried out but goals are still open"
-                                    : e.reason;
+        count_failure(attempt, e);
+        if (!goals_left(writer, stop)) return settle(replans);
+        const std::string why = e.end == Execution::End::failed ? e.reason
+                                : e.end == Execution::End::goals_reached
+                                    ? "goals left out of the plan are still open"
+                                    : "the plan was carried out but goals are still open";
         if (spec_.replan_strategy == ReplanStrategy::none) return finish(MissionStatus::failed, why, replans);
         if (replans >= spec_.max_replans)
             return finish(MissionStatus::failed,
@@ -198,30 +225,121 @@ MissionOutcome MissionRun::run(std::stop_token stop) {
     }
 }
 
-MissionRun::PlanAttempt MissionRun::make_plan(const std::string& cause, const std::atomic<bool>& cancel) {
-    PlanAttempt out;
+// The robot located, the goals reviewed: is any goal still pending?
+bool MissionRun::goals_left(KnowledgeWriter& writer, std::stop_token stop) {
+    locate_robot(writer, stop);
+    review_goals();
+    return !ledger_.pending().empty();
+}
+
+void MissionRun::count_failure(const PlanAttempt& attempt, const Execution& e) {
+    if (e.failure && e.failure->step) {
+        const PlanGraph graph(kb_->domain(), attempt.problem, *attempt.plan);
+        ledger_.action_failed(graph, *e.failure->step, describe(*e.failure), clock_.now());
+    }
+    ledger_.plan_ended();
+}
+
+void MissionRun::publish_goals() {
+    std::lock_guard lock(records_mutex_);
+    goals_json_ = ledger_.to_json();
+}
+
+nlohmann::json MissionRun::goals() const {
+    std::lock_guard lock(records_mutex_);
+    return goals_json_;
+}
+
+void MissionRun::review_goals() {
+    ledger_.update(kb_->goals(), kb_->goals_open(), clock_.now());
+    std::vector<std::size_t> check = ledger_.pending();
+    const std::vector<std::size_t> dropped = ledger_.unreachable();
+    check.insert(check.end(), dropped.begin(), dropped.end());
+    if (!check.empty()) {
+        std::vector<pddl::Condition> goals;
+        for (std::size_t i : check) goals.push_back(ledger_.goals()[i].goal);
+        std::vector<bool> reachable;
+        try {
+            reachable = planner::relaxed_reachable(kb_->domain(), problem_for({}), goals);
+        } catch (const std::exception&) {
+            reachable.assign(goals.size(), true);  // the planner will say what it cannot handle
+        }
+        for (std::size_t k = 0; k < check.size(); ++k) {
+            const GoalRecord& g = ledger_.goals()[check[k]];
+            if (g.status == GoalStatus::dropped && reachable[k])
+                ledger_.restore(check[k], "it can be reached again", clock_.now());
+            else if (g.status == GoalStatus::pending && !reachable[k])
+                ledger_.drop(check[k], why_unreachable(g), true, clock_.now());
+        }
+    }
+    publish_goals();
+}
+
+std::string MissionRun::why_unreachable(const GoalRecord& goal) const {
+    return explain_unreachable(goal, {*kb_, simulated_.get(), log_.events(), lost_robot_});
+}
+
+void MissionRun::oversubscribe(const std::string& failure, const std::atomic<bool>& cancel) {
+    // Greedy, in the goals' own order: keep a goal when the planner finds a
+    // plan for it with those kept so far. Each probe is a real plan, so what
+    // is kept is achievable together; the plan itself is made by the loop.
+    std::vector<pddl::Condition> kept;
+    for (const GoalRecord& g : ledger_.goals())
+        if (g.status == GoalStatus::achieved) kept.push_back(g.goal);
+    for (std::size_t i : ledger_.pending()) {
+        const GoalRecord& g = ledger_.goals()[i];
+        std::vector<pddl::Condition> with = kept;
+        with.push_back(g.goal);
+        const planner::PlanResult probe = solve(problem_for(with), cancel);
+        if (planner::is_solved(probe.status)) {
+            kept = std::move(with);
+            continue;
+        }
+        ledger_.drop(i,
+                     "no plan achieves it" +
+                         std::string(kept.empty() ? "" : " together with the goals kept") + " (" +
+                         planner::to_string(probe.status) +
+                         (probe.message.empty() ? "" : ": " + probe.message) + "); the whole set: " + failure,
+                     probe.status == planner::PlanStatus::UnsolvableProven, clock_.now());
+    }
+}
+
+pddl::Problem MissionRun::problem_for(const std::vector<pddl::Condition>& goals) const {
     knowledge::GeneratorOptions generator;
     generator.now = clock_.now();
-    // Goals that hold already stay goals, so that the plan must keep them
-    // (an undock at the start would otherwise leave a "docked" goal broken).
     generator.open_goals_only = false;
-    out.problem = knowledge::ProblemGenerator(*kb_).generate(generator);
-    const std::string problem_text = pddl::to_pddl(out.problem);
-    planner::PlanResult result;
+    pddl::Problem problem = knowledge::ProblemGenerator(*kb_).generate(generator);
+    problem.goal = pddl::Condition{};
+    problem.goal.children = goals;
+    return problem;
+}
+
+planner::PlanResult MissionRun::solve(const pddl::Problem& problem, const std::atomic<bool>& cancel) const {
     if (spec_.planner_command) {
         planner::ExternalPlannerOptions options;
         options.command_template = *spec_.planner_command;
         options.time_limit_s = spec_.planner_time_limit_s;
         options.cancel = &cancel;
-        result = planner::solve_external(kb_->domain(), out.problem, pddl::to_pddl(kb_->domain()),
-                                         problem_text, options);
-    } else {
-        planner::PlannerOptions options;
-        options.time_limit_s = spec_.planner_time_limit_s;
-        options.seed = spec_.seed;
-        options.cancel = &cancel;
-        result = planner::solve(kb_->domain(), out.problem, options);
+        return planner::solve_external(kb_->domain(), problem, pddl::to_pddl(kb_->domain()),
+                                       pddl::to_pddl(problem), options);
     }
+    planner::PlannerOptions options;
+    options.time_limit_s = spec_.planner_time_limit_s;
+    options.seed = spec_.seed;
+    options.cancel = &cancel;
+    return planner::solve(kb_->domain(), problem, options);
+}
+
+// Goals that hold already stay goals (GoalLedger::plan_goals), so that the
+// plan must keep them: an undock at the start would otherwise leave a
+// "docked" goal broken.
+MissionRun::PlanAttempt MissionRun::make_plan(const std::string& cause,
+                                              const std::vector<pddl::Condition>& goals,
+                                              const std::atomic<bool>& cancel) {
+    PlanAttempt out;
+    out.problem = problem_for(goals);
+    const std::string problem_text = pddl::to_pddl(out.problem);
+    const planner::PlanResult result = solve(out.problem, cancel);
 
     std::size_t index;
     {
@@ -255,6 +373,8 @@ MissionRun::PlanAttempt MissionRun::make_plan(const std::string& cause, const st
     } else {
         out.failure =
             planner::to_string(result.status) + (result.message.empty() ? "" : ": " + result.message);
+        out.unsolvable = result.status == planner::PlanStatus::UnsolvableProven ||
+                         result.status == planner::PlanStatus::UnsolvableIncompletely;
         log_.record(clock_.now(), "planning_failed",
                     {{"index", index},
                      {"cause", cause},
@@ -281,15 +401,15 @@ MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeW
     while (true) {
         if (stop.stop_requested()) {
             dispatcher.cancel_all(clock_.now(), "mission cancelled");
-            return {Execution::End::cancelled, "cancelled"};
+            return {Execution::End::cancelled, "cancelled", std::nullopt};
         }
         const double now = clock_.now();
         apply_timed_literals(writer);
         sync_world(writer);
         dispatcher.step(now);
-        if (!dispatcher.running() && kb_->goals_open().empty()) {
-            record_frame(dispatcher);  // the video runs to the instant the last goal came true
-            return {Execution::End::goals_reached, ""};
+        if (!dispatcher.running() && kb_->query_state(std::vector{attempt.problem.goal}).all_true) {
+            record_frame(&dispatcher);  // the video runs to the instant the last goal came true
+            return {Execution::End::goals_reached, "", std::nullopt};
         }
         std::vector<std::size_t> ready = dispatcher.ready(now);
         if (!ready.empty() && spec_.replan_strategy == ReplanStrategy::validate &&
@@ -301,13 +421,14 @@ MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeW
             if (dispatcher.failure()) break;
             dispatcher.dispatch(step, now);
         }
-        record_frame(dispatcher);
+        record_frame(&dispatcher);
         if (dispatcher.finished()) {
-            if (const auto& f = dispatcher.failure()) return {Execution::End::failed, describe(*f)};
-            return {Execution::End::plan_done, ""};
+            if (const auto& f = dispatcher.failure()) return {Execution::End::failed, describe(*f), *f};
+            return {Execution::End::plan_done, "", std::nullopt};
         }
         const double next = std::min({dispatcher.next_time(now), next_timed_literal(), next_world_change()});
-        if (next == kNever) return {Execution::End::failed, "the plan is stuck: nothing left can happen"};
+        if (next == kNever)
+            return {Execution::End::failed, "the plan is stuck: nothing left can happen", std::nullopt};
         // A pause holds the clock where it is: the step in progress ends, no time passes.
         wait_while_paused(stop);
         clock_.advance_to(std::max(next, now));
@@ -399,9 +520,116 @@ void MissionRun::sync_world(KnowledgeWriter& writer) {
         }
     }
     simulated_->advance_to(clock_.now());
-    for (const sim::SimEvent& e : simulated_->simulation().take_events())
+    bool cleared = false;
+    for (const sim::SimEvent& e : simulated_->simulation().take_events()) {
         log_.record(e.time, "sim_" + e.type, {{"detail", e.detail}});
+        cleared |= e.type == "fault_cleared";
+    }
+    if (cleared) relearn_connections(writer);
     if (sensing_) sensing_->update(*simulated_, writer);
+}
+
+bool MissionRun::robot_located() const {
+    if (!simulated_) return true;
+    for (const SensingRule& rule : world_.sensing)
+        if (kb_->propositions(rule.predicate, {simulated_->spec().robot_name}).empty()) return false;
+    return true;
+}
+
+void MissionRun::locate_robot(KnowledgeWriter& writer, std::stop_token stop) {
+    if (robot_located()) {
+        lost_robot_.clear();
+        return;
+    }
+    const sim::Pose2 at = simulated_->simulation().pose_estimate().pose;
+    const std::vector<pddl::Name> objects = kb_->instances();
+    std::vector<const sim::WaypointSpec*> nearest;
+    for (const sim::WaypointSpec& w : simulated_->spec().waypoints)
+        if (std::find(objects.begin(), objects.end(), w.name) != objects.end()) nearest.push_back(&w);
+    // Nearest first as the crow flies; the drive finds whether the map gets there.
+    std::sort(nearest.begin(), nearest.end(), [&](const sim::WaypointSpec* a, const sim::WaypointSpec* b) {
+        return std::hypot(a->pose.x - at.x, a->pose.y - at.y) <
+               std::hypot(b->pose.x - at.x, b->pose.y - at.y);
+    });
+    std::string tried;
+    for (std::size_t k = 0; k < nearest.size() && k < 3 && !stop.stop_requested(); ++k) {
+        const std::string failure = recovery_drive(nearest[k]->name, writer, stop);
+        if (failure.empty()) {
+            lost_robot_.clear();
+            return;
+        }
+        tried += (tried.empty() ? "" : "; ") + nearest[k]->name + ": " + failure;
+    }
+    std::ostringstream why;
+    why.precision(3);
+    why << simulated_->spec().robot_name << " is at no waypoint and cannot reach one from (" << at.x << ", "
+        << at.y << ")" << (tried.empty() ? "" : ": " + tried);
+    for (const sim::ActiveFault& f : simulated_->simulation().active_faults())
+        if (f.spec.type == sim::FaultType::motor)
+            why << "; its " << f.spec.wheel << " wheel's motor is at " << f.spec.factor * 100 << " % (fault "
+                << f.id << ")";
+    lost_robot_ = why.str();
+    log_.record(clock_.now(), "robot_lost", {{"reason", lost_robot_}});
+}
+
+// A drive outside any plan, as move_base's recovery behaviours are: to a
+// waypoint, so that the knowledge base knows where the robot is. Returns
+// why it failed, or "".
+std::string MissionRun::recovery_drive(const std::string& waypoint, KnowledgeWriter& writer,
+                                       std::stop_token stop) {
+    sim::Simulation& sim = simulated_->simulation();
+    const sim::Pose2 from = sim.pose_estimate().pose;
+    log_.record(clock_.now(), "recovery_drive_started",
+                {{"to", waypoint}, {"from", {from.x, from.y}}, {"reason", "the robot is at no waypoint"}});
+    sim.navigate_to(waypoint);
+    std::string failure = "cancelled";
+    while (!stop.stop_requested()) {
+        wait_while_paused(stop);
+        clock_.advance_to(clock_.now() + simulated_->control_period());
+        sync_world(writer);
+        record_frame(nullptr);
+        const sim::NavigationStatus& nav = sim.navigation();
+        if (nav.state == sim::NavigationState::reached) {
+            failure = robot_located() ? "" : "arrived, but the pose sensor does not place it there";
+            break;
+        }
+        if (nav.state != sim::NavigationState::running) {
+            failure = "navigation " + std::string(sim::to_string(nav.state)) + ": " + nav.reason;
+            break;
+        }
+        if (clock_.now() - nav.progress_at >= spec_.stall_s) {
+            sim.cancel_navigation();
+            failure = "no progress for " + pddl::format_number(spec_.stall_s) + " s";
+            break;
+        }
+    }
+    log_.record(clock_.now(), failure.empty() ? "recovery_drive_succeeded" : "recovery_drive_failed",
+                failure.empty() ? nlohmann::json{{"to", waypoint}}
+                                : nlohmann::json{{"to", waypoint}, {"reason", failure}});
+    return failure;
+}
+
+// What a drive learned is shut (its "learned" deletes) and the map now joins again comes back.
+void MissionRun::relearn_connections(KnowledgeWriter& writer) {
+    const sim::WorldSpec& spec = simulated_->spec();
+    auto is_waypoint = [&](const pddl::Term& t) {
+        return std::any_of(spec.waypoints.begin(), spec.waypoints.end(),
+                           [&](const sim::WaypointSpec& w) { return w.name == t.name; });
+    };
+    std::set<std::string> seen;
+    state::Changes reopened;
+    for (const MissionEvent& e : log_.events()) {
+        const std::string source = e.data.value("source", std::string());
+        if (e.type != "fact_removed" || !source.ends_with(" learned")) continue;
+        const std::string fact = e.data.value("fact", std::string());
+        if (!seen.insert(fact).second) continue;
+        const pddl::Atom atom = kb_->parse_fact(fact);
+        if (atom.args.size() != 2 || !is_waypoint(atom.args[0]) || !is_waypoint(atom.args[1])) continue;
+        if (kb_->query_state(std::vector<std::string>{fact}).all_true) continue;
+        if (simulated_->simulation().distance(atom.args[0].name, atom.args[1].name))
+            reopened.adds.push_back(atom);
+    }
+    writer.apply(reopened, "sensor map: a fault was cleared");
 }
 
 // The problem's travel distances are a model; a simulated world has the real
@@ -443,13 +671,15 @@ std::filesystem::path MissionRun::render_snapshot_now() {
     return done.get();
 }
 
-void MissionRun::record_frame(const Dispatcher& dispatcher) {
+// `dispatcher`: the plan running, for the HUD's timeline; none during a recovery drive.
+void MissionRun::record_frame(const Dispatcher* dispatcher) {
     if (!recording_) return;
     std::vector<render::TimelineItem> timeline;
     std::string action;
     double progress = 0;
     const double now = clock_.now();
-    for (const Dispatcher::StepView& s : dispatcher.steps()) {
+    for (const Dispatcher::StepView& s :
+         dispatcher ? dispatcher->steps() : std::vector<Dispatcher::StepView>{}) {
         render::TimelineItem item{s.action, s.start, s.end, render::ActionState::pending};
         if (s.outcome == ActionInterface::Outcome::running) {
             item.state = render::ActionState::running;

@@ -2,9 +2,13 @@
 // base is loaded from the world's (or the mission's own) domain and problem,
 // the mission's goals are posted, a problem is generated and planned, the plan
 // is dispatched, the controllers act, effects and sensed facts update the
-// knowledge base, and the mission re-plans by its strategy until every goal
-// holds (succeeded), no plan exists or the re-plan limit is reached (failed),
-// or it is cancelled. Each mission has its own knowledge base and world.
+// knowledge base, and the mission re-plans by its strategy until no goal is
+// left pending, or it is cancelled. A goal no plan can reach any more, or
+// one whose action failed max_attempts_per_goal times, is dropped with its
+// cause (GoalLedger); the mission then ends succeeded (every goal holds),
+// partially_succeeded (the rest hold) or failed (none could be achieved, or
+// one still achievable was not: re-plan limit, planner time-out). Each
+// mission has its own knowledge base and world.
 #pragma once
 
 #include <atomic>
@@ -23,8 +27,10 @@
 
 #include "planning/knowledge/knowledge_base.hpp"
 #include "planning/plan/plan.hpp"
+#include "planning/planner/planner.hpp"
 #include "server/mission/action_controller.hpp"
 #include "server/mission/events.hpp"
+#include "server/mission/goal_ledger.hpp"
 #include "server/mission/mission_spec.hpp"
 #include "server/mission/plan_graph.hpp"
 #include "server/mission/sim_clock.hpp"
@@ -43,6 +49,7 @@ struct MissionOutcome {
     std::string reason;
     double sim_duration = 0;
     int replans = 0;
+    nlohmann::json goals = nlohmann::json::array();  // GoalLedger::to_json()
 };
 
 class KnowledgeWriter;
@@ -88,6 +95,8 @@ public:
     // plan_text, makespan, statistics, graph}.
     std::vector<nlohmann::json> plans() const;
     std::vector<MissionEvent> events() const { return log_.events(); }
+    // The goals and what became of each, as MissionOutcome::goals.
+    nlohmann::json goals() const;
     // A PNG of the state at the loop's next step, written before it returns.
     // Throws std::runtime_error when the mission renders nothing (its spec asks
     // for no video and no snapshots) or is not running.
@@ -97,12 +106,33 @@ private:
     struct Execution;  // what executing one plan ended with
     struct PlanAttempt {
         std::optional<plan::Plan> plan;
-        pddl::Problem problem;  // the problem it was made from
-        std::string failure;    // why there is no plan
+        pddl::Problem problem;    // the problem it was made from
+        std::string failure;      // why there is no plan
+        bool unsolvable = false;  // proven, or the search space exhausted
     };
 
     void bind_controllers();
-    PlanAttempt make_plan(const std::string& cause, const std::atomic<bool>& cancel);
+    PlanAttempt make_plan(const std::string& cause, const std::vector<pddl::Condition>& goals,
+                          const std::atomic<bool>& cancel);
+    planner::PlanResult solve(const pddl::Problem& problem, const std::atomic<bool>& cancel) const;
+    pddl::Problem problem_for(const std::vector<pddl::Condition>& goals) const;
+    // Drops the pending goals no plan can reach and brings back dropped ones that can be again.
+    void review_goals();
+    // After the planner proved the goals unsolvable together: the largest
+    // set it can plan for, found greedily; the others are dropped.
+    void oversubscribe(const std::string& failure, const std::atomic<bool>& cancel);
+    std::string why_unreachable(const GoalRecord& goal) const;
+    // Before a plan: the knowledge base must know where the robot is. After
+    // a drive that ended between waypoints it drives to the nearest one.
+    void locate_robot(KnowledgeWriter& writer, std::stop_token stop);
+    bool robot_located() const;
+    std::string recovery_drive(const std::string& waypoint, KnowledgeWriter& writer, std::stop_token stop);
+    // A cleared fault may open what a drive learned was shut: the map decides.
+    void relearn_connections(KnowledgeWriter& writer);
+    void count_failure(const PlanAttempt& attempt, const Execution& e);
+    bool goals_left(KnowledgeWriter& writer, std::stop_token stop);
+    MissionOutcome settle(int replans);
+    void publish_goals();
     Execution execute(const PlanAttempt& attempt, KnowledgeWriter& writer, std::stop_token stop,
                       int& next_id);
     bool plan_still_valid(Dispatcher& dispatcher, KnowledgeWriter& writer);
@@ -111,7 +141,7 @@ private:
     void sync_world(KnowledgeWriter& writer);
     double next_world_change() const;
     void measure_distances(KnowledgeWriter& writer);
-    void record_frame(const Dispatcher& dispatcher);
+    void record_frame(const Dispatcher* dispatcher);
     void finish_recording();
     double next_timed_literal() const;
     void wait_while_paused(std::stop_token stop);
@@ -137,6 +167,10 @@ private:
     mutable std::mutex records_mutex_;  // guards plans_ and artifacts_
     std::vector<nlohmann::json> plans_;
     std::vector<Artifact> artifacts_;
+    nlohmann::json goals_json_ = nlohmann::json::array();
+
+    GoalLedger ledger_;       // loop thread only; published as goals_json_
+    std::string lost_robot_;  // why the robot is at no waypoint, while it is
 
     std::mutex faults_mutex_;
     std::vector<sim::FaultSpec> injected_;  // posted by inject_fault, not yet applied

@@ -48,6 +48,8 @@ void read_replan(ObjectReader& r, MissionSpec& spec) {
     ObjectReader replan(*v, "replan");
     if (auto strategy = replan.string("strategy")) spec.replan_strategy = strategy_of(*strategy);
     if (auto n = replan.integer("max_replans", 0, 1000)) spec.max_replans = static_cast<int>(*n);
+    if (auto n = replan.integer("max_attempts_per_goal", 1, 1000))
+        spec.max_attempts_per_goal = static_cast<int>(*n);
     replan.finish();
 }
 
@@ -141,7 +143,10 @@ nlohmann::json to_json(const MissionSpec& spec) {
     json out = {
         {"world", spec.world},
         {"goals", spec.goals},
-        {"replan", {{"strategy", to_string(spec.replan_strategy)}, {"max_replans", spec.max_replans}}},
+        {"replan",
+         {{"strategy", to_string(spec.replan_strategy)},
+          {"max_replans", spec.max_replans},
+          {"max_attempts_per_goal", spec.max_attempts_per_goal}}},
         {"planner", {{"time_limit_s", spec.planner_time_limit_s}}},
         {"dispatch", {{"overrun_fraction", spec.overrun_fraction}, {"stall_s", spec.stall_s}}},
         {"faults", faults},

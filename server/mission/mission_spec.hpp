@@ -58,6 +58,9 @@ struct MissionSpec {
     std::optional<std::string> domain, problem;  // PDDL text; replace the world's model
     ReplanStrategy replan_strategy = ReplanStrategy::on_failure;
     int max_replans = 5;
+    // A goal whose achieving action failed this often is dropped (with the
+    // last failure as its reason); max_replans still caps the whole mission.
+    int max_attempts_per_goal = 3;
     double planner_time_limit_s = 10;
     std::optional<std::string> planner_command;  // external planner, "popf {domain} {problem}"
     // The Dispatcher cancels an action running longer than its planned

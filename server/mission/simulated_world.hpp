@@ -21,6 +21,7 @@ public:
     SimulatedWorld(const std::filesystem::path& world_file, std::uint64_t seed);
 
     sim::Simulation& simulation() { return simulation_; }
+    const sim::Simulation& simulation() const { return simulation_; }
     const sim::WorldSpec& spec() const { return world_->spec(); }
     // Steps the physics until its time reaches `t` (the mission clock's).
     void advance_to(double t);

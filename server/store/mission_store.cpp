@@ -99,7 +99,8 @@ MissionStore::MissionStore(const std::filesystem::path& data_dir) : data_dir_(da
               world TEXT NOT NULL, spec TEXT NOT NULL,
               created_at TEXT NOT NULL, started_at TEXT NOT NULL DEFAULT '',
               finished_at TEXT NOT NULL DEFAULT '',
-              sim_duration REAL NOT NULL DEFAULT 0, replans INTEGER NOT NULL DEFAULT 0);
+              sim_duration REAL NOT NULL DEFAULT 0, replans INTEGER NOT NULL DEFAULT 0,
+              goals TEXT NOT NULL DEFAULT '[]');
             CREATE INDEX IF NOT EXISTS missions_status ON missions(status);
             CREATE TABLE IF NOT EXISTS events (
               mission TEXT NOT NULL REFERENCES missions(id), seq INTEGER NOT NULL,
@@ -112,12 +113,20 @@ MissionStore::MissionStore(const std::filesystem::path& data_dir) : data_dir_(da
               mission TEXT NOT NULL REFERENCES missions(id), num INTEGER NOT NULL,
               kind TEXT NOT NULL, path TEXT NOT NULL, sim_time REAL NOT NULL,
               PRIMARY KEY (mission, num));)");
+    add_goals_column();
     Statement last(db_, "SELECT COALESCE(MAX(num), 0) FROM missions");
     last.step();
     last_num_ = last.integer(0);
 }
 
 MissionStore::~MissionStore() { sqlite3_close(db_); }
+
+// A database written before missions had a goals record gains the column.
+void MissionStore::add_goals_column() {
+    Statement columns(db_, "SELECT COUNT(*) FROM pragma_table_info('missions') WHERE name = 'goals'");
+    columns.step();
+    if (columns.integer(0) == 0) exec("ALTER TABLE missions ADD COLUMN goals TEXT NOT NULL DEFAULT '[]'");
+}
 
 void MissionStore::exec(const char* sql) const {
     char* err = nullptr;
@@ -161,17 +170,18 @@ void MissionStore::discard(const std::string& id) {
 }
 
 void MissionStore::finish(const std::string& id, const std::string& status, const std::string& reason,
-                          double sim_duration, int replans) {
+                          double sim_duration, int replans, const nlohmann::json& goals) {
     std::lock_guard lock(mutex_);
     Statement(db_,
               "UPDATE missions SET status = ?, reason = ?, finished_at = ?, "
-              "sim_duration = ?, replans = ? WHERE id = ?")
+              "sim_duration = ?, replans = ?, goals = ? WHERE id = ?")
         .bind(1, status)
         .bind(2, reason)
         .bind(3, wall_time_now())
         .bind(4, sim_duration)
         .bind(5, replans)
-        .bind(6, id)
+        .bind(6, goals.dump())
+        .bind(7, id)
         .run();
 }
 
@@ -234,17 +244,30 @@ void MissionStore::add_artifact(const std::string& id, const ArtifactRecord& a) 
 namespace {
 
 constexpr const char* kMissionColumns =
-    "id, status, reason, world, spec, created_at, started_at, finished_at, sim_duration, replans";
+    "id, status, reason, world, spec, created_at, started_at, finished_at, sim_duration, replans, goals";
 
 }  // namespace
+
+MissionRecord MissionStore::record_of(Statement& q) {
+    return {q.text(0),
+            q.text(1),
+            q.text(2),
+            q.text(3),
+            nlohmann::json::parse(q.text(4)),
+            q.text(5),
+            q.text(6),
+            q.text(7),
+            q.real(8),
+            static_cast<int>(q.integer(9)),
+            nlohmann::json::parse(q.text(10))};
+}
 
 std::optional<MissionRecord> MissionStore::get(const std::string& id) const {
     std::lock_guard lock(mutex_);
     Statement q(db_, (std::string("SELECT ") + kMissionColumns + " FROM missions WHERE id = ?").c_str());
     q.bind(1, id);
     if (!q.step()) return std::nullopt;
-    return MissionRecord{q.text(0), q.text(1), q.text(2), q.text(3), nlohmann::json::parse(q.text(4)),
-                         q.text(5), q.text(6), q.text(7), q.real(8), static_cast<int>(q.integer(9))};
+    return record_of(q);
 }
 
 std::vector<MissionRecord> MissionStore::list(const MissionFilter& f, std::int64_t& total) const {
@@ -265,9 +288,7 @@ std::vector<MissionRecord> MissionStore::list(const MissionFilter& f, std::int64
     bind_filters(q);
     q.bind(5, f.limit).bind(6, f.offset);
     std::vector<MissionRecord> out;
-    while (q.step())
-        out.push_back({q.text(0), q.text(1), q.text(2), q.text(3), nlohmann::json::parse(q.text(4)),
-                       q.text(5), q.text(6), q.text(7), q.real(8), static_cast<int>(q.integer(9))});
+    while (q.step()) out.push_back(record_of(q));
     return out;
 }
 
@@ -325,9 +346,7 @@ std::vector<MissionRecord> MissionStore::queued() const {
                       " FROM missions WHERE status = 'queued' ORDER BY num")
                          .c_str());
     std::vector<MissionRecord> out;
-    while (q.step())
-        out.push_back({q.text(0), q.text(1), q.text(2), q.text(3), nlohmann::json::parse(q.text(4)),
-                       q.text(5), q.text(6), q.text(7), q.real(8), static_cast<int>(q.integer(9))});
+    while (q.step()) out.push_back(record_of(q));
     return out;
 }
 

@@ -23,13 +23,15 @@ namespace plansim::server {
 
 struct MissionRecord {
     std::string id;
-    std::string status;  // queued, planning, executing, replanning, succeeded, failed, cancelled, interrupted
+    std::string status;  // queued, planning, executing, replanning, succeeded, partially_succeeded, failed,
+                         // cancelled, interrupted
     std::string reason;
     std::string world;
     nlohmann::json spec;
     std::string created_at, started_at, finished_at;  // ISO-8601 UTC; empty until then
     double sim_duration = 0;
     int replans = 0;
+    nlohmann::json goals = nlohmann::json::array();  // [{goal, status, reason, achieved_at, attempts}]
 };
 
 struct StoredEvent {
@@ -72,7 +74,7 @@ public:
     // Forgets a mission whose submission failed after create() (never answered).
     void discard(const std::string& id);
     void finish(const std::string& id, const std::string& status, const std::string& reason,
-                double sim_duration, int replans);
+                double sim_duration, int replans, const nlohmann::json& goals = nlohmann::json::array());
     // Events (and the status changes they make) in one transaction.
     void write_events(const std::vector<EventWrite>& writes);
     void add_plan(const std::string& id, const nlohmann::json& plan);
@@ -96,6 +98,8 @@ public:
 private:
     class Statement;
     void exec(const char* sql) const;
+    void add_goals_column();
+    static MissionRecord record_of(Statement& row);
 
     std::filesystem::path data_dir_;
     sqlite3* db_ = nullptr;

@@ -93,7 +93,10 @@ std::optional<std::int64_t> ObjectReader::integer(const std::string& key, std::i
 std::optional<std::uint64_t> ObjectReader::unsigned_integer(const std::string& key) {
     const nlohmann::json* v = find(key);
     if (!v) return std::nullopt;
-    if (!v->is_number_unsigned()) fail(key, "must be a non-negative integer");
+    // A parser stores 1 as unsigned; a document built in code may hold it signed.
+    const bool non_negative =
+        v->is_number_unsigned() || (v->is_number_integer() && v->get<std::int64_t>() >= 0);
+    if (!non_negative) fail(key, "must be a non-negative integer");
     return v->get<std::uint64_t>();
 }
 

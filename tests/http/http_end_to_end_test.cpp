@@ -64,5 +64,37 @@ TEST(HttpEndToEnd, TheExamReminderOnTheCampusGivesAVideoAndSnapshots) {
     EXPECT_EQ(png.body.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
 }
 
+// Issue 13 over HTTP: a door that closes on the way gives a mission that
+// ends partially_succeeded, and its record says which goal was dropped and
+// why; the record conforms to the contract, and the filter finds it.
+TEST(HttpEndToEnd, AClosedDoorGivesAPartiallySucceededMissionWithItsGoals) {
+    ServerProcess s("partially_succeeded");
+    Response created = s.post(
+        "/missions", {{"faults", json::array({{{"at", 100}, {"type", "close_door"}, {"door", "door3"}}})}});
+    ASSERT_EQ(created.status, 202) << created.body;
+    std::string id = created.json()["id"];
+    Response stream =
+        s.get("/missions/" + id + "/events", {"-N", "--max-time", "600", "-H", "Accept: text/event-stream"});
+    ASSERT_NE(stream.body.find("event: goal_dropped"), std::string::npos) << stream.body.substr(0, 500);
+    Response got = s.get("/missions/" + id);
+    expect_conforms("GET", "/missions/" + id, got);
+    const json mission = got.json();
+    ASSERT_EQ(mission["status"], "partially_succeeded") << mission.dump();
+    int achieved = 0;
+    for (const json& g : mission["goals"]) {
+        if (g["goal"] == "(notified wp3)") {
+            EXPECT_EQ(g["status"], "dropped");
+            EXPECT_NE(g["reason"].get<std::string>().find("door3, which is closed"), std::string::npos) << g;
+        } else {
+            EXPECT_EQ(g["status"], "achieved") << g;
+            ++achieved;
+        }
+    }
+    EXPECT_EQ(achieved, 4);
+    Response listed = s.get("/missions?status=partially_succeeded");
+    ASSERT_EQ(listed.status, 200);
+    EXPECT_EQ(listed.json()["total"], 1);
+}
+
 }  // namespace
 }  // namespace plansim::http_test

@@ -13,63 +13,16 @@
 #include "planning/plan/plan.hpp"
 #include "planning/validation/validator.hpp"
 #include "server/mission/mission_run.hpp"
-#include "tests/mission/mission_test_support.hpp"
+#include "tests/mission/campus_run.hpp"
 
 namespace plansim::mission {
 namespace {
 
+using testing::CampusRun;
+using testing::kCampus;
 using testing::RecordingSink;
-
-const std::filesystem::path kCampus = std::filesystem::path(PLANSIM_SOURCE_DIR) / "assets/worlds/campus";
-
-std::string source_text(const std::string& relative) {
-    std::ifstream in(std::filesystem::path(PLANSIM_SOURCE_DIR) / relative);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-struct CampusRun {
-    // The domain the mission's plans are validated against.
-    std::string domain_file = "pddl/exam_reminder/domain_distance.pddl";
-    RecordingSink sink;
-    MissionOutcome outcome;
-    std::vector<nlohmann::json> plans;
-    std::vector<Artifact> artifacts;
-
-    std::string trouble() const {
-        std::string out;
-        for (const MissionEvent& e : sink.events())
-            if (e.type == "action_failed" || e.type == "precondition_false" || e.type == "action_cancelled" ||
-                e.type == "planning_failed" || e.type == "replan" || e.type == "plan_invalid")
-                out += std::to_string(e.sim_time) + " " + e.type + " " + e.data.dump() + "\n";
-        return out;
-    }
-    std::size_t count(const std::string& type, const std::string& action_prefix) const {
-        std::size_t n = 0;
-        for (const MissionEvent& e : sink.of_type(type))
-            if (e.data.value("action", std::string()).rfind(action_prefix, 0) == 0) ++n;
-        return n;
-    }
-};
-
-void run_campus(const nlohmann::json& body, const std::string& name, CampusRun& out,
-                std::function<void(MissionRun&, const MissionEvent&)> hook = {}) {
-    MissionRun run(parse_mission_spec(body), kCampus, testing::artifact_dir(name), out.sink);
-    if (hook) out.sink.on_each = [&](const MissionEvent& e) { hook(run, e); };
-    out.outcome = run.run({});
-    out.plans = run.plans();
-    out.artifacts = run.artifacts();
-    // Every plan executed is valid for the problem it was made from.
-    const pddl::Domain domain =
-        pddl::read_domain_file(std::string(PLANSIM_SOURCE_DIR) + "/" + out.domain_file);
-    for (const nlohmann::json& p : out.plans) {
-        if (!p.contains("plan_text")) continue;
-        const pddl::Problem problem =
-            pddl::parse_problem(p["problem_pddl"].get<std::string>(), "problem", domain);
-        const auto v = validation::validate(domain, problem,
-                                            plan::parse_plan(p["plan_text"].get<std::string>(), "plan"));
-        EXPECT_TRUE(v.valid) << "plan " << p["index"] << ": " << v.reason;
-    }
-}
+using testing::run_campus;
+using testing::source_text;
 
 // a. The paper's mission: kenny visits the five exam rooms and notifies each.
 TEST(CampusScenario, FiveRoomsVisitedAndEveryNotificationRecognised) {
@@ -120,11 +73,13 @@ TEST(CampusScenario, ThePapersFixedDurationModelSucceeds) {
                "campus_paper_model", r);
     ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason << "\n" << r.trouble();
     EXPECT_EQ(r.count("action_achieved", "(notify_waypoint"), 5u);
-    // No drive is cancelled for running past the model's 10 s. (Two re-plans
-    // remain: this model lets kenny drive off while he still speaks, and the
-    // notification's at-end (robot_at) then starts a second drive that takes
-    // over the first one's navigation; issue 13 takes that on.)
+    // No drive is cancelled for running past the model's 10 s, and no drive
+    // takes over another's navigation (the base is an exclusive controller),
+    // though this model lets a plan start a second drive while the first is
+    // on its way. One re-plan may remain: the model lets kenny drive off
+    // while he still speaks, so the pose sensor, not the plan, says where he is.
     EXPECT_EQ(r.count("action_cancelled", ""), 0u) << r.trouble();
+    EXPECT_LE(r.outcome.replans, 1) << r.trouble();
     // The model's estimate was wrong, and the log says so.
     EXPECT_FALSE(r.sink.of_type("action_late").empty());
 }
@@ -243,17 +198,23 @@ TEST(CampusScenario, BlockedCorridorIsDrivenRound) {
     EXPECT_EQ(r.count("action_achieved", "(notify_waypoint"), 5u);
 }
 
-// b. With both corridors into wp3 blocked there is no way round: the mission
-// fails, and says why.
-TEST(CampusScenario, NoWayRoundFailsWithTheReason) {
+// b. With both corridors into wp3 blocked there is no way round: room 3 is
+// dropped, naming the blocked corridors, and the other rooms are notified.
+TEST(CampusScenario, NoWayRoundDropsTheRoomWithTheReason) {
     CampusRun r;
     run_campus(nlohmann::json::parse(R"({"faults": [
                    {"at": 0, "type": "block_path", "from": "wp2", "to": "wp3"},
                    {"at": 0, "type": "block_path", "from": "wp3", "to": "wp4"}]})"),
                "campus_no_way_round", r);
-    ASSERT_EQ(r.outcome.status, MissionStatus::failed) << r.trouble();
-    EXPECT_NE(r.outcome.reason.find("no plan"), std::string::npos) << r.outcome.reason << "\n" << r.trouble();
+    ASSERT_EQ(r.outcome.status, MissionStatus::partially_succeeded) << r.outcome.reason << "\n"
+                                                                    << r.trouble();
     EXPECT_EQ(r.count("action_achieved", "(notify_waypoint kenny wp3)"), 0u);
+    EXPECT_EQ(r.count("action_achieved", "(notify_waypoint"), 4u);
+    const nlohmann::json wp3 = testing::goal_record(r.outcome, "(notified wp3)");
+    ASSERT_EQ(wp3["status"], "dropped") << r.outcome.goals.dump(1);
+    const std::string why = wp3["reason"];
+    EXPECT_NE(why.find("the corridor from wp2 to wp3 is blocked"), std::string::npos) << why;
+    EXPECT_NE(why.find("the corridor from wp3 to wp4 is blocked"), std::string::npos) << why;
 }
 
 // Issue 13's table, the rows the progress-aware watchdog answers: a robot
@@ -279,8 +240,9 @@ TEST(CampusScenario, WeakWheelMakesDrivesSlowNotCancelled) {
     EXPECT_EQ(r.outcome.replans, 0) << r.trouble();
 }
 
-// c. A noisy room: the notification is not recognised, the action fails and
-// the re-plan retries it; once the room is quiet again, it is heard.
+// c. A noisy room: the notification is not recognised, the action fails, the
+// re-plan notifies the other rooms first and comes back to it; the room is
+// quiet by then, and it is heard.
 TEST(CampusScenario, NoisyRoomIsNotifiedAgainOnceQuiet) {
     CampusRun r;
     run_campus(
@@ -295,20 +257,9 @@ TEST(CampusScenario, NoisyRoomIsNotifiedAgainOnceQuiet) {
     ASSERT_EQ(failed.size(), 1u) << r.trouble();
     EXPECT_EQ(failed[0].data["action"], "(notify_waypoint kenny wp3)");
     EXPECT_NE(failed[0].data["reason"].get<std::string>().find("did not hear"), std::string::npos);
-    EXPECT_EQ(r.outcome.replans, 1);
+    EXPECT_EQ(r.outcome.replans, 2) << r.trouble();  // the others first, then back to wp3
+    EXPECT_EQ(r.sink.of_type("goal_deferred").size(), 1u) << r.trouble();
     EXPECT_EQ(r.count("action_achieved", "(notify_waypoint kenny wp3)"), 1u);
-}
-
-// c. A room that stays noisy ends the mission within the re-plan limit.
-TEST(CampusScenario, RoomThatStaysNoisyEndsAtTheReplanLimit) {
-    CampusRun r;
-    run_campus(nlohmann::json::parse(R"({"replan": {"max_replans": 2},
-                   "faults": [{"at": 0, "type": "noise", "room": "room3", "snr_db": -8}]})"),
-               "campus_stays_noisy", r);
-    ASSERT_EQ(r.outcome.status, MissionStatus::failed) << r.trouble();
-    EXPECT_EQ(r.outcome.replans, 2);
-    EXPECT_EQ(r.outcome.reason.rfind("re-plan limit of 2 reached", 0), 0u) << r.outcome.reason;
-    EXPECT_EQ(r.count("action_failed", "(notify_waypoint kenny wp3)"), 3u) << r.trouble();
 }
 
 }  // namespace

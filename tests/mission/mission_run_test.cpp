@@ -222,14 +222,20 @@ nlohmann::json flaky_notify() {
 TEST(Replanning, OnFailureReplansAfterAFailedAction) {
     RecordingSink sink;
     MissionSpec spec = exam_spec();
-    spec.max_replans = 20;
+    spec.max_replans = 40;
+    spec.max_attempts_per_goal = 20;
     MissionRun run(spec, exam_world("flaky", flaky_notify()), testing::artifact_dir("on_failure"), sink);
     const MissionOutcome outcome = run.run({});
     ASSERT_EQ(outcome.status, MissionStatus::succeeded) << outcome.reason;
     const auto failed = sink.of_type("action_failed");
     ASSERT_FALSE(failed.empty());
-    EXPECT_EQ(outcome.replans, static_cast<int>(failed.size()));
-    EXPECT_EQ(run.plans().size(), failed.size() + 1);
+    EXPECT_EQ(outcome.replans + 1, static_cast<int>(run.plans().size()));
+    // One re-plan per failure; the others bring a deferred room back once the rest are notified.
+    std::size_t after_failure = 0;
+    for (const nlohmann::json& p : run.plans())
+        if (p["cause"].get<std::string>().find("action_failed (notify_waypoint") != std::string::npos)
+            ++after_failure;
+    EXPECT_EQ(after_failure, failed.size());
     for (const MissionEvent& e : failed) {
         EXPECT_EQ(e.data["reason"], "the symbolic controller drew a failure");
         EXPECT_TRUE(e.data["applied"]["add"].empty());  // notify applies nothing before its end
@@ -240,7 +246,6 @@ TEST(Replanning, OnFailureReplansAfterAFailedAction) {
         pddl::read_domain_file(std::string(PLANSIM_SOURCE_DIR) + "/pddl/exam_reminder/domain_distance.pddl");
     for (const nlohmann::json& p : run.plans()) {
         if (p["index"].get<int>() == 0) continue;
-        EXPECT_NE(p["cause"].get<std::string>().find("action_failed (notify_waypoint"), std::string::npos);
         const pddl::Problem problem =
             pddl::parse_problem(p["problem_pddl"].get<std::string>(), "problem", domain);
         const auto notified = std::count_if(problem.init.begin(), problem.init.end(),
