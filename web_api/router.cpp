@@ -20,6 +20,8 @@ void send_exception(httplib::Response& res, std::exception_ptr error) {
     } catch (const ApiError& e) {
         if (e.details().contains("retry_after_s"))
             res.set_header("Retry-After", std::to_string(e.details()["retry_after_s"].get<int>()));
+        if (e.details().contains("content_range"))  // a 416
+            res.set_header("Content-Range", e.details()["content_range"].get<std::string>());
         send_json(res, e.status(), e.body());
     } catch (const sim::FieldError& e) {  // a request field that does not fit, read by sim's ObjectReader
         send_exception(res, std::make_exception_ptr(ApiError::invalid_field(e.field(), e.message())));

@@ -1,4 +1,6 @@
+#include <charconv>
 #include <fstream>
+#include <sstream>
 
 #include "server/mission_manager.hpp"
 #include "web_api/error.hpp"
@@ -103,10 +105,42 @@ private:
     MissionManager& m_;
 };
 
-void serve_file(httplib::Response& res, const std::filesystem::path& file, const std::string& type) {
+// A Range none of whose parts lies in the file: 416, with the size, as RFC
+// 9110 says. (cpp-httplib, as Debian 12 has it, answers such a range with a
+// 206 whose Content-Length wraps round below zero.)
+bool satisfiable(const httplib::Request& req, std::uintmax_t size) {
+    if (!req.has_header("Range")) return true;
+    const std::string range = req.get_header_value("Range");
+    if (range.rfind("bytes=", 0) != 0) return true;  // a unit we do not know: the whole file
+    std::stringstream parts(range.substr(6));
+    std::string part;
+    while (std::getline(parts, part, ',')) {
+        part.erase(0, std::min(part.size(), part.find_first_not_of(' ')));
+        const std::size_t dash = part.find('-');
+        const bool suffix = dash == 0;  // "-500": the last 500 bytes
+        const std::string number = suffix ? part.substr(1) : part.substr(0, dash);
+        std::uintmax_t n = 0;
+        const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), n);
+        if (dash == std::string::npos || ec != std::errc() || end != number.data() + number.size())
+            return true;  // not a range we can judge: cpp-httplib's to answer
+        if (suffix ? n > 0 && size > 0 : n < size) return true;
+    }
+    return false;
+}
+
+void serve_file(const httplib::Request& req, httplib::Response& res, const std::filesystem::path& file,
+                const std::string& type) {
     std::error_code ec;
     auto size = std::filesystem::file_size(file, ec);
     if (ec) throw ApiError::not_found("artifact file");
+    if (!satisfiable(req, size)) {
+        // cpp-httplib would apply the request's ranges to the error body too
+        // (and rewrite Content-Range): the ranges are spent here.
+        const_cast<httplib::Request&>(req).ranges.clear();
+        throw ApiError(416, "range_not_satisfiable",
+                       "no part of the range lies within the file's " + std::to_string(size) + " bytes",
+                       {{"content_range", "bytes */" + std::to_string(size)}});
+    }
     // cpp-httplib answers Range requests (206, Content-Range, 416) itself
     // for a provider with a known length: a browser can seek in the video.
     auto in = std::make_shared<std::ifstream>(file, std::ios::binary);
@@ -360,7 +394,7 @@ void add_artifact_routes(Router& router, std::shared_ptr<Missions> ms) {
         std::string id = req.matches[1];
         auto videos = ms->artifacts(id, "video");
         if (videos.empty()) throw ApiError::not_found("video of mission " + id);
-        serve_file(res, ms->artifact_file(id, videos.back()), "video/mp4");
+        serve_file(req, res, ms->artifact_file(id, videos.back()), "video/mp4");
     });
     router.get(base + "/artifacts", [ms](const httplib::Request& req, httplib::Response& res) {
         std::string id = req.matches[1];
@@ -377,12 +411,13 @@ void add_artifact_routes(Router& router, std::shared_ptr<Missions> ms) {
     router.get(base + "/artifacts/([0-9]+)", [ms](const httplib::Request& req, httplib::Response& res) {
         std::string id = req.matches[1];
         auto all = ms->artifacts(id, "");
-        std::size_t n = std::stoul(std::string(req.matches[2]).substr(0, 9));
+        const std::size_t n = path_index(req.matches[2], "artifact");
         if (n >= all.size()) throw ApiError::not_found("artifact " + std::string(req.matches[2]));
         static const std::map<std::string, std::string> types = {
             {"video", "video/mp4"}, {"snapshot", "image/png"}, {"audio", "audio/wav"}};
         auto type = types.find(all[n].kind);
-        serve_file(res, ms->artifact_file(id, all[n]), type == types.end() ? "text/plain" : type->second);
+        serve_file(req, res, ms->artifact_file(id, all[n]),
+                   type == types.end() ? "text/plain" : type->second);
     });
     router.get(base + "/snapshots", [ms](const httplib::Request& req, httplib::Response& res) {
         std::string id = req.matches[1];
@@ -397,9 +432,9 @@ void add_artifact_routes(Router& router, std::shared_ptr<Missions> ms) {
     router.get(base + "/snapshots/([0-9]+)", [ms](const httplib::Request& req, httplib::Response& res) {
         std::string id = req.matches[1];
         auto shots = ms->artifacts(id, "snapshot");
-        std::size_t n = std::stoul(std::string(req.matches[2]).substr(0, 9));
+        const std::size_t n = path_index(req.matches[2], "snapshot");
         if (n >= shots.size()) throw ApiError::not_found("snapshot " + std::string(req.matches[2]));
-        serve_file(res, ms->artifact_file(id, shots[n]), "image/png");
+        serve_file(req, res, ms->artifact_file(id, shots[n]), "image/png");
     });
     router.post(base + "/snapshots", [ms](const httplib::Request& req, httplib::Response& res) {
         std::string id = req.matches[1];

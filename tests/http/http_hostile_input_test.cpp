@@ -1,0 +1,92 @@
+// Issue 14, rows 1-4: hostile requests to the real server. Each gets a 4xx
+// with a JSON body (or the right 416), and the server answers /health after.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "tests/http/server_process.hpp"
+
+namespace plansim::http_test {
+namespace {
+
+using nlohmann::json;
+
+Response send_text(const ServerProcess& s, const std::string& path, const std::string& text) {
+    const fs::path file = s.dir() / "hostile.json";
+    std::ofstream(file, std::ios::binary) << text;
+    return s.curl(
+        path, {"-X", "POST", "-H", "Content-Type: application/json", "--data-binary", "@" + file.string()});
+}
+
+void expect_alive(const ServerProcess& s) { EXPECT_EQ(s.get("/health").status, 200); }
+
+std::string error_field(const Response& r) {
+    const json j = json::parse(r.body, nullptr, false);
+    return j.is_object() && j["error"].contains("field") ? j["error"]["field"].get<std::string>() : "";
+}
+
+TEST(HttpHostileInput, DeeplyNestedJsonIs400NotACrash) {
+    ServerProcess s("hostile_nesting");
+    const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+    const std::string body = R"({"faults": [{"type": "kidnap", "to": "wp4", "extra": )" + deep + "}]}";
+    const Response r = send_text(s, "/missions", body);
+    EXPECT_EQ(r.status, 400) << r.body.substr(0, 300);
+    EXPECT_EQ(json::parse(r.body)["error"]["code"], "too_deep");
+    EXPECT_EQ(error_field(r).rfind("faults[0].extra[0][0]", 0), 0u) << error_field(r).substr(0, 80);
+    expect_alive(s);
+    // Nesting the router's limit allows is read as before.
+    EXPECT_EQ(send_text(s, "/missions", R"({"world": "exam_symbolic", "render": {}})").status, 202);
+    expect_alive(s);
+}
+
+TEST(HttpHostileInput, ANumberBeyondADoubleIs400NamingTheField) {
+    ServerProcess s("hostile_numbers");
+    const std::pair<std::string, std::string> cases[] = {
+        {R"({"seed": 1e400})", "seed"},
+        {R"({"planner": {"time_limit_s": -1e400}})", "planner.time_limit_s"},
+        {R"({"render": {"width": 1e400}})", "render.width"},
+        {R"({"faults": [{"type": "kidnap", "to": "wp4"}, {"type": "kidnap", "to": "wp4", "at": 1e400}]})",
+         "faults[1].at"},
+    };
+    for (const auto& [body, field] : cases) {
+        const Response r = send_text(s, "/missions", body);
+        EXPECT_EQ(r.status, 400) << body << ": " << r.body;
+        EXPECT_EQ(error_field(r), field) << body << ": " << r.body;
+    }
+    const Response plan = send_text(s, "/plan", R"({"domain": "", "problem": "", "time_limit_s": 1e400})");
+    EXPECT_EQ(plan.status, 400) << plan.body;
+    EXPECT_EQ(error_field(plan), "time_limit_s");
+    expect_alive(s);
+}
+
+// A finished symbolic mission's artifacts: ranges outside the file are 416
+// with the size, numbers are read whole (not cut to 9 digits).
+TEST(HttpHostileInput, RangesOutsideTheFileAre416AndArtifactNumbersAreReadWhole) {
+    ServerProcess s("hostile_ranges");
+    const Response created = s.post("/missions", {{"world", "exam_symbolic"}, {"seed", 3}});
+    ASSERT_EQ(created.status, 202) << created.body;
+    const std::string id = created.json()["id"];
+    s.get("/missions/" + id + "/events", {"-N", "--max-time", "120", "-H", "Accept: text/event-stream"});
+    const std::string base = "/missions/" + id + "/artifacts/";
+    const Response whole = s.get(base + "1");
+    ASSERT_EQ(whole.status, 200) << whole.body;
+    const std::string size = std::to_string(whole.body.size());
+    for (const std::string& range :
+         std::vector<std::string>{"bytes=99999999-", "bytes=" + size + "-", "bytes=-0"}) {
+        const Response r = s.get(base + "1", {"-H", "Range: " + range});
+        EXPECT_EQ(r.status, 416) << range;
+        EXPECT_EQ(r.header("content-range"), "bytes */" + size) << range;
+    }
+    const Response part = s.get(base + "1", {"-r", "0-3"});
+    EXPECT_EQ(part.status, 206);
+    EXPECT_EQ(part.body, whole.body.substr(0, 4));
+    EXPECT_EQ(s.get(base + "0000000001").body, whole.body);
+    EXPECT_EQ(s.get(base + "99999999999999999999999").status, 404);
+    EXPECT_EQ(s.get("/missions/" + id + "/snapshots/0000000000001").status, 404);
+    expect_alive(s);
+}
+
+}  // namespace
+}  // namespace plansim::http_test
