@@ -414,7 +414,7 @@ MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeW
         std::vector<std::size_t> ready = dispatcher.ready(now);
         if (!ready.empty() && spec_.replan_strategy == ReplanStrategy::validate &&
             kb_->revision() != validated_revision) {
-            if (!plan_still_valid(dispatcher, writer)) ready.clear();
+            if (!plan_still_valid(dispatcher, writer, attempt.problem.goal)) ready.clear();
             validated_revision = kb_->revision();
         }
         for (std::size_t step : ready) {
@@ -435,10 +435,11 @@ MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeW
     }
 }
 
-bool MissionRun::plan_still_valid(Dispatcher& dispatcher, KnowledgeWriter& writer) {
+bool MissionRun::plan_still_valid(Dispatcher& dispatcher, KnowledgeWriter& writer,
+                                  const pddl::Condition& goal) {
     const double now = clock_.now();
     const validation::ValidationResult v =
-        validate_rest(writer, now, dispatcher.remaining_steps(), dispatcher.pending_ends());
+        validate_rest(writer, now, dispatcher.remaining_steps(), dispatcher.pending_ends(), goal);
     if (v.valid) return true;
     nlohmann::json data = {{"reason", v.reason}};
     if (!v.action.empty()) data["action"] = v.action;

@@ -135,7 +135,7 @@ private:
     void publish_goals();
     Execution execute(const PlanAttempt& attempt, KnowledgeWriter& writer, std::stop_token stop,
                       int& next_id);
-    bool plan_still_valid(Dispatcher& dispatcher, KnowledgeWriter& writer);
+    bool plan_still_valid(Dispatcher& dispatcher, KnowledgeWriter& writer, const pddl::Condition& goal);
     void apply_timed_literals(KnowledgeWriter& writer);
     // Brings the simulated world to the clock's time and the knowledge base to what it senses.
     void sync_world(KnowledgeWriter& writer);

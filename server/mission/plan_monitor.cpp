@@ -8,11 +8,13 @@ namespace plansim::mission {
 
 validation::ValidationResult validate_rest(KnowledgeWriter& knowledge, double now,
                                            const std::vector<plan::PlanStep>& remaining,
-                                           const std::vector<PendingEnd>& pending) {
+                                           const std::vector<PendingEnd>& pending,
+                                           const pddl::Condition& goal) {
     knowledge::GeneratorOptions options;
     options.now = now;
     const pddl::Domain& domain = knowledge.domain();
     pddl::Problem problem = knowledge::generate_problem(domain, knowledge.kb().problem(), options);
+    problem.goal = goal;
 
     const state::State s = knowledge.kb().state();
     for (const PendingEnd& end : pending) {

@@ -15,9 +15,11 @@
 namespace plansim::mission {
 
 // `remaining` carries absolute planned times; they are made relative to `now`,
-// shifted by how late the earliest of them is.
+// shifted by how late the earliest of them is. `goal` is what the plan is
+// for (GoalLedger::plan_goals): a goal dropped or deferred is not the rest's to reach.
 validation::ValidationResult validate_rest(KnowledgeWriter& knowledge, double now,
                                            const std::vector<plan::PlanStep>& remaining,
-                                           const std::vector<PendingEnd>& pending);
+                                           const std::vector<PendingEnd>& pending,
+                                           const pddl::Condition& goal);
 
 }  // namespace plansim::mission

@@ -46,6 +46,18 @@ TEST(Resilience, ClosedDoorDropsTheRoomBehindItAndTheRestIsAchieved) {
     EXPECT_EQ(r.sink.of_type("goal_dropped").size(), 1u) << r.trouble();
 }
 
+// The same under validate: the rest of a plan is judged against the goals
+// that plan is for, not against a goal already dropped.
+TEST(Resilience, ClosedDoorUnderValidateEndsTheSame) {
+    CampusRun r;
+    run_campus(nlohmann::json::parse(R"({"replan": {"strategy": "validate"},
+                   "faults": [{"type": "close_door", "door": "door3", "at": 100}]})"),
+               "resilience_door_validate", r);
+    ASSERT_EQ(r.outcome.status, MissionStatus::partially_succeeded) << r.outcome.reason << "\n" << r.trouble();
+    expect_achieved(r, {"wp1", "wp2", "wp4", "wp5"});
+    EXPECT_TRUE(r.sink.of_type("plan_invalid").empty()) << r.trouble();
+}
+
 // Reopened once the goal was dropped: the map joins the rooms again, the
 // goal comes back at the next re-plan and the mission succeeds after all.
 TEST(Resilience, ReopenedDoorBringsTheDroppedGoalBack) {
