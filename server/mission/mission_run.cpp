@@ -406,6 +406,14 @@ MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeW
         const double now = clock_.now();
         apply_timed_literals(writer);
         sync_world(writer);
+        if (!relocalised_.empty()) {
+            // The plan was made for a robot somewhere else: what runs is
+            // stopped, and the next plan starts from where the sensor puts it.
+            const std::string why = "kenny was moved (" + relocalised_ + "): re-planning from where he is";
+            relocalised_.clear();
+            dispatcher.cancel_all(now, why);
+            return {Execution::End::failed, why, std::nullopt};
+        }
         dispatcher.step(now);
         if (!dispatcher.running() && kb_->query_state(std::vector{attempt.problem.goal}).all_true) {
             record_frame(&dispatcher);  // the video runs to the instant the last goal came true
@@ -525,6 +533,7 @@ void MissionRun::sync_world(KnowledgeWriter& writer) {
     for (const sim::SimEvent& e : simulated_->simulation().take_events()) {
         log_.record(e.time, "sim_" + e.type, {{"detail", e.detail}});
         cleared |= e.type == "fault_cleared";
+        if (e.type == "kidnap_detected") relocalised_ = e.detail;
     }
     if (cleared) relearn_connections(writer);
     if (sensing_) sensing_->update(*simulated_, writer);

@@ -169,8 +169,9 @@ private:
     std::vector<Artifact> artifacts_;
     nlohmann::json goals_json_ = nlohmann::json::array();
 
-    GoalLedger ledger_;       // loop thread only; published as goals_json_
-    std::string lost_robot_;  // why the robot is at no waypoint, while it is
+    GoalLedger ledger_;        // loop thread only; published as goals_json_
+    std::string lost_robot_;   // why the robot is at no waypoint, while it is
+    std::string relocalised_;  // the pose sensor reported a jump (a kidnap) not yet acted on
 
     std::mutex faults_mutex_;
     std::vector<sim::FaultSpec> injected_;  // posted by inject_fault, not yet applied

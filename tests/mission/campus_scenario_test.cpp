@@ -217,16 +217,23 @@ TEST(CampusScenario, NoWayRoundDropsTheRoomWithTheReason) {
     EXPECT_NE(why.find("the corridor from wp3 to wp4 is blocked"), std::string::npos) << why;
 }
 
-// Issue 13's table, the rows the progress-aware watchdog answers: a robot
-// carried off mid-drive re-plans its path from where it is and drives on; a
-// weak wheel makes the drives slow, not cancelled.
-TEST(CampusScenario, KidnappedRobotDrivesOnAndFinishesTheMission) {
+// Issue 13's table: a robot carried off mid-drive is re-localised (the pose
+// sensor reports the jump), the running drive is cancelled and the next plan
+// starts from where the sensor puts him; a weak wheel makes the drives slow,
+// not cancelled (the progress-aware watchdog).
+TEST(CampusScenario, KidnappedRobotReplansFromWhereTheSensorPutsHim) {
     CampusRun r;
     run_campus(nlohmann::json::parse(R"({"faults": [{"type": "kidnap", "to": "wp4", "at": 120}]})"),
                "campus_kidnap", r);
     ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason << "\n" << r.trouble();
     EXPECT_EQ(r.count("action_achieved", "(notify_waypoint"), 5u);
     EXPECT_FALSE(r.sink.of_type("sim_kidnap_detected").empty());
+    EXPECT_GE(r.count("action_cancelled", "(goto_waypoint"), 1u) << r.trouble();
+    ASSERT_GE(r.plans.size(), 2u) << r.trouble();
+    const nlohmann::json& replanned = r.plans[1];
+    EXPECT_NE(replanned["cause"].get<std::string>().find("kenny was moved"), std::string::npos)
+        << replanned["cause"];
+    EXPECT_NE(replanned["problem_pddl"].get<std::string>().find("(robot_at kenny wp4)"), std::string::npos);
 }
 
 TEST(CampusScenario, WeakWheelMakesDrivesSlowNotCancelled) {
