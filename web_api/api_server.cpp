@@ -3,6 +3,7 @@
 #include <arpa/inet.h>
 #include <sys/socket.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <spdlog/spdlog.h>
@@ -84,9 +85,14 @@ struct ApiServer::Impl {
             }
             if (options.token.empty() || req.path == "/health")
                 return httplib::Server::HandlerResponse::Unhandled;
-            std::string auth = req.get_header_value("Authorization");
-            const std::string prefix = "Bearer ";
-            if (auth.rfind(prefix, 0) == 0 && same_secret(auth.substr(prefix.size()), options.token))
+            // The scheme is case-insensitive (RFC 9110 11.1): "bearer" is "Bearer".
+            const std::string auth = req.get_header_value("Authorization");
+            const std::size_t space = auth.find(' ');
+            std::string scheme = auth.substr(0, space);
+            std::transform(scheme.begin(), scheme.end(), scheme.begin(),
+                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+            if (scheme == "bearer" && space != std::string::npos &&
+                same_secret(auth.substr(auth.find_first_not_of(' ', space)), options.token))
                 return httplib::Server::HandlerResponse::Unhandled;
             res.set_header("WWW-Authenticate", "Bearer");
             send_json(res, 401, error_body("unauthorized", "a valid bearer token is required"));

@@ -1,5 +1,7 @@
 #include "web_api/request_json.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <vector>
 
@@ -78,9 +80,12 @@ private:
 
 nlohmann::json parse_json_body(std::string_view content_type, std::string_view body) {
     if (body.empty()) return nlohmann::json::object();
-    // "application/json; charset=utf-8" is JSON too.
-    std::string_view media = content_type.substr(0, content_type.find(';'));
-    while (!media.empty() && media.back() == ' ') media.remove_suffix(1);
+    // "application/json; charset=utf-8" is JSON too, and media types are
+    // case-insensitive (RFC 9110 8.3.1): "Application/JSON" as well.
+    std::string media(content_type.substr(0, content_type.find(';')));
+    while (!media.empty() && media.back() == ' ') media.pop_back();
+    std::transform(media.begin(), media.end(), media.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     if (media != "application/json")
         throw ApiError(415, "unsupported_media_type",
                        "the body must be application/json, not '" + std::string(content_type) + "'");

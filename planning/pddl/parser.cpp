@@ -1229,6 +1229,9 @@ Condition parse_goal(std::string_view text, const std::string& file, const Domai
                      const Problem& problem) {
     const std::vector<SExpr> top = read_sexprs(text, file);
     const SExpr& e = single_expression(top, file, "a goal such as (visited wp1)");
+    // "()" would read as the empty conjunction, true at once: a goal that asks
+    // nothing is a mistake, not a mission.
+    if (e.is_list && e.items.empty()) fail(e, "expected a goal such as (visited wp1) but found ()");
     const Vocabulary vocab = problem_vocabulary(domain, problem);
     BodyReader body(vocab, {});
     return body.condition(e, BodyReader::Ctx::Plain);

@@ -183,6 +183,28 @@ void MissionStore::finish(const std::string& id, const std::string& status, cons
         .bind(6, goals.dump())
         .bind(7, id)
         .run();
+    close_event_log(id, {{"status", status},
+                         {"reason", reason},
+                         {"sim_duration", sim_duration},
+                         {"replans", replans},
+                         {"goals", goals}});
+}
+
+// Every final mission's log ends with one mission_finished: the loop writes
+// it for a mission that ran to its end; one cancelled before it started, or
+// stopped by a killed server, gets it here, after its last event.
+void MissionStore::close_event_log(const std::string& id, const nlohmann::json& data) {
+    Statement(db_,
+              "INSERT INTO events(mission, seq, sim_time, wall_time, type, data) "
+              "SELECT ?, COALESCE(last_seq, -1) + 1, COALESCE(last_time, 0), ?, 'mission_finished', ? "
+              "FROM (SELECT MAX(seq) AS last_seq, MAX(sim_time) AS last_time FROM events WHERE mission = ?) "
+              "WHERE NOT EXISTS (SELECT 1 FROM events WHERE mission = ? AND type = 'mission_finished')")
+        .bind(1, id)
+        .bind(2, wall_time_now())
+        .bind(3, data.dump())
+        .bind(4, id)
+        .bind(5, id)
+        .run();
 }
 
 void MissionStore::write_events(const std::vector<EventWrite>& writes) {
@@ -330,14 +352,19 @@ int MissionStore::mark_unfinished_interrupted() {
         if (s != mission::MissionStatus::queued && !mission::is_final(s))
             started += std::string(started.empty() ? "'" : ", '") + std::string(to_string(s)) + "'";
     std::lock_guard lock(mutex_);
-    Statement(db_, ("UPDATE missions SET status = 'interrupted', "
-                    "reason = 'the server stopped before the mission finished', finished_at = ? "
-                    "WHERE status IN (" +
-                    started + ")")
-                       .c_str())
-        .bind(1, wall_time_now())
-        .run();
-    return sqlite3_changes(db_);
+    std::vector<std::string> ids;
+    Statement left(db_, ("SELECT id FROM missions WHERE status IN (" + started + ")").c_str());
+    while (left.step()) ids.push_back(left.text(0));
+    const std::string reason = "the server stopped before the mission finished";
+    for (const std::string& id : ids) {
+        Statement(db_, "UPDATE missions SET status = 'interrupted', reason = ?, finished_at = ? WHERE id = ?")
+            .bind(1, reason)
+            .bind(2, wall_time_now())
+            .bind(3, id)
+            .run();
+        close_event_log(id, {{"status", "interrupted"}, {"reason", reason}});
+    }
+    return static_cast<int>(ids.size());
 }
 
 std::vector<MissionRecord> MissionStore::queued() const {

@@ -99,6 +99,7 @@ private:
     class Statement;
     void exec(const char* sql) const;
     void add_goals_column();
+    void close_event_log(const std::string& id, const nlohmann::json& data);
     static MissionRecord record_of(Statement& row);
 
     std::filesystem::path data_dir_;

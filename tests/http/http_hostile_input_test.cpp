@@ -88,5 +88,30 @@ TEST(HttpHostileInput, RangesOutsideTheFileAre416AndArtifactNumbersAreReadWhole)
     expect_alive(s);
 }
 
+// Rows 6, 9, 10: a fault posted mid-mission is answered with the sim time it
+// applies at; media types and the auth scheme are case-insensitive; an empty
+// goal is a PDDL error, not a goal that holds at once.
+TEST(HttpHostileInput, CaseInsensitiveHeadersAndAnEmptyGoal) {
+    ServerProcess s("hostile_headers", {"--token", "s3cret"});
+    const std::vector<std::string> auth = {"-H", "Authorization: bearer s3cret"};
+    EXPECT_EQ(s.get("/worlds", auth).status, 200);
+    const fs::path file = s.dir() / "mission.json";
+    auto submit = [&](const std::string& body, const std::string& type) {
+        std::ofstream(file) << body;
+        std::vector<std::string> args = auth;
+        for (const std::string& a : std::vector<std::string>{"-X", "POST", "-H", "Content-Type: " + type,
+                                                             "--data-binary", "@" + file.string()})
+            args.push_back(a);
+        return s.curl("/missions", args);
+    };
+    const Response mixed = submit(R"({"world": "exam_symbolic"})", "Application/JSON; Charset=UTF-8");
+    EXPECT_EQ(mixed.status, 202) << mixed.body;
+    const Response empty =
+        submit(R"json({"world": "exam_symbolic", "goals": ["()"]})json", "application/json");
+    EXPECT_EQ(empty.status, 422) << empty.body;
+    EXPECT_EQ(error_field(empty), "goals[0]") << empty.body;
+    expect_alive(s);
+}
+
 }  // namespace
 }  // namespace plansim::http_test

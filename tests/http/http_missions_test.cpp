@@ -152,6 +152,17 @@ TEST(HttpRestart, SigkillLosesNoAnsweredRecordAndRunningMissionsBecomeInterrupte
     EXPECT_EQ(s.stop(SIGTERM), 0);
     s.start();
     EXPECT_EQ(status_of(s, again), "interrupted");
+
+    // Every final mission's log ends with exactly one mission_finished, the
+    // killed one's too (written at restart, after its last event).
+    for (const std::string& id : {done, running, queued, again}) {
+        const json events = s.get("/missions/" + id + "/events?limit=1000").json()["events"];
+        int finished = 0;
+        for (const json& e : events) finished += e["type"] == "mission_finished";
+        EXPECT_EQ(finished, 1) << id;
+        ASSERT_FALSE(events.empty()) << id;
+        EXPECT_EQ(events.back()["type"], "mission_finished") << id;
+    }
 }
 
 }  // namespace
