@@ -507,6 +507,7 @@ sim::FaultSpec MissionRun::inject_fault(sim::FaultSpec fault) {
     std::lock_guard lock(faults_mutex_);
     // Numbered on from the spec's own faults, so every fault of a mission has its own id.
     if (fault.id.empty()) fault.id = "fault" + std::to_string(spec_.faults.size() + ++faults_injected_);
+    if (!fault.at) fault.at = clock_.now();  // "now" is this sim time, and the answer says which
     injected_.push_back(fault);
     return fault;
 }

@@ -53,7 +53,8 @@ TEST(Resilience, ClosedDoorUnderValidateEndsTheSame) {
     run_campus(nlohmann::json::parse(R"({"replan": {"strategy": "validate"},
                    "faults": [{"type": "close_door", "door": "door3", "at": 100}]})"),
                "resilience_door_validate", r);
-    ASSERT_EQ(r.outcome.status, MissionStatus::partially_succeeded) << r.outcome.reason << "\n" << r.trouble();
+    ASSERT_EQ(r.outcome.status, MissionStatus::partially_succeeded) << r.outcome.reason << "\n"
+                                                                    << r.trouble();
     expect_achieved(r, {"wp1", "wp2", "wp4", "wp5"});
     EXPECT_TRUE(r.sink.of_type("plan_invalid").empty()) << r.trouble();
 }
@@ -65,7 +66,11 @@ TEST(Resilience, ReopenedDoorBringsTheDroppedGoalBack) {
     run_campus(nlohmann::json::parse(
                    R"({"faults": [{"id": "shut", "type": "close_door", "door": "door3", "at": 100}]})"),
                "resilience_door_reopened", r, [](MissionRun& run, const MissionEvent& e) {
-                   if (e.type == "goal_dropped") run.inject_fault(sim::faults::clear("shut"));
+                   if (e.type != "goal_dropped") return;
+                   // Posted without a time, a fault is answered with the sim time it applies at.
+                   const sim::FaultSpec accepted = run.inject_fault(sim::faults::clear("shut"));
+                   EXPECT_EQ(accepted.at, run.sim_time());
+                   EXPECT_EQ(accepted.id, "fault2");
                });
     ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason << "\n" << r.trouble();
     expect_achieved(r, {"wp1", "wp2", "wp3", "wp4", "wp5"});
