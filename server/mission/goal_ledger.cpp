@@ -60,6 +60,12 @@ std::vector<std::size_t> GoalLedger::pending() const {
     return out;
 }
 
+bool GoalLedger::only_deferred_pending() const {
+    const std::vector<std::size_t> open = pending();
+    return !open.empty() &&
+           std::all_of(open.begin(), open.end(), [&](std::size_t i) { return goals_[i].deferred; });
+}
+
 std::vector<std::size_t> GoalLedger::unreachable() const {
     std::vector<std::size_t> out;
     for (std::size_t i = 0; i < goals_.size(); ++i)
@@ -68,9 +74,7 @@ std::vector<std::size_t> GoalLedger::unreachable() const {
 }
 
 std::vector<pddl::Condition> GoalLedger::plan_goals() const {
-    const std::vector<std::size_t> open = pending();
-    const bool only_deferred =
-        std::all_of(open.begin(), open.end(), [&](std::size_t i) { return goals_[i].deferred; });
+    const bool only_deferred = only_deferred_pending();
     std::vector<pddl::Condition> out;
     for (const GoalRecord& g : goals_)
         if (g.status == GoalStatus::achieved ||

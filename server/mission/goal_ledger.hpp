@@ -8,6 +8,8 @@
 //     other goals, and it comes back after them. Re-planning the identical
 //     failing step at once is the one move that learns nothing; later, a
 //     noisy room may have quietened, and the other rooms are notified first;
+//     when it is the only goal left, the loop waits replan.retry_delay_s
+//     before it tries again, for the same reason;
 //   - after max_attempts failures it is dropped, naming the last failure.
 // Goals are the knowledge base's: one posted or removed while the mission
 // runs joins or leaves the ledger.
@@ -53,6 +55,8 @@ public:
     // pending ones, less the deferred ones while others are pending.
     std::vector<pddl::Condition> plan_goals() const;
     std::vector<std::size_t> pending() const;
+    // Every pending goal is deferred: none can wait behind another.
+    bool only_deferred_pending() const;
     // Dropped as unreachable: candidates to come back.
     std::vector<std::size_t> unreachable() const;
 

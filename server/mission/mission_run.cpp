@@ -193,6 +193,7 @@ MissionOutcome MissionRun::run(std::stop_token stop) {
         if (stop.stop_requested()) return finish(MissionStatus::cancelled, "cancelled", replans);
         apply_timed_literals(writer);
         if (!goals_left(writer, stop)) return settle(replans);
+        if (ledger_.only_deferred_pending()) wait_before_retry(writer, stop);
         PlanAttempt attempt = make_plan(cause, ledger_.plan_goals(), cancel_planner);
         if (stop.stop_requested())
             return finish(MissionStatus::cancelled, "cancelled while planning", replans);
@@ -222,6 +223,23 @@ MissionOutcome MissionRun::run(std::stop_token stop) {
         cause = why;
         set_status(MissionStatus::replanning);
         log_.record(clock_.now(), "replan", {{"cause", why}, {"replan", replans}});
+    }
+}
+
+// Only goals whose action just failed are left: trying at once would meet
+// the same world. The clock runs (physics, faults, sensing) for
+// retry_delay_s first.
+void MissionRun::wait_before_retry(KnowledgeWriter& writer, std::stop_token stop) {
+    if (spec_.retry_delay_s <= 0) return;
+    const double until = clock_.now() + spec_.retry_delay_s;
+    log_.record(clock_.now(), "retry_wait", {{"seconds", spec_.retry_delay_s}, {"until", until}});
+    const double step = simulated_ ? simulated_->control_period() : spec_.retry_delay_s;
+    while (clock_.now() < until && !stop.stop_requested()) {
+        wait_while_paused(stop);
+        clock_.advance_to(std::min(until, clock_.now() + step));
+        apply_timed_literals(writer);
+        sync_world(writer);
+        record_frame(nullptr);
     }
 }
 

@@ -131,6 +131,7 @@ private:
     void relearn_connections(KnowledgeWriter& writer);
     void count_failure(const PlanAttempt& attempt, const Execution& e);
     bool goals_left(KnowledgeWriter& writer, std::stop_token stop);
+    void wait_before_retry(KnowledgeWriter& writer, std::stop_token stop);
     MissionOutcome settle(int replans);
     void publish_goals();
     Execution execute(const PlanAttempt& attempt, KnowledgeWriter& writer, std::stop_token stop,

@@ -50,6 +50,7 @@ void read_replan(ObjectReader& r, MissionSpec& spec) {
     if (auto n = replan.integer("max_replans", 0, 1000)) spec.max_replans = static_cast<int>(*n);
     if (auto n = replan.integer("max_attempts_per_goal", 1, 1000))
         spec.max_attempts_per_goal = static_cast<int>(*n);
+    read(replan.number("retry_delay_s", 0, 86400), spec.retry_delay_s);
     replan.finish();
 }
 

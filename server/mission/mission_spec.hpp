@@ -61,6 +61,9 @@ struct MissionSpec {
     // A goal whose achieving action failed this often is dropped (with the
     // last failure as its reason); max_replans still caps the whole mission.
     int max_attempts_per_goal = 3;
+    // ... and tried again after the other goals; when it is the only one
+    // left, after this many seconds of waiting (a noisy room may quieten).
+    double retry_delay_s = 30;
     double planner_time_limit_s = 10;
     std::optional<std::string> planner_command;  // external planner, "popf {domain} {problem}"
     // The Dispatcher cancels an action running longer than its planned

@@ -115,6 +115,25 @@ TEST(Resilience, PermanentNoiseDropsThatRoomAfterItsAttempts) {
             << wp;
 }
 
+// The room quietens 60 s after the first failed notification: the other
+// rooms first, a wait when room 3 is the only one left, and it is heard.
+TEST(Resilience, NoiseClearedAMinuteLaterIsWaitedOut) {
+    CampusRun r;
+    bool cleared = false;
+    run_campus(
+        nlohmann::json::parse(
+            R"({"faults": [{"id": "loud", "type": "noise", "waypoint": "wp3", "snr_db": -5}]})"),
+        "resilience_noise_cleared", r, [&](MissionRun& run, const MissionEvent& e) {
+            if (cleared || e.type != "action_failed" || e.data["action"] != "(notify_waypoint kenny wp3)")
+                return;
+            cleared = true;
+            run.inject_fault(sim::faults::scheduled_at(e.sim_time + 60, sim::faults::clear("loud")));
+        });
+    ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason << "\n" << r.trouble();
+    expect_achieved(r, {"wp1", "wp2", "wp3", "wp4", "wp5"});
+    EXPECT_LE(goal_record(r.outcome, "(notified wp3)")["attempts"].get<int>(), 2);
+}
+
 // The re-plan limit still caps the mission: a goal still worth trying when
 // it is reached makes the mission failed, not partially_succeeded.
 TEST(Resilience, ReplanLimitBeforeTheAttemptsAreUsedFails) {
