@@ -41,6 +41,7 @@ if(NOT PLANSIM_PLANNING_ONLY)
   plansim_add_bench(speech "synthesis, recognition, an SNR sweep" plansim_speech)
   plansim_add_bench(render "frames/s of rendering, encoding and the pipeline" plansim_render)
   plansim_add_bench(mission "the five-room campus mission, without rendering" plansim_mission)
+  plansim_add_bench(resilience "issue 13's fault matrix: recovery rates and costs" plansim_mission)
   plansim_add_bench(http "GET /health with wrk, 200 concurrent mission submissions"
     plansim::httplib nlohmann_json::nlohmann_json Threads::Threads)
   add_dependencies(plansim-bench-http plansim-server)
