@@ -8,6 +8,9 @@ option(PLANSIM_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF
 option(PLANSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PLANSIM_TESTS "Build the test suite" ON)
 option(PLANSIM_BENCH "Build the benchmarks (the bench target)" ON)
+# libFuzzer targets (tests/fuzz/), instrumented with ASan+UBSan; clang only.
+# scripts/fuzz.sh configures a build with it.
+option(PLANSIM_FUZZ "Build the fuzz targets (clang)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -27,13 +30,23 @@ endif()
 if(PLANSIM_WERROR)
   add_compile_options(-Werror)
 endif()
+if(PLANSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PLANSIM_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage for the fuzzer in every library; the targets add -fsanitize=fuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(PLANSIM_SANITIZE ON)
+endif()
 if(PLANSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   # The sanitizers' instrumentation makes GCC's -Wmaybe-uninitialized see
   # uninitialised reads inside libstdc++ (std::regex, std::function) that the
-  # normal build does not; keep it a warning there.
-  add_compile_options(-Wno-error=maybe-uninitialized)
+  # normal build does not; keep it a warning there (clang has no such warning).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-error=maybe-uninitialized)
+  endif()
 endif()
 
 # Every module includes by path from the repository root: "planning/pddl/ast.hpp".
@@ -115,6 +128,9 @@ if(PLANSIM_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+if(PLANSIM_TESTS OR PLANSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # The planner bench needs planning/ alone; tests/bench/CMakeLists.txt says how to run it.

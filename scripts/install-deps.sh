@@ -8,8 +8,8 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake pkg-config git ca-certificates clang-format
-  # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev
+  # tests and benchmarks; clang and its runtimes for the ASan+UBSan and libFuzzer build
+  libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
   # core libraries: JSON, command line, logging
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   # sim/: ODE physics, OMPL path planning (links only with these Boost parts), Eigen, assimp
