@@ -245,9 +245,11 @@ int main(int argc, char** argv) {
                     validate_caught += caught_before_dispatch(r);
                 }
             }
-            std::printf("| %s | %s | %d | %d/%d | %d | %d/%d | %.2f |\n", fault.name.c_str(),
-                        strategy.c_str(), seeds, all_allowed, seeds, failed_achievable, named, dropped,
-                        median(ratios));
+            // A mission that failed has no recovered duration to compare.
+            char ratio[32] = "n/a: every run failed";
+            if (!ratios.empty()) std::snprintf(ratio, sizeof ratio, "%.2f", median(ratios));
+            std::printf("| %s | %s | %d | %d/%d | %d | %d/%d | %s |\n", fault.name.c_str(), strategy.c_str(),
+                        seeds, all_allowed, seeds, failed_achievable, named, dropped, ratio);
         }
     std::printf("\nvalidate saw the exogenous delete before the broken step was dispatched: %d/%d\n",
                 validate_caught, validate_runs);
