@@ -14,8 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     static const plansim::pddl::Domain domain = plansim::fuzz::exam_domain();
     static const plansim::pddl::Problem problem = plansim::fuzz::exam_problem(domain);
     try {
-        const plansim::plan::Plan plan =
-            plansim::plan::parse_plan(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz-plan");
+        const plansim::plan::Plan plan = plansim::plan::parse_plan(
+            std::string_view(reinterpret_cast<const char*>(data), size), "fuzz-plan");
         if (plan.steps.size() <= 64) plansim::validation::validate(domain, problem, plan);
     } catch (const plansim::pddl::PddlError&) {
     }
