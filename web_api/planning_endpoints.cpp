@@ -80,6 +80,10 @@ nlohmann::json validate_endpoint(const nlohmann::json& body, const PlanningLimit
     plan::Plan plan;
     try {
         plan = plan::parse_plan(plan_text, "plan", {.planner_output = true});
+        // A planner's output may carry progress lines round its plan, but text
+        // with no step at all is no plan: the strict reader names its first
+        // line that is neither a step nor a comment (422).
+        if (plan.steps.empty()) plan = plan::parse_plan(plan_text, "plan");
     } catch (const pddl::PddlError& e) {
         throw pddl_error("plan", e);
     }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -110,6 +111,29 @@ TEST(HttpHostileInput, CaseInsensitiveHeadersAndAnEmptyGoal) {
         submit(R"json({"world": "exam_symbolic", "goals": ["()"]})json", "application/json");
     EXPECT_EQ(empty.status, 422) << empty.body;
     EXPECT_EQ(error_field(empty), "goals[0]") << empty.body;
+    expect_alive(s);
+}
+
+// Row 10: text that holds no plan step is a 422 naming its first line, not
+// an empty plan that is "not valid"; an empty plan is still judged.
+TEST(HttpHostileInput, ValidateRefusesTextThatIsNoPlan) {
+    ServerProcess s("hostile_validate");
+    auto read = [](const std::string& path) {
+        std::ifstream in(std::string(PLANSIM_SOURCE_DIR) + "/" + path);
+        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    };
+    const json model = {{"domain", read("pddl/exam_reminder/domain.pddl")},
+                        {"problem", read("pddl/exam_reminder/problem.pddl")}};
+    json noise = model;
+    noise["plan"] = "; a comment\nthe quick brown fox\njumps over (the lazy dog)\n";
+    const Response r = s.post("/validate", noise);
+    EXPECT_EQ(r.status, 422) << r.body;
+    EXPECT_EQ(json::parse(r.body)["error"]["line"], 2) << r.body;
+    json empty = model;
+    empty["plan"] = "; nothing to do\n";
+    const Response judged = s.post("/validate", empty);
+    EXPECT_EQ(judged.status, 200) << judged.body;
+    EXPECT_EQ(judged.json()["valid"], false);
     expect_alive(s);
 }
 

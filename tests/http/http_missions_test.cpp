@@ -119,10 +119,14 @@ TEST(HttpRunningMission, KnowledgeBaseServicesFaultsQueueAndCancel) {
     ASSERT_TRUE(wait_status(s, a, "cancelled"));
     EXPECT_EQ(kb(s, a, "domain").status, 409);
 
-    // The worker is free again, and the cancelled one never ran.
+    // The worker is free again, and the cancelled one never ran: its log is
+    // the one mission_finished every final mission ends with.
     std::string c = submit(s, kQuick);
     EXPECT_TRUE(wait_status(s, c, "succeeded"));
-    EXPECT_TRUE(s.get("/missions/" + b + "/events").json()["events"].empty());
+    const json never_ran = s.get("/missions/" + b + "/events").json()["events"];
+    ASSERT_EQ(never_ran.size(), 1u) << never_ran.dump();
+    EXPECT_EQ(never_ran[0]["type"], "mission_finished");
+    EXPECT_EQ(never_ran[0]["data"]["status"], "cancelled");
 }
 
 TEST(HttpRestart, SigkillLosesNoAnsweredRecordAndRunningMissionsBecomeInterrupted) {

@@ -219,6 +219,32 @@ nlohmann::json flaky_notify() {
             {"*", {{"type", "symbolic"}}}};
 }
 
+// Oversubscription: each goal can be reached on its own (ignoring deletes),
+// the two together cannot. The goal that holds is kept, the other dropped
+// with the planner's verdict, and the mission says partially_succeeded.
+TEST(Replanning, GoalsThatCannotHoldTogetherAreDroppedNotFatal) {
+    RecordingSink sink;
+    MissionSpec spec;
+    spec.world = "symbolic";
+    spec.domain = R"((define (domain lamp) (:requirements :strips :typing) (:types lamp)
+      (:predicates (on ?l - lamp) (off ?l - lamp))
+      (:action switch_on :parameters (?l - lamp) :precondition (off ?l) :effect (and (on ?l) (not (off ?l))))
+      (:action switch_off :parameters (?l - lamp) :precondition (on ?l) :effect (and (off ?l) (not (on ?l))))))";
+    spec.problem = R"((define (problem both) (:domain lamp) (:objects l - lamp) (:init (off l))
+      (:goal (and (off l) (on l)))))";
+    MissionRun run(spec, testing::test_world("symbolic"), testing::artifact_dir("oversubscribed"), sink);
+    const MissionOutcome outcome = run.run({});
+    ASSERT_EQ(outcome.status, MissionStatus::partially_succeeded) << outcome.reason;
+    ASSERT_EQ(outcome.goals.size(), 2u);
+    EXPECT_EQ(outcome.goals[0]["goal"], "(off l)");
+    EXPECT_EQ(outcome.goals[0]["status"], "achieved");
+    EXPECT_EQ(outcome.goals[1]["status"], "dropped");
+    EXPECT_NE(outcome.goals[1]["reason"].get<std::string>().find(
+                  "no plan achieves it together with the goals kept"),
+              std::string::npos)
+        << outcome.goals.dump(1);
+}
+
 TEST(Replanning, OnFailureReplansAfterAFailedAction) {
     RecordingSink sink;
     MissionSpec spec = exam_spec();
