@@ -130,6 +130,7 @@ void MissionRun::bind_controllers() {
                     [this](const std::string& kind, const std::filesystem::path& path) {
                         std::lock_guard lock(records_mutex_);
                         artifacts_.push_back({kind, path, clock_.now()});
+                        return "artifacts/" + std::to_string(artifacts_.size() - 1);
                     },
                     spec_.seed);
             else
@@ -200,7 +201,10 @@ MissionOutcome MissionRun::run(std::stop_token stop) {
         if (!attempt.plan) {
             if (!attempt.unsolvable)
                 return finish(MissionStatus::failed, "no plan: " + attempt.failure, replans);
-            oversubscribe(attempt.failure, cancel_planner);
+            // The goals kept plan together (each probe is a real plan); one
+            // set that planned in no order is an answer the planner cannot give.
+            if (oversubscribe(attempt.failure, cancel_planner) == 0)
+                return finish(MissionStatus::failed, "no plan: " + attempt.failure, replans);
             publish_goals();
             cause = "goals dropped: " + attempt.failure;
             continue;  // plans for the goals left, or settles
@@ -297,13 +301,14 @@ std::string MissionRun::why_unreachable(const GoalRecord& goal) const {
     return explain_unreachable(goal, {*kb_, simulated_.get(), log_.events(), lost_robot_});
 }
 
-void MissionRun::oversubscribe(const std::string& failure, const std::atomic<bool>& cancel) {
+std::size_t MissionRun::oversubscribe(const std::string& failure, const std::atomic<bool>& cancel) {
     // Greedy, in the goals' own order: keep a goal when the planner finds a
     // plan for it with those kept so far. Each probe is a real plan, so what
     // is kept is achievable together; the plan itself is made by the loop.
     std::vector<pddl::Condition> kept;
     for (const GoalRecord& g : ledger_.goals())
         if (g.status == GoalStatus::achieved) kept.push_back(g.goal);
+    std::size_t dropped = 0;
     for (std::size_t i : ledger_.pending()) {
         const GoalRecord& g = ledger_.goals()[i];
         std::vector<pddl::Condition> with = kept;
@@ -319,7 +324,9 @@ void MissionRun::oversubscribe(const std::string& failure, const std::atomic<boo
                          planner::to_string(probe.status) +
                          (probe.message.empty() ? "" : ": " + probe.message) + "); the whole set: " + failure,
                      probe.status == planner::PlanStatus::UnsolvableProven, clock_.now());
+        ++dropped;
     }
+    return dropped;
 }
 
 pddl::Problem MissionRun::problem_for(const std::vector<pddl::Condition>& goals) const {
@@ -652,9 +659,14 @@ void MissionRun::relearn_connections(KnowledgeWriter& writer) {
         if (e.type != "fact_removed" || !source.ends_with(" learned")) continue;
         const std::string fact = e.data.value("fact", std::string());
         if (!seen.insert(fact).second) continue;
-        const pddl::Atom atom = kb_->parse_fact(fact);
+        pddl::Atom atom;
+        try {
+            atom = kb_->parse_fact(fact);
+            if (kb_->query_state(std::vector<std::string>{fact}).all_true) continue;
+        } catch (const knowledge::KnowledgeError&) {
+            continue;  // it names an object the knowledge base no longer has
+        }
         if (atom.args.size() != 2 || !is_waypoint(atom.args[0]) || !is_waypoint(atom.args[1])) continue;
-        if (kb_->query_state(std::vector<std::string>{fact}).all_true) continue;
         if (simulated_->simulation().distance(atom.args[0].name, atom.args[1].name))
             reopened.adds.push_back(atom);
     }

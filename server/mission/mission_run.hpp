@@ -119,8 +119,9 @@ private:
     // Drops the pending goals no plan can reach and brings back dropped ones that can be again.
     void review_goals();
     // After the planner proved the goals unsolvable together: the largest
-    // set it can plan for, found greedily; the others are dropped.
-    void oversubscribe(const std::string& failure, const std::atomic<bool>& cancel);
+    // set it can plan for, found greedily; the others are dropped (returns
+    // how many).
+    std::size_t oversubscribe(const std::string& failure, const std::atomic<bool>& cancel);
     std::string why_unreachable(const GoalRecord& goal) const;
     // Before a plan: the knowledge base must know where the robot is. After
     // a drive that ended between waypoints it drives to the nearest one.

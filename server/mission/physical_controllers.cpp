@@ -228,14 +228,16 @@ std::unique_ptr<ActionExecution> SpeakController::execute(const ActionRequest& r
                     sim::derive_seed(sim::derive_seed(seed_, sim::SeedStream::speech), request.id));
     const std::string stem = "speech_" + std::to_string(request.id) + "_" + waypoint;
     speech::write_artifacts(u, artifact_dir_, stem);
-    add_artifact_("audio", artifact_dir_ / (stem + ".spoken.wav"));
-    add_artifact_("audio", artifact_dir_ / (stem + ".heard.wav"));
-    add_artifact_("transcript", artifact_dir_ / (stem + ".txt"));
+    const std::string spoken = add_artifact_("audio", artifact_dir_ / (stem + ".spoken.wav"));
+    const std::string heard = add_artifact_("audio", artifact_dir_ / (stem + ".heard.wav"));
+    const std::string transcript = add_artifact_("transcript", artifact_dir_ / (stem + ".txt"));
     const nlohmann::json details = {{"said", u.text},
                                     {"heard", u.transcript.text},
                                     {"snr_db", world_.snr_db_at(waypoint)},
                                     {"word_error_rate", u.check.word_error_rate},
-                                    {"transcript", (artifact_dir_ / (stem + ".txt")).string()}};
+                                    {"transcript", transcript},
+                                    {"audio_spoken", spoken},
+                                    {"audio_heard", heard}};
     if (u.check.matched) return std::make_unique<SpeakExecution>(end, Progress::succeeded(details));
     return std::make_unique<SpeakExecution>(
         end, Progress::failed("the room did not hear the message: " + u.check.reason + " (heard \"" +

@@ -49,7 +49,11 @@ struct SpeakOptions {
     std::string waypoint_parameter = "";  // "": the operator's last parameter
 };
 
-using ArtifactCallback = std::function<void(const std::string& kind, const std::filesystem::path& path)>;
+// Records a file as one of the mission's artifacts; returns its reference,
+// "artifacts/<n>": relative, so that it names /missions/{id}/artifacts/<n>
+// from the mission's own URLs without the events holding a server path.
+using ArtifactCallback =
+    std::function<std::string(const std::string& kind, const std::filesystem::path& path)>;
 
 class SpeakController : public ActionController {
 public:

@@ -63,8 +63,13 @@ std::string knowledge_cause(const std::set<std::string>& objects, const Unreacha
         if (e.type != "fact_removed" || told.size() >= 3) continue;
         const std::string fact = e.data.value("fact", std::string());
         if (!mentions(fact, objects) || told.count(fact)) continue;
-        const auto now = c.kb.query_state(std::vector<std::string>{fact});
-        if (!now.false_items.empty()) {
+        bool still_false = false;
+        try {
+            still_false = !c.kb.query_state(std::vector<std::string>{fact}).all_true;
+        } catch (const knowledge::KnowledgeError&) {
+            continue;  // it names an object the knowledge base no longer has
+        }
+        if (still_false) {
             told.insert(fact);
             out += (out.empty() ? "" : "; ") + fact + " was removed at " + seconds(e.sim_time) + " by " +
                    e.data.value("source", std::string("?"));
