@@ -91,6 +91,19 @@ TEST(HttpEndToEnd, AClosedDoorGivesAPartiallySucceededMissionWithItsGoals) {
         }
     }
     EXPECT_EQ(achieved, 4);
+    // Issue 14, row 7: events name artifacts by reference, never by a path on the server.
+    const json events = s.get("/missions/" + id + "/events?limit=10000").json()["events"];
+    std::string transcript;
+    for (const json& e : events) {
+        EXPECT_EQ(e.dump().find(s.dir().string()), std::string::npos) << e.dump();
+        if (e["type"] == "action_achieved" && e["data"].contains("details") &&
+            e["data"]["details"].contains("transcript"))
+            transcript = e["data"]["details"]["transcript"];
+    }
+    ASSERT_EQ(transcript.rfind("artifacts/", 0), 0u) << transcript;
+    const Response text = s.get("/missions/" + id + "/" + transcript);
+    EXPECT_EQ(text.status, 200);
+    EXPECT_FALSE(text.body.empty());
     Response listed = s.get("/missions?status=partially_succeeded");
     ASSERT_EQ(listed.status, 200);
     EXPECT_EQ(listed.json()["total"], 1);
