@@ -4,7 +4,10 @@
 #include <sys/socket.h>
 
 #include <algorithm>
+#include <charconv>
+#include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include <spdlog/spdlog.h>
 
@@ -21,6 +24,23 @@ bool is_loopback(const std::string& host) {
 }
 
 namespace {
+
+// An answer for a Content-Length header that cannot be honoured: not a
+// plain decimal number of bytes (400), or more than `limit` (413).
+std::optional<std::pair<int, nlohmann::json>> refuse_length(const std::string& header, std::size_t limit) {
+    if (header.empty()) return std::nullopt;
+    std::uint64_t n = 0;
+    const auto [end, ec] = std::from_chars(header.data(), header.data() + header.size(), n);
+    if (ec == std::errc::result_out_of_range ||
+        (ec == std::errc() && end == header.data() + header.size() && n > limit))
+        return std::pair{
+            413, error_body("too_large", "the body is over the limit of " + std::to_string(limit) + " bytes",
+                            {{"limit", limit}})};
+    if (ec != std::errc() || end != header.data() + header.size())
+        return std::pair{400, error_body("invalid_header",
+                                         "Content-Length must be a number of bytes, not '" + header + "'")};
+    return std::nullopt;
+}
 
 // Equal-time comparison, so the token cannot be guessed byte by byte from timings.
 bool same_secret(const std::string& given, const std::string& token) {
@@ -78,6 +98,15 @@ struct ApiServer::Impl {
             if ((req.method == "POST" || req.method == "DELETE") && !req.has_header("Content-Length") &&
                 !req.has_header("Transfer-Encoding"))
                 const_cast<httplib::Request&>(req).set_header("Content-Length", "0");
+            // A length that is no decimal number (-1) or is over the limit
+            // (2^64) is answered before any body is read: cpp-httplib would
+            // wait for the body until its read timeout first.
+            if (const auto refusal =
+                    refuse_length(req.get_header_value("Content-Length"), options.max_body_bytes)) {
+                res.set_header("Connection", "close");
+                send_json(res, refusal->first, refusal->second);
+                return httplib::Server::HandlerResponse::Handled;
+            }
             if (!options.cors_origin.empty()) add_cors(res);
             if (req.method == "OPTIONS" && !options.cors_origin.empty()) {
                 res.status = 204;

@@ -2,9 +2,11 @@
 // with a JSON body (or the right 416), and the server answers /health after.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tests/http/server_process.hpp"
@@ -111,6 +113,23 @@ TEST(HttpHostileInput, CaseInsensitiveHeadersAndAnEmptyGoal) {
         submit(R"json({"world": "exam_symbolic", "goals": ["()"]})json", "application/json");
     EXPECT_EQ(empty.status, 422) << empty.body;
     EXPECT_EQ(error_field(empty), "goals[0]") << empty.body;
+    expect_alive(s);
+}
+
+// Row 8: a Content-Length that is no number, or beyond any limit, is
+// answered at once, not after the read timeout.
+TEST(HttpHostileInput, ABadContentLengthIsAnsweredAtOnce) {
+    ServerProcess s("hostile_length");
+    for (const auto& [length, status] : std::vector<std::pair<std::string, int>>{
+             {"-1", 400}, {"18446744073709551616", 413}, {"99999999999", 413}}) {
+        const auto start = std::chrono::steady_clock::now();
+        const Response r = s.curl("/missions", {"-X", "POST", "-H", "Content-Type: application/json", "-H",
+                                                "Content-Length: " + length, "--data-binary", "{}"});
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        EXPECT_EQ(r.status, status) << length << ": " << r.body;
+        EXPECT_LT(seconds, 5.0) << length;  // the read timeout is 10 s
+    }
     expect_alive(s);
 }
 
