@@ -160,6 +160,10 @@ MissionRecord MissionManager::submit(const nlohmann::json& body) {
     const WorldEntry& world = world_of(spec);
     check_model(spec, world);
     check_world_fit(spec, world);
+    if (const Disk d = disk(); d.free_bytes < options_.min_free_disk_bytes)
+        throw DiskFull("the data disk has " + std::to_string(d.free_bytes >> 20) +
+                       " MiB free, less than the " + std::to_string(options_.min_free_disk_bytes >> 20) +
+                       " MiB a mission needs");
     {
         std::lock_guard lock(mutex_);
         if (stopping_) throw QueueFull(5);
@@ -291,6 +295,13 @@ std::uint64_t MissionManager::wait_for_change(std::uint64_t seen, std::chrono::m
     std::unique_lock lock(bell_mutex_);
     bell_cv_.wait_for(lock, timeout, [&] { return generation_ != seen; });
     return generation_;
+}
+
+MissionManager::Disk MissionManager::disk() const {
+    std::error_code ec;
+    const std::filesystem::space_info space = std::filesystem::space(store_.data_dir(), ec);
+    if (ec) return {};
+    return {space.capacity, space.available};
 }
 
 MissionManager::Load MissionManager::load() const {

@@ -41,6 +41,15 @@ struct ManagerOptions {
     // planner.command runs a client's shell command line: off unless the
     // operator allows it.
     bool allow_planner_command = false;
+    // Below this much free space on the data disk a new mission is refused
+    // (its artifacts would not fit): the answer is 507.
+    std::uint64_t min_free_disk_bytes = 256ull << 20;
+};
+
+// The data disk has less free space than ManagerOptions::min_free_disk_bytes.
+class DiskFull : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
 };
 
 // The queue is full: come back after retry_after_s.
@@ -63,7 +72,7 @@ public:
     MissionManager(const MissionManager&) = delete;
     MissionManager& operator=(const MissionManager&) = delete;
 
-    // Throws mission::SpecError (the field at fault) or QueueFull.
+    // Throws mission::SpecError (the field at fault), QueueFull or DiskFull.
     MissionRecord submit(const nlohmann::json& spec);
 
     enum class CancelResult { cancelled, stopping, already_finished, not_found };
@@ -82,6 +91,10 @@ public:
         std::size_t queued = 0, running = 0, workers = 0;
     };
     Load load() const;
+    struct Disk {
+        std::uint64_t total_bytes = 0, free_bytes = 0;  // of the data folder's file system
+    };
+    Disk disk() const;
 
     // Stops the workers: running missions end as interrupted. Idempotent.
     void shutdown();

@@ -173,6 +173,8 @@ void add_mission_resources(Router& router, std::shared_ptr<Missions> ms) {
             throw ApiError(422, "world_unusable", e.what(), {{"field", "world"}});
         } catch (const server::QueueFull& e) {
             throw ApiError::busy(503, std::string(e.what()) + "; retry later", e.retry_after_s());
+        } catch (const server::DiskFull& e) {
+            throw ApiError(507, "insufficient_storage", e.what());
         }
         res.set_header("Location", "/missions/" + r.id);
         send_json(res, 202, mission_json(r, ms->manager().live(r.id)));

@@ -19,13 +19,18 @@ void add_service_routes(Router& router, RouteContext& ctx) {
     router.get("/health", [&ctx, started](const httplib::Request&, httplib::Response& res) {
         double uptime = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         auto load = ctx.missions.load();
+        const auto disk = ctx.missions.disk();
         send_json(res, 200,
                   {{"status", ctx.stopping ? "stopping" : "ok"},
                    {"version", "0.1.0"},
                    {"uptime_s", uptime},
                    {"queued", load.queued},
                    {"running", load.running},
-                   {"workers", load.workers}});
+                   {"workers", load.workers},
+                   {"disk",
+                    {{"total_bytes", disk.total_bytes},
+                     {"used_bytes", disk.total_bytes - disk.free_bytes},
+                     {"free_bytes", disk.free_bytes}}}});
     });
     router.get("/openapi.json", [](const httplib::Request&, httplib::Response& res) {
         res.set_content(std::string(openapi_document()), "application/json");

@@ -39,6 +39,10 @@ ServerConfig parse_config(int argc, char** argv) {
         ->envname("PLANSIM_QUEUE")
         ->check(CLI::Range(1, 100000))
         ->capture_default_str();
+    app.add_option("--min-free-disk", c.min_free_disk_mb,
+                   "MiB the data disk must have free for a new mission (507 below)")
+        ->envname("PLANSIM_MIN_FREE_DISK")
+        ->capture_default_str();
     app.add_flag("--allow-planner-command", c.allow_planner_command,
                  "let missions run an external planner command line (a shell command: trusted clients only)")
         ->envname("PLANSIM_ALLOW_PLANNER_COMMAND");

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@ struct ServerConfig {
     std::size_t workers = 0;           // 0: the number of cores
     std::size_t queue_capacity = 256;  // missions waiting beyond the running ones
     bool allow_planner_command = false;
+    std::uint64_t min_free_disk_mb = 256;  // below it, new missions get 507
     std::string log_level = "info";
 };
 

@@ -133,6 +133,21 @@ TEST(HttpHostileInput, ABadContentLengthIsAnsweredAtOnce) {
     expect_alive(s);
 }
 
+// Item 4: /health says how full the data disk is, and a server whose disk
+// has less free space than it needs refuses new missions with 507 (the
+// threshold set above any disk's size stands in for a full disk).
+TEST(HttpHostileInput, AFullDataDiskRefusesNewMissionsWith507) {
+    ServerProcess s("hostile_disk", {"--min-free-disk", "1000000000000"});
+    const Response health = s.get("/health");
+    expect_conforms("GET", "/health", health);
+    EXPECT_GT(health.json()["disk"]["total_bytes"].get<std::uint64_t>(), 0u);
+    const Response refused = s.post("/missions", {{"world", "exam_symbolic"}});
+    expect_conforms("POST", "/missions", refused);
+    EXPECT_EQ(refused.status, 507) << refused.body;
+    EXPECT_EQ(s.get("/missions").json()["total"], 0);  // nothing half-made is kept
+    expect_alive(s);
+}
+
 // Row 10: text that holds no plan step is a 422 naming its first line, not
 // an empty plan that is "not valid"; an empty plan is still judged.
 TEST(HttpHostileInput, ValidateRefusesTextThatIsNoPlan) {
