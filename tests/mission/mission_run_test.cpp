@@ -222,6 +222,27 @@ nlohmann::json flaky_notify() {
 // Oversubscription: each goal can be reached on its own (ignoring deletes),
 // the two together cannot. The goal that holds is kept, the other dropped
 // with the planner's verdict, and the mission says partially_succeeded.
+// A goal no action can reach from the start is dropped before the first
+// plan, with the relaxed analysis as its cause; the other goals are planned.
+TEST(Replanning, AGoalUnreachableFromTheStartIsDroppedAndTheRestPlanned) {
+    RecordingSink sink;
+    MissionSpec spec = two_spec();
+    spec.problem = R"((define (problem p) (:domain two) (:objects a b c - r)
+      (:init (ready a) (ready b)) (:goal (and (done a) (done c) (done b)))))";
+    MissionRun run(spec, testing::test_world("symbolic"), testing::artifact_dir("unreachable"), sink);
+    const MissionOutcome outcome = run.run({});
+    ASSERT_EQ(outcome.status, MissionStatus::partially_succeeded) << outcome.reason;
+    EXPECT_EQ(outcome.replans, 0);
+    ASSERT_EQ(outcome.goals.size(), 3u);
+    EXPECT_EQ(outcome.goals[1]["goal"], "(done c)");
+    EXPECT_EQ(outcome.goals[1]["status"], "dropped");
+    EXPECT_EQ(outcome.goals[1]["reason"],
+              "unreachable: no sequence of actions reaches it from the current state, even ignoring deletes");
+    EXPECT_EQ(outcome.goals[0]["status"], "achieved");
+    EXPECT_EQ(outcome.goals[2]["status"], "achieved");
+    EXPECT_EQ(sink.of_type("planning_failed").size(), 0u);  // the planner never saw (done c)
+}
+
 TEST(Replanning, GoalsThatCannotHoldTogetherAreDroppedNotFatal) {
     RecordingSink sink;
     MissionSpec spec;
