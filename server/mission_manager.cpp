@@ -243,6 +243,7 @@ void MissionManager::run_job(Job& job) {
     try {
         auto run = std::make_unique<mission::MissionRun>(job.spec, job.world->folder,
                                                          store_.artifact_dir(job.id), *job.sink);
+        run->limit_events(options_.max_events_per_mission);
         {
             std::lock_guard lock(mutex_);
             job.run = std::move(run);

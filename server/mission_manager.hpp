@@ -44,6 +44,8 @@ struct ManagerOptions {
     // Below this much free space on the data disk a new mission is refused
     // (its artifacts would not fit): the answer is 507.
     std::uint64_t min_free_disk_bytes = 256ull << 20;
+    std::size_t max_events_per_mission =
+        500000;  // beyond, the mission ends failed (MissionRun::limit_events)
 };
 
 // The data disk has less free space than ManagerOptions::min_free_disk_bytes.

@@ -43,6 +43,10 @@ ServerConfig parse_config(int argc, char** argv) {
                    "MiB the data disk must have free for a new mission (507 below)")
         ->envname("PLANSIM_MIN_FREE_DISK")
         ->capture_default_str();
+    app.add_option("--max-events", c.max_events, "events a mission may log; beyond, it ends failed")
+        ->envname("PLANSIM_MAX_EVENTS")
+        ->check(CLI::Range(100ul, 100000000ul))
+        ->capture_default_str();
     app.add_flag("--allow-planner-command", c.allow_planner_command,
                  "let missions run an external planner command line (a shell command: trusted clients only)")
         ->envname("PLANSIM_ALLOW_PLANNER_COMMAND");

@@ -22,6 +22,7 @@ struct ServerConfig {
     std::size_t queue_capacity = 256;  // missions waiting beyond the running ones
     bool allow_planner_command = false;
     std::uint64_t min_free_disk_mb = 256;  // below it, new missions get 507
+    std::size_t max_events = 500000;       // per mission; beyond, it ends failed
     std::string log_level = "info";
 };
 

@@ -72,6 +72,11 @@ void EventLog::set_tap(std::function<void(const MissionEvent&)> tap) {
     tap_ = std::move(tap);
 }
 
+std::size_t EventLog::size() const {
+    std::lock_guard lock(mutex_);
+    return events_.size();
+}
+
 std::vector<MissionEvent> EventLog::events() const {
     std::lock_guard lock(mutex_);
     return events_;

@@ -72,6 +72,7 @@ public:
     // Also told of every event, before the sink (the mission's own HUD).
     void set_tap(std::function<void(const MissionEvent&)> tap);
     std::vector<MissionEvent> events() const;
+    std::size_t size() const;
 
 private:
     EventSink& sink_;

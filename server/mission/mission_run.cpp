@@ -212,6 +212,7 @@ MissionOutcome MissionRun::run(std::stop_token stop) {
         set_status(MissionStatus::executing);
         const Execution e = execute(attempt, writer, stop, next_id);
         if (e.end == Execution::End::cancelled) return finish(MissionStatus::cancelled, e.reason, replans);
+        if (events_exhausted()) return finish(MissionStatus::failed, events_exhausted_reason(), replans);
         count_failure(attempt, e);
         if (!goals_left(writer, stop)) return settle(replans);
         const std::string why = e.end == Execution::End::failed ? e.reason
@@ -228,6 +229,11 @@ MissionOutcome MissionRun::run(std::stop_token stop) {
         set_status(MissionStatus::replanning);
         log_.record(clock_.now(), "replan", {{"cause", why}, {"replan", replans}});
     }
+}
+
+std::string MissionRun::events_exhausted_reason() const {
+    return "the event log reached this server's limit of " + std::to_string(max_events_) +
+           " events per mission";
 }
 
 // Only goals whose action just failed are left: trying at once would meet
@@ -431,6 +437,10 @@ MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeW
         const double now = clock_.now();
         apply_timed_literals(writer);
         sync_world(writer);
+        if (events_exhausted()) {
+            dispatcher.cancel_all(now, events_exhausted_reason());
+            return {Execution::End::failed, events_exhausted_reason(), std::nullopt};
+        }
         if (!relocalised_.empty()) {
             // The plan was made for a robot somewhere else: what runs is
             // stopped, and the next plan starts from where the sensor puts it.

@@ -71,6 +71,11 @@ public:
     MissionRun(const MissionRun&) = delete;
     MissionRun& operator=(const MissionRun&) = delete;
 
+    // A mission whose event log reaches `max` events ends failed, saying so:
+    // a shared server keeps every event, and one runaway mission must not
+    // fill its memory and disk. 0 (the default): no limit. Before run().
+    void limit_events(std::size_t max) { max_events_ = max; }
+
     // Runs the mission to its end on the calling (worker) thread; once only.
     // A stop request cancels it (status cancelled) at the next step.
     MissionOutcome run(std::stop_token stop);
@@ -174,6 +179,9 @@ private:
     GoalLedger ledger_;        // loop thread only; published as goals_json_
     std::string lost_robot_;   // why the robot is at no waypoint, while it is
     std::string relocalised_;  // the pose sensor reported a jump (a kidnap) not yet acted on
+    std::size_t max_events_ = 0;
+    bool events_exhausted() const { return max_events_ > 0 && log_.size() >= max_events_; }
+    std::string events_exhausted_reason() const;
 
     std::mutex faults_mutex_;
     std::vector<sim::FaultSpec> injected_;  // posted by inject_fault, not yet applied

@@ -243,6 +243,20 @@ TEST(Replanning, AGoalUnreachableFromTheStartIsDroppedAndTheRestPlanned) {
     EXPECT_EQ(sink.of_type("planning_failed").size(), 0u);  // the planner never saw (done c)
 }
 
+// A server's event limit ends a mission failed, saying why, with the
+// running actions cancelled and one mission_finished after them.
+TEST(MissionRun, TheEventLimitEndsTheMissionFailed) {
+    RecordingSink sink;
+    MissionRun run(exam_spec(), testing::test_world("exam_symbolic"), testing::artifact_dir("event_limit"),
+                   sink);
+    run.limit_events(40);
+    const MissionOutcome outcome = run.run({});
+    ASSERT_EQ(outcome.status, MissionStatus::failed);
+    EXPECT_NE(outcome.reason.find("limit of 40 events"), std::string::npos) << outcome.reason;
+    EXPECT_EQ(sink.of_type("mission_finished").size(), 1u);
+    EXPECT_LT(sink.events().size(), 80u);
+}
+
 TEST(Replanning, GoalsThatCannotHoldTogetherAreDroppedNotFatal) {
     RecordingSink sink;
     MissionSpec spec;
