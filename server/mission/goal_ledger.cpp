@@ -7,7 +7,7 @@
 namespace plansim::mission {
 namespace {
 
-// The facts a goal asks to be true; a step behind any of them serves the goal.
+// The facts a goal asks to be true; the step that last adds one of them is the goal's achiever.
 void positive_atoms(const pddl::Condition& c, bool negated, std::vector<pddl::Atom>& out) {
     using Kind = pddl::Condition::Kind;
     if (c.kind == Kind::Atom && !negated) out.push_back(c.atom);
