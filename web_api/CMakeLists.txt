@@ -7,6 +7,7 @@ configure_file(openapi_document.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/openapi_docum
 
 add_library(plansim_web_api STATIC
   api_server.cpp
+  connection_park.cpp
   error.cpp
   planning_endpoints.cpp
   request_json.cpp

@@ -11,6 +11,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "web_api/connection_park.hpp"
 #include "web_api/error.hpp"
 #include "web_api/router.hpp"
 #include "web_api/routes.hpp"
@@ -55,10 +56,18 @@ bool same_secret(const std::string& given, const std::string& token) {
 // cpp-httplib 0.11 listens with a backlog of 5: a burst of new connections
 // overflows it and waits for the SYN to be retransmitted, a full second.
 // Listening again on the bound socket widens it.
-class WideBacklogServer : public httplib::Server {
+class WideBacklogServer : public ParkingServer {
 public:
+    using ParkingServer::ParkingServer;
     void widen_backlog() { ::listen(svr_sock_, SOMAXCONN); }
 };
+
+// The park buffers bodies up to the API's own limit.
+static ConnectionLimits connection_limits(const ApiOptions& options) {
+    ConnectionLimits limits = options.connections;
+    limits.max_body_bytes = options.max_body_bytes;
+    return limits;
+}
 
 struct ApiServer::Impl {
     ApiOptions options;
@@ -68,7 +77,9 @@ struct ApiServer::Impl {
     Router router{http};
 
     Impl(ApiOptions opts, const server::WorldCatalog& worlds, server::MissionManager& missions)
-        : options(std::move(opts)), ctx{options, worlds, missions, stopping} {
+        : options(std::move(opts)),
+          http(connection_limits(options), options.http_threads + options.max_streams),
+          ctx{options, worlds, missions, stopping} {
         tune();
         guard();
         add_service_routes(router, ctx);
@@ -80,12 +91,7 @@ struct ApiServer::Impl {
         // Without TCP_NODELAY a small response waits for the client's delayed
         // ACK: ~40 ms stalls and a few hundred requests per second.
         http.set_tcp_nodelay(true);
-        // Debian's library has its thread count compiled in; each open
-        // keep-alive connection (and each event stream) holds a thread.
-        std::size_t threads = options.http_threads + options.max_streams;
-        http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
         http.set_keep_alive_max_count(1000);
-        http.set_keep_alive_timeout(5);
         http.set_read_timeout(10);
         http.set_write_timeout(10);
         http.set_payload_max_length(options.max_body_bytes);
@@ -196,7 +202,10 @@ int ApiServer::bind() {
     return port;
 }
 
-void ApiServer::listen() { impl_->http.listen_after_bind(); }
+void ApiServer::listen() {
+    impl_->http.listen_after_bind();
+    impl_->http.close_connections();
+}
 
 void ApiServer::stop() {
     impl_->stopping = true;

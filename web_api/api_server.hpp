@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "web_api/connection_limits.hpp"
 #include "web_api/planning_endpoints.hpp"
 
 namespace plansim::server {
@@ -25,8 +26,10 @@ struct ApiOptions {
     std::string token;        // empty: no authentication (loopback only)
     std::string cors_origin;  // empty: no CORS headers
     std::size_t max_body_bytes = 5 << 20;
-    std::size_t http_threads = 64;  // each keep-alive connection holds one while open
-    std::size_t max_streams = 32;   // live event streams at once
+    std::size_t http_threads = 64;  // requests served at once (idle connections hold none)
+    std::size_t max_streams = 32;   // live event streams at once (each holds a thread)
+    std::size_t max_streams_per_client = 8;
+    ConnectionLimits connections;
     PlanningLimits planning;
     std::size_t max_concurrent_plans = 2;  // POST /plan searches running at once
 };

@@ -2,12 +2,32 @@
 #pragma once
 
 #include <atomic>
+#include <map>
+#include <mutex>
+#include <string>
 
 #include "server/world_maps.hpp"
 #include "web_api/api_server.hpp"
 #include "web_api/router.hpp"
 
 namespace plansim::web_api {
+
+// The live event streams, in all and per client address: each holds a
+// thread for as long as it is open.
+class StreamSeats {
+public:
+    StreamSeats(std::size_t max_total, std::size_t max_per_client)
+        : max_total_(max_total), max_per_client_(max_per_client) {}
+    // Takes a seat for `client`; throws ApiError 503 (all taken) or 429 (the client's taken).
+    void take(const std::string& client);
+    void release(const std::string& client);
+
+private:
+    std::size_t max_total_, max_per_client_;
+    std::mutex mutex_;
+    std::size_t open_ = 0;
+    std::map<std::string, std::size_t> per_client_;
+};
 
 // What every route group may read: the options and the shutdown flag.
 struct RouteContext {
@@ -21,7 +41,7 @@ struct RouteContext {
     std::atomic<bool>& stopping;
     server::WorldMaps maps;
     std::atomic<int> plans_running{0};
-    std::atomic<int> streams_open{0};
+    StreamSeats streams{options.max_streams, options.max_streams_per_client};
 };
 
 // GET /health, GET /openapi.json

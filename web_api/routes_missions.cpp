@@ -251,6 +251,30 @@ std::string sse_frame(const server::StoredEvent& e) {
     return "id: " + std::to_string(e.seq) + "\nevent: " + e.type + "\ndata: " + j.dump() + "\n\n";
 }
 
+}  // namespace
+
+void StreamSeats::take(const std::string& client) {
+    std::lock_guard lock(mutex_);
+    if (open_ >= max_total_)
+        throw ApiError::busy(503, "all " + std::to_string(max_total_) + " event streams are open", 5);
+    std::size_t& mine = per_client_[client];
+    if (mine >= max_per_client_)
+        throw ApiError::busy(429,
+                             client + " has " + std::to_string(mine) +
+                                 " event streams open, the limit per client; close one first",
+                             5);
+    ++mine;
+    ++open_;
+}
+
+void StreamSeats::release(const std::string& client) {
+    std::lock_guard lock(mutex_);
+    --open_;
+    if (--per_client_[client] == 0) per_client_.erase(client);
+}
+
+namespace {
+
 void add_event_routes(Router& router, std::shared_ptr<Missions> ms) {
     router.get(std::string("/missions/") + kId + "/events", [ms](const httplib::Request& req,
                                                                  httplib::Response& res) {
@@ -287,10 +311,7 @@ void add_event_routes(Router& router, std::shared_ptr<Missions> ms) {
             after = query_integer("Last-Event-ID", req.get_header_value("Last-Event-ID"), true, -1, -1,
                                   std::numeric_limits<std::int64_t>::max());
         auto& ctx = ms->ctx();
-        if (ctx.streams_open.fetch_add(1) >= static_cast<int>(ctx.options.max_streams)) {
-            ctx.streams_open.fetch_sub(1);
-            throw ApiError::busy(503, "too many open event streams", 5);
-        }
+        ctx.streams.take(req.remote_addr);
         res.set_header("Cache-Control", "no-cache");
         res.set_header("X-Accel-Buffering", "no");
         struct Cursor {
@@ -331,7 +352,7 @@ void add_event_routes(Router& router, std::shared_ptr<Missions> ms) {
                 }
                 return true;
             },
-            [&ctx](bool) { ctx.streams_open.fetch_sub(1); });
+            [&ctx, client = req.remote_addr](bool) { ctx.streams.release(client); });
     });
 }
 

@@ -55,13 +55,43 @@ ServerConfig parse_config(int argc, char** argv) {
     app.add_option("--max-body", a.max_body_bytes, "largest request body in bytes (413 beyond)")
         ->envname("PLANSIM_MAX_BODY")
         ->capture_default_str();
-    app.add_option("--http-threads", a.http_threads, "connections served at once")
+    app.add_option("--http-threads", a.http_threads, "requests served at once (idle connections hold none)")
         ->envname("PLANSIM_HTTP_THREADS")
         ->check(CLI::Range(1, 4096))
         ->capture_default_str();
     app.add_option("--max-streams", a.max_streams, "live event streams at once")
         ->envname("PLANSIM_MAX_STREAMS")
         ->check(CLI::Range(1, 4096))
+        ->capture_default_str();
+    app.add_option("--max-streams-per-client", a.max_streams_per_client,
+                   "live event streams one client address may hold (429 beyond)")
+        ->envname("PLANSIM_MAX_STREAMS_PER_CLIENT")
+        ->check(CLI::Range(1, 4096))
+        ->capture_default_str();
+    auto& conn = a.connections;
+    app.add_option("--max-connections", conn.max_connections, "connections open at once (503 beyond)")
+        ->envname("PLANSIM_MAX_CONNECTIONS")
+        ->check(CLI::Range(1, 1000000))
+        ->capture_default_str();
+    app.add_option("--max-connections-per-client", conn.max_per_client,
+                   "connections one client address may hold open (503 beyond)")
+        ->envname("PLANSIM_MAX_CONNECTIONS_PER_CLIENT")
+        ->check(CLI::Range(1, 1000000))
+        ->capture_default_str();
+    app.add_option("--header-timeout", conn.head_timeout_s,
+                   "seconds a request's line and headers may take to arrive (408 beyond)")
+        ->envname("PLANSIM_HEADER_TIMEOUT")
+        ->check(CLI::Range(0.1, 3600.0))
+        ->capture_default_str();
+    app.add_option("--body-timeout", conn.body_timeout_s,
+                   "seconds a request's body may take to arrive after its headers (408 beyond)")
+        ->envname("PLANSIM_BODY_TIMEOUT")
+        ->check(CLI::Range(0.1, 3600.0))
+        ->capture_default_str();
+    app.add_option("--idle-timeout", conn.idle_timeout_s,
+                   "seconds a keep-alive connection may wait for its next request")
+        ->envname("PLANSIM_IDLE_TIMEOUT")
+        ->check(CLI::Range(0.1, 3600.0))
         ->capture_default_str();
     app.add_option("--max-planner-time", a.planning.max_time_limit_s,
                    "largest planner time limit (s) a request may ask for")

@@ -1,7 +1,9 @@
 // plansim-server: binds, serves the API, and on SIGINT/SIGTERM stops taking
 // requests, stops the running missions (recorded as interrupted) and exits.
 #include <pthread.h>
+#include <sys/resource.h>
 
+#include <algorithm>
 #include <csignal>
 #include <thread>
 
@@ -25,6 +27,20 @@ sigset_t shutdown_signals() {
     return set;
 }
 
+// Each connection is a file descriptor: let --max-connections of them be open
+// beside the database, the artifacts and the workers' files, as far as the
+// hard limit allows.
+void raise_file_limit(std::size_t connections) {
+    rlimit limit{};
+    if (getrlimit(RLIMIT_NOFILE, &limit) != 0) return;
+    const rlim_t want = std::min<rlim_t>(limit.rlim_max, connections + 512);
+    if (want <= limit.rlim_cur) return;
+    limit.rlim_cur = want;
+    setrlimit(RLIMIT_NOFILE, &limit);
+    if (want < connections + 512)
+        spdlog::warn("the file limit ({}) is below --max-connections + 512", static_cast<std::size_t>(want));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -37,6 +53,7 @@ int main(int argc, char** argv) {
     pthread_sigmask(SIG_BLOCK, &signals, nullptr);
     // A client closing its connection mid-response must not kill the server.
     std::signal(SIGPIPE, SIG_IGN);
+    raise_file_limit(config.api.connections.max_connections);
 
     try {
         server::WorldCatalog worlds(config.worlds_dirs);

@@ -125,6 +125,7 @@ public:
     std::string url(const std::string& path) const {
         return "http://127.0.0.1:" + std::to_string(port_) + path;
     }
+    int port() const { return port_; }
     const fs::path& dir() const { return dir_; }
 
     // curl -s with `args` before the URL; the body is written to a file, so
