@@ -22,6 +22,10 @@ namespace plansim::web_api {
 
 using Clock = std::chrono::steady_clock;
 
+// How long a worker waits for a keep-alive client's next request before the
+// connection goes back to the park: about the turnaround of a busy client.
+constexpr int kLingerMs = 2;
+
 struct ParkedConnection {
     int fd = -1;
     std::string client;  // the peer's address: the unit of the per-client limit
@@ -225,6 +229,11 @@ std::string ParkingServer::admit(ParkedConnection& c) {
 
 void ParkingServer::park(std::unique_ptr<ParkedConnection> c) {
     if (closing_) return close_connection(std::move(c));
+    if (!c->draining && !c->head_complete && c->buffer.find("\r\n\r\n") == std::string::npos &&
+        c->buffer.size() > limits_.max_head_bytes)
+        return refuse(
+            std::move(c), 431, "head_too_large",
+            "the request line and headers are over " + std::to_string(limits_.max_head_bytes) + " bytes");
     if (!c->draining && request_complete(*c)) {
         ParkedConnection* raw = c.release();  // std::function needs a copyable job
         pool_->enqueue([this, raw] { serve(std::unique_ptr<ParkedConnection>(raw)); });
@@ -266,31 +275,32 @@ void ParkingServer::on_readable(int fd) {
         parked_.erase(it);
         ::epoll_ctl(epoll_, EPOLL_CTL_DEL, fd, nullptr);
     }
+    if (!read_available(*c)) return close_connection(std::move(c));
+    park(std::move(c));
+}
+
+// Reads what the socket holds into the buffer (a draining connection drops
+// it). False when the client closed or the socket failed, unless a whole
+// request arrived before the close: that one is still answered.
+bool ParkingServer::read_available(ParkedConnection& c) {
     const std::size_t cap = limits_.max_head_bytes + limits_.max_body_bytes;
     char chunk[16384];
-    while (c->buffer.size() < cap) {
-        const ssize_t got = ::recv(fd, chunk, sizeof chunk, 0);
-        if (got > 0 && c->draining) continue;
+    while (c.buffer.size() < cap) {
+        const ssize_t got = ::recv(c.fd, chunk, sizeof chunk, 0);
+        if (got > 0 && c.draining) continue;
         if (got > 0) {
-            if (!c->request_started) {
-                c->request_started = true;
-                c->deadline = Clock::now() + duration(limits_.head_timeout_s);
+            if (!c.request_started) {
+                c.request_started = true;
+                c.deadline = Clock::now() + duration(limits_.head_timeout_s);
             }
-            c->buffer.append(chunk, static_cast<std::size_t>(got));
+            c.buffer.append(chunk, static_cast<std::size_t>(got));
             continue;
         }
-        if (got < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) break;
+        if (got < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return true;
         if (got < 0 && errno == EINTR) continue;
-        // The client closed (a request it sent before is still answered), or the socket failed.
-        if (got == 0 && !c->draining && request_complete(*c)) break;
-        return close_connection(std::move(c));
+        return got == 0 && !c.draining && request_complete(c);
     }
-    if (!c->head_complete && c->buffer.find("\r\n\r\n") == std::string::npos &&
-        c->buffer.size() > limits_.max_head_bytes)
-        return refuse(
-            std::move(c), 431, "head_too_large",
-            "the request line and headers are over " + std::to_string(limits_.max_head_bytes) + " bytes");
-    park(std::move(c));
+    return true;
 }
 
 // True when the buffer holds a whole request head and, when the head gives
@@ -344,18 +354,35 @@ void ParkingServer::expire_deadlines() {
 }
 
 void ParkingServer::serve(std::unique_ptr<ParkedConnection> c) {
+    while (answer(*c)) {
+        if (request_complete(*c)) continue;  // pipelined
+        if (!linger(*c)) break;              // the client closed
+        if (!request_complete(*c)) return park(std::move(c));
+    }
+    close_connection(std::move(c));
+}
+
+// Answers one request; false when the connection closes after it.
+bool ParkingServer::answer(ParkedConnection& c) {
     const auto io_timeout = std::chrono::milliseconds(read_timeout_sec_ * 1000 + read_timeout_usec_ / 1000);
-    ParkedStream stream(*c, Clock::now() + duration(limits_.body_timeout_s), io_timeout);
-    const bool last = closing_ || c->served + 1 >= keep_alive_max_count_;
+    ParkedStream stream(c, Clock::now() + duration(limits_.body_timeout_s), io_timeout);
+    const bool last = closing_ || c.served + 1 >= keep_alive_max_count_;
     bool connection_closed = false;
     const bool ok = process_request(stream, last, connection_closed, nullptr);
-    ++c->served;
-    if (!ok || last || connection_closed || closing_) return close_connection(std::move(c));
-    c->request_started = !c->buffer.empty();
-    c->head_complete = false;
-    c->deadline =
-        Clock::now() + duration(c->request_started ? limits_.head_timeout_s : limits_.idle_timeout_s);
-    park(std::move(c));
+    ++c.served;
+    c.request_started = !c.buffer.empty();
+    c.head_complete = false;
+    c.deadline = Clock::now() + duration(c.request_started ? limits_.head_timeout_s : limits_.idle_timeout_s);
+    return ok && !last && !connection_closed && !closing_;
+}
+
+// A busy client sends its next request as soon as it has read the answer:
+// waiting a moment for it on the worker saves handing the connection to the
+// park and back, two thread wake-ups a request. False when the client closed.
+bool ParkingServer::linger(ParkedConnection& c) {
+    pollfd p{c.fd, POLLIN, 0};
+    if (::poll(&p, 1, kLingerMs) <= 0) return true;
+    return read_available(c);
 }
 
 // A short answer written straight to the socket, for connections that never

@@ -49,7 +49,10 @@ private:
     void run_park();
     void on_readable(int fd);
     void expire_deadlines();
+    bool read_available(ParkedConnection& connection);
     void serve(std::unique_ptr<ParkedConnection> connection);
+    bool answer(ParkedConnection& connection);
+    bool linger(ParkedConnection& connection);
     void refuse(std::unique_ptr<ParkedConnection> connection, int status, const std::string& code,
                 const std::string& message);
     void close_connection(std::unique_ptr<ParkedConnection> connection);

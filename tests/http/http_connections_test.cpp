@@ -143,6 +143,16 @@ TEST(HttpConnections, PipelinedRequestsAreAnsweredInOrderAndIdleOnesClosed) {
     EXPECT_TRUE(c.closed());
 }
 
+TEST(HttpConnections, AHeadOver64KiBIs431) {
+    ServerProcess s("conn_big_head");
+    RawClient c(s);
+    c.send("GET /health HTTP/1.1\r\nHost: x\r\nX-Big: " + std::string(70 << 10, 'a'));
+    const std::string answer = c.read(3s);
+    EXPECT_EQ(answer.rfind("HTTP/1.1 431", 0), 0u) << answer.substr(0, 200);
+    EXPECT_EQ(body_of(answer)["error"]["code"], "head_too_large");
+    EXPECT_EQ(s.get("/health").status, 200);
+}
+
 TEST(HttpConnections, ConnectionCapsAre503AndFreedOnClose) {
     for (const std::vector<std::string>& flags :
          {std::vector<std::string>{"--max-connections-per-client", "4"},
