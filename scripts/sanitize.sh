@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# CI's sanitizer slice: planning/ and the readers of untrusted input built with
-# clang under AddressSanitizer and UndefinedBehaviorSanitizer (build-sanitize),
-# planning/'s tests and the fuzz corpora replayed there, then every fuzz
-# target for FUZZ_SECONDS each (default 60). Fails on any test failure, any
+# CI's sanitizer slice: planning/, the readers of untrusted input and web_api/'s
+# connection park built with clang under AddressSanitizer and
+# UndefinedBehaviorSanitizer (build-sanitize); planning/'s tests, the park's
+# in-process tests (tests/web_api/) and the fuzz corpora replayed there, then
+# every fuzz target for FUZZ_SECONDS each (default 60). Fails on any test failure, any
 # sanitizer report and any fuzz finding.
 #
 #   FUZZ_SECONDS  seconds per fuzz target (0 skips fuzzing)

@@ -33,3 +33,17 @@ if(NOT PLANSIM_PLANNING_ONLY)
   add_dependencies(http_connections_test plansim-server)
   add_dependencies(http_restart_cycles_test plansim-server)
 endif()
+
+# web_api/'s connection park alone: it needs cpp-httplib and no other module,
+# so the planning-only sanitizer build (scripts/sanitize.sh) runs it too.
+if(NOT TARGET plansim::httplib)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  add_library(plansim::httplib ALIAS PkgConfig::HTTPLIB)
+endif()
+add_executable(connection_park_test web_api/connection_park_test.cpp
+  ${PROJECT_SOURCE_DIR}/web_api/connection_park.cpp ${PROJECT_SOURCE_DIR}/web_api/error.cpp)
+target_include_directories(connection_park_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(connection_park_test PRIVATE plansim::httplib nlohmann_json::nlohmann_json
+  Threads::Threads GTest::gtest_main)
+gtest_discover_tests(connection_park_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -2,12 +2,6 @@
 // hold the threads that serve everyone else; caps per client and in all are
 // answered with 503, deadlines with 408. Raw sockets, since curl cannot be
 // made to send a request slowly.
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <poll.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -15,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "tests/http/raw_client.hpp"
 #include "tests/http/server_process.hpp"
 
 namespace plansim::http_test {
@@ -22,48 +17,6 @@ namespace {
 
 using nlohmann::json;
 using namespace std::chrono_literals;
-
-// A TCP connection to the server that sends and reads as the test says.
-class RawClient {
-public:
-    explicit RawClient(const ServerProcess& s) : fd_(::socket(AF_INET, SOCK_STREAM, 0)) {
-        sockaddr_in addr{};
-        addr.sin_family = AF_INET;
-        addr.sin_port = htons(static_cast<std::uint16_t>(s.port()));
-        addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-        connected_ = ::connect(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
-    }
-    ~RawClient() { ::close(fd_); }
-    RawClient(const RawClient&) = delete;
-    RawClient& operator=(const RawClient&) = delete;
-
-    bool connected() const { return connected_; }
-    bool send(const std::string& text) const {
-        return ::send(fd_, text.data(), text.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(text.size());
-    }
-    // What arrives within `wait`, until the server closes or goes quiet for it.
-    std::string read(std::chrono::milliseconds wait) {
-        const auto end = std::chrono::steady_clock::now() + wait;
-        while (!closed_) {
-            const auto left =
-                std::chrono::duration_cast<std::chrono::milliseconds>(end - std::chrono::steady_clock::now());
-            pollfd p{fd_, POLLIN, 0};
-            if (left.count() <= 0 || ::poll(&p, 1, static_cast<int>(left.count())) <= 0) break;
-            char buf[4096];
-            const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
-            if (n <= 0) closed_ = true;
-            if (n > 0) received_.append(buf, static_cast<std::size_t>(n));
-        }
-        return received_;
-    }
-    bool closed() const { return closed_; }
-
-private:
-    int fd_;
-    bool connected_ = false;
-    bool closed_ = false;
-    std::string received_;
-};
 
 int count(const std::string& text, const std::string& what) {
     int n = 0;
@@ -84,7 +37,7 @@ TEST(HttpConnections, SlowHeaderSendersDoNotStarveOthersAndGet408) {
                     {"--http-threads", "4", "--max-streams", "1", "--header-timeout", "3"});
     std::vector<std::unique_ptr<RawClient>> slow;
     for (int i = 0; i < 110; ++i) {
-        slow.push_back(std::make_unique<RawClient>(s));
+        slow.push_back(std::make_unique<RawClient>(s.port()));
         ASSERT_TRUE(slow.back()->connected());
         slow.back()->send("GET /health HTTP/1.1\r\nHost: x\r\n");
     }
@@ -106,7 +59,7 @@ TEST(HttpConnections, SlowHeaderSendersDoNotStarveOthersAndGet408) {
 
 TEST(HttpConnections, ASlowBodyGets408AndASplitOneIsServed) {
     ServerProcess s("conn_slow_body", {"--body-timeout", "1"});
-    RawClient slow(s);
+    RawClient slow(s.port());
     slow.send(
         "POST /plan HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: 100\r\n\r\n{");
     const std::string answer = slow.read(3s);
@@ -115,7 +68,7 @@ TEST(HttpConnections, ASlowBodyGets408AndASplitOneIsServed) {
 
     // A body in three pieces, each within the deadline, is one request.
     const std::string body = R"({"world": "exam_symbolic"})";
-    RawClient split(s);
+    RawClient split(s.port());
     split.send("POST /missions HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: " +
                std::to_string(body.size()) + "\r\nConnection: close\r\n\r\n");
     std::this_thread::sleep_for(200ms);
@@ -128,7 +81,7 @@ TEST(HttpConnections, ASlowBodyGets408AndASplitOneIsServed) {
 
 TEST(HttpConnections, PipelinedRequestsAreAnsweredInOrderAndIdleOnesClosed) {
     ServerProcess s("conn_pipelining", {"--idle-timeout", "1"});
-    RawClient c(s);
+    RawClient c(s.port());
     c.send(
         "GET /health HTTP/1.1\r\nHost: x\r\n\r\n"
         "GET /nowhere HTTP/1.1\r\nHost: x\r\n\r\n"
@@ -145,7 +98,7 @@ TEST(HttpConnections, PipelinedRequestsAreAnsweredInOrderAndIdleOnesClosed) {
 
 TEST(HttpConnections, AHeadOver64KiBIs431) {
     ServerProcess s("conn_big_head");
-    RawClient c(s);
+    RawClient c(s.port());
     c.send("GET /health HTTP/1.1\r\nHost: x\r\nX-Big: " + std::string(70 << 10, 'a'));
     const std::string answer = c.read(3s);
     EXPECT_EQ(answer.rfind("HTTP/1.1 431", 0), 0u) << answer.substr(0, 200);
@@ -159,9 +112,9 @@ TEST(HttpConnections, ConnectionCapsAre503AndFreedOnClose) {
           std::vector<std::string>{"--max-connections", "4"}}) {
         ServerProcess s("conn_caps", flags);
         std::vector<std::unique_ptr<RawClient>> held;
-        for (int i = 0; i < 4; ++i) held.push_back(std::make_unique<RawClient>(s));
+        for (int i = 0; i < 4; ++i) held.push_back(std::make_unique<RawClient>(s.port()));
         std::this_thread::sleep_for(300ms);  // accepted and counted
-        RawClient over(s);
+        RawClient over(s.port());
         over.send("GET /health HTTP/1.1\r\nHost: x\r\n\r\n");
         const std::string refused = over.read(2s);
         EXPECT_EQ(refused.rfind("HTTP/1.1 503", 0), 0u) << flags[0] << ": " << refused;
@@ -181,7 +134,7 @@ TEST(HttpConnections, EventStreamsPerClientAreCappedWith429) {
     ASSERT_EQ(created.status, 202) << created.body;
     const std::string request = "GET /missions/" + created.json()["id"].get<std::string>() +
                                 "/events HTTP/1.1\r\nHost: x\r\nAccept: text/event-stream\r\n\r\n";
-    RawClient first(s), second(s), third(s);
+    RawClient first(s.port()), second(s.port()), third(s.port());
     first.send(request);
     second.send(request);
     EXPECT_EQ(first.read(1s).rfind("HTTP/1.1 200", 0), 0u);
