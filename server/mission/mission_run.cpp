@@ -28,7 +28,9 @@ namespace {
 
 std::string read_text(const std::filesystem::path& path) {
     std::ifstream in(path);
-    if (!in) throw WorldError(path.string() + ": cannot be read");
+    // Named within its world's folder: a mission's reason never shows the server's paths.
+    if (!in)
+        throw WorldError((path.parent_path().filename() / path.filename()).string() + ": cannot be read");
     std::ostringstream out;
     out << in.rdbuf();
     return out.str();

@@ -101,19 +101,20 @@ ControllerConfig WorldModel::controller_for(const std::string& op) const {
 }
 
 WorldModel load_world(const std::filesystem::path& dir) {
-    const std::filesystem::path file = dir / "world.json";
-    std::ifstream in(file);
-    if (!in) throw WorldError(file.string() + ": cannot be read");
+    std::ifstream in(dir / "world.json");
+    // Named within the worlds folder: a mission's reason never shows the server's paths.
+    const std::string name = (dir.filename() / "world.json").string();
+    if (!in) throw WorldError(name + ": cannot be read");
     json document;
     try {
         document = json::parse(in);
     } catch (const json::parse_error& e) {
-        throw WorldError(file.string() + ": not JSON: " + e.what());
+        throw WorldError(name + ": not JSON: " + e.what());
     }
     try {
         return read_world(document, dir);
     } catch (const sim::FieldError& e) {
-        throw WorldError(file.string() + ": " + e.what());
+        throw WorldError(name + ": " + e.what());
     }
 }
 
