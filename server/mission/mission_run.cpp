@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -39,7 +40,20 @@ std::string describe(const DispatchFailure& f) {
     return f.cause + " " + f.action + ": " + f.reason;
 }
 
+constexpr auto kArtifactMeasureEvery = std::chrono::milliseconds(250);
+
 }  // namespace
+
+std::uint64_t folder_bytes(const std::filesystem::path& folder) {
+    std::uint64_t total = 0;
+    std::error_code ec;
+    for (auto it = std::filesystem::recursive_directory_iterator(folder, ec);
+         !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+        std::error_code size_ec;
+        if (it->is_regular_file(size_ec)) total += it->file_size(size_ec);
+    }
+    return total;
+}
 
 struct MissionRun::Execution {
     enum class End { goals_reached, plan_done, failed, cancelled };
@@ -132,7 +146,7 @@ void MissionRun::bind_controllers() {
                         artifacts_.push_back({kind, path, clock_.now()});
                         return "artifacts/" + std::to_string(artifacts_.size() - 1);
                     },
-                    spec_.seed);
+                    [this] { return artifacts_open(true); }, spec_.seed);
             else
                 controllers_[op] = std::make_unique<SymbolicController>(
                     parse_symbolic_options(config.options, field), spec_.seed);
@@ -179,9 +193,8 @@ MissionOutcome MissionRun::settle(int replans) {
 
 MissionOutcome MissionRun::run(std::stop_token stop) {
     if (ran_.exchange(true)) throw std::logic_error("MissionRun::run called twice");
-    std::atomic<bool> cancel_planner{false};
     std::stop_callback on_stop(stop, [&] {
-        cancel_planner = true;
+        cancel_planner_ = true;
         pause_cv_.notify_all();
     });
     KnowledgeWriter writer(*kb_, log_, clock_);
@@ -195,15 +208,17 @@ MissionOutcome MissionRun::run(std::stop_token stop) {
         apply_timed_literals(writer);
         if (!goals_left(writer, stop)) return settle(replans);
         if (ledger_.only_deferred_pending()) wait_before_retry(writer, stop);
-        PlanAttempt attempt = make_plan(cause, ledger_.plan_goals(), cancel_planner);
+        PlanAttempt attempt = make_plan(cause, ledger_.plan_goals(), cancel_planner_);
         if (stop.stop_requested())
             return finish(MissionStatus::cancelled, "cancelled while planning", replans);
+        if (const std::string why = forced_end(); !why.empty())
+            return finish(MissionStatus::failed, why, replans);
         if (!attempt.plan) {
             if (!attempt.unsolvable)
                 return finish(MissionStatus::failed, "no plan: " + attempt.failure, replans);
             // The goals kept plan together (each probe is a real plan); one
             // set that planned in no order is an answer the planner cannot give.
-            if (oversubscribe(attempt.failure, cancel_planner) == 0)
+            if (oversubscribe(attempt.failure, cancel_planner_) == 0)
                 return finish(MissionStatus::failed, "no plan: " + attempt.failure, replans);
             publish_goals();
             cause = "goals dropped: " + attempt.failure;
@@ -212,7 +227,8 @@ MissionOutcome MissionRun::run(std::stop_token stop) {
         set_status(MissionStatus::executing);
         const Execution e = execute(attempt, writer, stop, next_id);
         if (e.end == Execution::End::cancelled) return finish(MissionStatus::cancelled, e.reason, replans);
-        if (events_exhausted()) return finish(MissionStatus::failed, events_exhausted_reason(), replans);
+        if (const std::string why = forced_end(); !why.empty())
+            return finish(MissionStatus::failed, why, replans);
         count_failure(attempt, e);
         if (!goals_left(writer, stop)) return settle(replans);
         const std::string why = e.end == Execution::End::failed ? e.reason
@@ -231,9 +247,45 @@ MissionOutcome MissionRun::run(std::stop_token stop) {
     }
 }
 
-std::string MissionRun::events_exhausted_reason() const {
-    return "the event log reached this server's limit of " + std::to_string(max_events_) +
-           " events per mission";
+std::string MissionRun::forced_end() const {
+    if (max_events_ > 0 && log_.size() >= max_events_)
+        return "the event log reached this server's limit of " + std::to_string(max_events_) +
+               " events per mission";
+    std::lock_guard lock(end_mutex_);
+    return end_reason_;
+}
+
+bool MissionRun::end_failed(std::string reason) {
+    std::lock_guard lock(end_mutex_);
+    if (!end_reason_.empty()) return false;
+    end_reason_ = std::move(reason);
+    cancel_planner_ = true;  // a planner that may search for minutes is not waited for
+    return true;
+}
+
+std::string mib_text(std::uint64_t bytes) {
+    char mib[32];
+    std::snprintf(mib, sizeof mib, "%g", static_cast<double>(bytes) / (1 << 20));
+    return std::string(mib) + " MiB (" + std::to_string(bytes) + " bytes)";
+}
+
+bool MissionRun::artifacts_open(bool now) {
+    if (artifacts_closed_) return false;
+    if (artifact_quota_ == 0) return true;
+    const auto wall = std::chrono::steady_clock::now();
+    if (!now && wall - artifacts_measured_ < kArtifactMeasureEvery) return true;
+    artifacts_measured_ = wall;
+    const std::uint64_t used = folder_bytes(artifact_dir_);
+    if (used < artifact_quota_) return true;
+    artifacts_closed_ = true;
+    finish_recording();  // the video ends where it is, and still plays
+    log_.record(
+        clock_.now(), "artifact_quota_reached",
+        {{"quota_bytes", artifact_quota_},
+         {"used_bytes", used},
+         {"message", "the mission's artifacts reached this server's quota of " + mib_text(artifact_quota_) +
+                         " per mission: it writes no more video, snapshots or audio, and goes on"}});
+    return false;
 }
 
 // Only goals whose action just failed are left: trying at once would meet
@@ -437,9 +489,9 @@ MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeW
         const double now = clock_.now();
         apply_timed_literals(writer);
         sync_world(writer);
-        if (events_exhausted()) {
-            dispatcher.cancel_all(now, events_exhausted_reason());
-            return {Execution::End::failed, events_exhausted_reason(), std::nullopt};
+        if (const std::string why = forced_end(); !why.empty()) {
+            dispatcher.cancel_all(now, why);
+            return {Execution::End::failed, why, std::nullopt};
         }
         if (!relocalised_.empty()) {
             // The plan was made for a robot somewhere else: what runs is
@@ -715,8 +767,13 @@ std::filesystem::path MissionRun::render_snapshot_now() {
         throw std::runtime_error("this mission renders nothing: its spec asks for no video and no snapshots");
     std::future<std::filesystem::path> done;
     {
+        // Under the lock that finish_recording() takes: a request is refused
+        // here or failed there, never left waiting.
         std::lock_guard lock(snapshot_mutex_);
         if (is_final(status())) throw std::runtime_error("the mission has ended");
+        if (artifacts_closed_)
+            throw std::runtime_error("the mission reached this server's artifact quota of " +
+                                     mib_text(artifact_quota_) + " per mission: it writes no more snapshots");
         done = snapshot_requests_.emplace_back().get_future();
     }
     return done.get();
@@ -724,7 +781,7 @@ std::filesystem::path MissionRun::render_snapshot_now() {
 
 // `dispatcher`: the plan running, for the HUD's timeline; none during a recovery drive.
 void MissionRun::record_frame(const Dispatcher* dispatcher) {
-    if (!recording_) return;
+    if (!recording_ || !artifacts_open()) return;
     std::vector<render::TimelineItem> timeline;
     std::string action;
     double progress = 0;
@@ -761,12 +818,16 @@ void MissionRun::record_frame(const Dispatcher* dispatcher) {
     }
 }
 
+// At the mission's end, or once its artifacts reach the quota; once only.
 void MissionRun::finish_recording() {
-    if (!recording_) return;
+    if (!recording_ || recording_finished_) return;
+    recording_finished_ = true;
     {
         std::lock_guard lock(snapshot_mutex_);
+        const std::string why =
+            artifacts_closed_ ? "the mission reached its artifact quota" : "the mission has ended";
         for (auto& request : snapshot_requests_)
-            request.set_exception(std::make_exception_ptr(std::runtime_error("the mission has ended")));
+            request.set_exception(std::make_exception_ptr(std::runtime_error(why)));
         snapshot_requests_.clear();
     }
     const render::RecordingSummary summary = recording_->finish();
@@ -779,6 +840,7 @@ void MissionRun::finish_recording() {
 }
 
 void MissionRun::add_artifact(std::string kind, const std::string& name, const std::string& content) {
+    if (!artifacts_open(true)) return;  // the plan and its problem are in the store's plans all the same
     const std::filesystem::path path = artifact_dir_ / name;
     std::ofstream(path) << content;
     std::lock_guard lock(records_mutex_);

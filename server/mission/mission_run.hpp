@@ -12,7 +12,9 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <filesystem>
 #include <future>
 #include <map>
@@ -43,6 +45,11 @@ struct Artifact {
     std::filesystem::path path;
     double sim_time = 0;
 };
+
+// The bytes of the files under `folder` (0 when it does not exist).
+std::uint64_t folder_bytes(const std::filesystem::path& folder);
+// "0.25 MiB (262144 bytes)": a limit as the flags give it, and exactly.
+std::string mib_text(std::uint64_t bytes);
 
 struct MissionOutcome {
     MissionStatus status = MissionStatus::failed;
@@ -75,6 +82,15 @@ public:
     // a shared server keeps every event, and one runaway mission must not
     // fill its memory and disk. 0 (the default): no limit. Before run().
     void limit_events(std::size_t max) { max_events_ = max; }
+    // Once the files under artifact_dir reach `max_bytes`, the mission writes
+    // no more artifacts: the video is closed where it is (so it still plays),
+    // an artifact_quota_reached event says so, and the mission goes on, its
+    // outcome its own. 0 (the default): no limit. Before run().
+    void limit_artifacts(std::uint64_t max_bytes) { artifact_quota_ = max_bytes; }
+    // Thread-safe: the mission ends failed with `reason` at its next step (the
+    // server's data disk is full, say). The first reason given stays: returns
+    // whether this was it.
+    bool end_failed(std::string reason);
 
     // Runs the mission to its end on the calling (worker) thread; once only.
     // A stop request cancels it (status cancelled) at the next step.
@@ -165,6 +181,7 @@ private:
     std::unique_ptr<SimulatedWorld> simulated_;  // none for a symbolic world
     std::unique_ptr<PoseSensing> sensing_;
     std::unique_ptr<MissionRecording> recording_;  // when the spec asks for video or snapshots
+    bool recording_finished_ = false;              // loop thread only
     std::mutex snapshot_mutex_;
     std::vector<std::promise<std::filesystem::path>> snapshot_requests_;
     std::map<std::string, std::unique_ptr<ActionController>> controllers_;  // by operator
@@ -180,8 +197,20 @@ private:
     std::string lost_robot_;   // why the robot is at no waypoint, while it is
     std::string relocalised_;  // the pose sensor reported a jump (a kidnap) not yet acted on
     std::size_t max_events_ = 0;
-    bool events_exhausted() const { return max_events_ > 0 && log_.size() >= max_events_; }
-    std::string events_exhausted_reason() const;
+    // Why the mission must end failed now, whatever its plan: the event
+    // limit, or end_failed(); empty while it may go on.
+    std::string forced_end() const;
+
+    std::uint64_t artifact_quota_ = 0;
+    std::atomic<bool> artifacts_closed_{false};  // the quota was reached
+    std::chrono::steady_clock::time_point artifacts_measured_{};
+    // Whether the mission may write another artifact; measures the folder
+    // (at most every few hundred ms unless `now`) and closes it when full.
+    bool artifacts_open(bool now = false);
+
+    mutable std::mutex end_mutex_;
+    std::string end_reason_;                   // from end_failed()
+    std::atomic<bool> cancel_planner_{false};  // by a stop request or end_failed()
 
     std::mutex faults_mutex_;
     std::vector<sim::FaultSpec> injected_;  // posted by inject_fault, not yet applied

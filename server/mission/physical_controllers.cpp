@@ -200,11 +200,12 @@ std::unique_ptr<ActionExecution> NavigateController::execute(const ActionRequest
 
 SpeakController::SpeakController(SimulatedWorld& world, SpeakOptions options,
                                  std::filesystem::path artifact_dir, ArtifactCallback add_artifact,
-                                 std::uint64_t seed)
+                                 ArtifactGate may_write, std::uint64_t seed)
     : world_(world),
       options_(std::move(options)),
       artifact_dir_(std::move(artifact_dir)),
       add_artifact_(std::move(add_artifact)),
+      may_write_(std::move(may_write)),
       seed_(seed) {}
 
 std::unique_ptr<ActionExecution> SpeakController::execute(const ActionRequest& request) {
@@ -226,18 +227,18 @@ std::unique_ptr<ActionExecution> SpeakController::execute(const ActionRequest& r
     const speech::Utterance u =
         channel.say({"", options_.minutes}, {world_.snr_db_at(waypoint)},
                     sim::derive_seed(sim::derive_seed(seed_, sim::SeedStream::speech), request.id));
-    const std::string stem = "speech_" + std::to_string(request.id) + "_" + waypoint;
-    speech::write_artifacts(u, artifact_dir_, stem);
-    const std::string spoken = add_artifact_("audio", artifact_dir_ / (stem + ".spoken.wav"));
-    const std::string heard = add_artifact_("audio", artifact_dir_ / (stem + ".heard.wav"));
-    const std::string transcript = add_artifact_("transcript", artifact_dir_ / (stem + ".txt"));
-    const nlohmann::json details = {{"said", u.text},
-                                    {"heard", u.transcript.text},
-                                    {"snr_db", world_.snr_db_at(waypoint)},
-                                    {"word_error_rate", u.check.word_error_rate},
-                                    {"transcript", transcript},
-                                    {"audio_spoken", spoken},
-                                    {"audio_heard", heard}};
+    nlohmann::json details = {{"said", u.text},
+                              {"heard", u.transcript.text},
+                              {"snr_db", world_.snr_db_at(waypoint)},
+                              {"word_error_rate", u.check.word_error_rate}};
+    // Past the mission's artifact quota the words are still in the event, the sound is not kept.
+    if (may_write_()) {
+        const std::string stem = "speech_" + std::to_string(request.id) + "_" + waypoint;
+        speech::write_artifacts(u, artifact_dir_, stem);
+        details["audio_spoken"] = add_artifact_("audio", artifact_dir_ / (stem + ".spoken.wav"));
+        details["audio_heard"] = add_artifact_("audio", artifact_dir_ / (stem + ".heard.wav"));
+        details["transcript"] = add_artifact_("transcript", artifact_dir_ / (stem + ".txt"));
+    }
     if (u.check.matched) return std::make_unique<SpeakExecution>(end, Progress::succeeded(details));
     return std::make_unique<SpeakExecution>(
         end, Progress::failed("the room did not hear the message: " + u.check.reason + " (heard \"" +

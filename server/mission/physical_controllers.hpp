@@ -54,11 +54,13 @@ struct SpeakOptions {
 // from the mission's own URLs without the events holding a server path.
 using ArtifactCallback =
     std::function<std::string(const std::string& kind, const std::filesystem::path& path)>;
+// Whether the mission may still write artifact files (false once it reached its quota).
+using ArtifactGate = std::function<bool()>;
 
 class SpeakController : public ActionController {
 public:
     SpeakController(SimulatedWorld& world, SpeakOptions options, std::filesystem::path artifact_dir,
-                    ArtifactCallback add_artifact, std::uint64_t seed);
+                    ArtifactCallback add_artifact, ArtifactGate may_write, std::uint64_t seed);
     std::unique_ptr<ActionExecution> execute(const ActionRequest& request) override;
 
 private:
@@ -66,6 +68,7 @@ private:
     SpeakOptions options_;
     std::filesystem::path artifact_dir_;
     ArtifactCallback add_artifact_;
+    ArtifactGate may_write_;
     std::uint64_t seed_;
 };
 

@@ -257,6 +257,42 @@ TEST(MissionRun, TheEventLimitEndsTheMissionFailed) {
     EXPECT_LT(sink.events().size(), 80u);
 }
 
+// At its artifact quota a mission writes no more files, says so once, and
+// ends as it would have: the quota limits what is kept, not the mission.
+TEST(MissionRun, AtItsArtifactQuotaAMissionWritesNoMoreFilesAndGoesOn) {
+    RecordingSink sink;
+    const auto dir = testing::artifact_dir("artifact_quota");
+    MissionRun run(exam_spec(), testing::test_world("exam_symbolic"), dir, sink);
+    run.limit_artifacts(1);  // the first file (the problem) reaches it
+    const MissionOutcome outcome = run.run({});
+    EXPECT_EQ(outcome.status, MissionStatus::succeeded) << outcome.reason;
+    const auto reached = sink.of_type("artifact_quota_reached");
+    ASSERT_EQ(reached.size(), 1u);
+    EXPECT_EQ(reached[0].data["quota_bytes"], 1);
+    const auto artifacts = run.artifacts();
+    ASSERT_EQ(artifacts.size(), 1u);
+    EXPECT_EQ(artifacts[0].kind, "problem");
+    EXPECT_EQ(folder_bytes(dir), std::filesystem::file_size(artifacts[0].path));
+    ASSERT_EQ(run.plans().size(), 1u);  // the plan itself is kept: the store's plans hold it
+    EXPECT_FALSE(run.plans()[0]["plan_text"].get<std::string>().empty());
+}
+
+// end_failed (the server's disk is full) ends the mission failed with the
+// reason given, its log closed by one mission_finished.
+TEST(MissionRun, EndFailedEndsTheMissionFailedWithItsReason) {
+    RecordingSink sink;
+    MissionRun run(exam_spec(), testing::test_world("exam_symbolic"), testing::artifact_dir("end_failed"),
+                   sink);
+    EXPECT_TRUE(run.end_failed("the data disk is full"));
+    EXPECT_FALSE(run.end_failed("a later reason"));  // the first one stays
+    const MissionOutcome outcome = run.run({});
+    EXPECT_EQ(outcome.status, MissionStatus::failed);
+    EXPECT_EQ(outcome.reason, "the data disk is full");
+    EXPECT_TRUE(sink.of_type("action_dispatched").empty());
+    ASSERT_EQ(sink.of_type("mission_finished").size(), 1u);
+    EXPECT_EQ(sink.events().back().type, "mission_finished");
+}
+
 TEST(Replanning, GoalsThatCannotHoldTogetherAreDroppedNotFatal) {
     RecordingSink sink;
     MissionSpec spec;
