@@ -8,6 +8,7 @@ add_library(plansim_server_core STATIC
   mission_manager.cpp
   world_catalog.cpp
   world_maps.cpp
+  storage_keeper.cpp
   store/event_batcher.cpp
   store/mission_store.cpp)
 target_link_libraries(plansim_server_core PUBLIC plansim_mission plansim_planning

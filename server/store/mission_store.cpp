@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <stdexcept>
@@ -10,10 +11,11 @@
 
 namespace plansim::server {
 
-std::string wall_time_now() {
-    auto now = std::chrono::system_clock::now();
-    auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()) % 1000;
-    std::time_t t = std::chrono::system_clock::to_time_t(now);
+std::string wall_time_now() { return wall_time_at(std::chrono::system_clock::now()); }
+
+std::string wall_time_at(std::chrono::system_clock::time_point at) {
+    auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(at.time_since_epoch()) % 1000;
+    std::time_t t = std::chrono::system_clock::to_time_t(at);
     std::tm tm{};
     gmtime_r(&t, &tm);
     char buf[40];
@@ -113,7 +115,10 @@ MissionStore::MissionStore(const std::filesystem::path& data_dir) : data_dir_(da
               mission TEXT NOT NULL REFERENCES missions(id), num INTEGER NOT NULL,
               kind TEXT NOT NULL, path TEXT NOT NULL, sim_time REAL NOT NULL,
               PRIMARY KEY (mission, num));)");
-    add_goals_column();
+    add_column("missions", "goals", "TEXT NOT NULL DEFAULT '[]'");
+    add_column("artifacts", "bytes", "INTEGER NOT NULL DEFAULT 0");
+    add_column("artifacts", "removed_at", "TEXT NOT NULL DEFAULT ''");
+    add_column("artifacts", "removed_reason", "TEXT NOT NULL DEFAULT ''");
     Statement last(db_, "SELECT COALESCE(MAX(num), 0) FROM missions");
     last.step();
     last_num_ = last.integer(0);
@@ -121,11 +126,12 @@ MissionStore::MissionStore(const std::filesystem::path& data_dir) : data_dir_(da
 
 MissionStore::~MissionStore() { sqlite3_close(db_); }
 
-// A database written before missions had a goals record gains the column.
-void MissionStore::add_goals_column() {
-    Statement columns(db_, "SELECT COUNT(*) FROM pragma_table_info('missions') WHERE name = 'goals'");
+void MissionStore::add_column(const char* table, const char* column, const char* declaration) {
+    Statement columns(db_, "SELECT COUNT(*) FROM pragma_table_info(?) WHERE name = ?");
+    columns.bind(1, std::string(table)).bind(2, std::string(column));
     columns.step();
-    if (columns.integer(0) == 0) exec("ALTER TABLE missions ADD COLUMN goals TEXT NOT NULL DEFAULT '[]'");
+    if (columns.integer(0) == 0)
+        exec(("ALTER TABLE " + std::string(table) + " ADD COLUMN " + column + " " + declaration).c_str());
 }
 
 void MissionStore::exec(const char* sql) const {
@@ -251,15 +257,18 @@ void MissionStore::add_plan(const std::string& id, const nlohmann::json& plan) {
 }
 
 void MissionStore::add_artifact(const std::string& id, const ArtifactRecord& a) {
+    std::error_code ec;
+    const std::uintmax_t bytes = std::filesystem::file_size(artifact_dir(id) / a.path, ec);
     std::lock_guard lock(mutex_);
     Statement(db_,
-              "INSERT INTO artifacts(mission, num, kind, path, sim_time) VALUES "
-              "(?, (SELECT COUNT(*) FROM artifacts WHERE mission = ?), ?, ?, ?)")
+              "INSERT INTO artifacts(mission, num, kind, path, sim_time, bytes) VALUES "
+              "(?, (SELECT COUNT(*) FROM artifacts WHERE mission = ?), ?, ?, ?, ?)")
         .bind(1, id)
         .bind(2, id)
         .bind(3, a.kind)
         .bind(4, a.path.generic_string())
         .bind(5, a.sim_time)
+        .bind(6, static_cast<std::int64_t>(ec ? 0 : bytes))
         .run();
 }
 
@@ -267,6 +276,21 @@ namespace {
 
 constexpr const char* kMissionColumns =
     "id, status, reason, world, spec, created_at, started_at, finished_at, sim_duration, replans, goals";
+
+// "'succeeded', 'failed', ...": the statuses `pick` takes, for an SQL IN list.
+template <class Pick>
+std::string statuses_sql(Pick pick) {
+    std::string out;
+    for (mission::MissionStatus s : mission::kMissionStatuses)
+        if (pick(s)) out += std::string(out.empty() ? "'" : ", '") + std::string(to_string(s)) + "'";
+    return out;
+}
+
+const std::string& final_statuses_sql() {
+    static const std::string list =
+        statuses_sql([](mission::MissionStatus s) { return mission::is_final(s); });
+    return list;
+}
 
 }  // namespace
 
@@ -338,19 +362,93 @@ std::vector<nlohmann::json> MissionStore::plans(const std::string& id) const {
 
 std::vector<ArtifactRecord> MissionStore::artifacts(const std::string& id) const {
     std::lock_guard lock(mutex_);
-    Statement q(db_, "SELECT kind, path, sim_time FROM artifacts WHERE mission = ? ORDER BY num");
+    Statement q(db_,
+                "SELECT kind, path, sim_time, bytes, removed_at, removed_reason FROM artifacts "
+                "WHERE mission = ? ORDER BY num");
     q.bind(1, id);
     std::vector<ArtifactRecord> out;
-    while (q.step()) out.push_back({q.text(0), q.text(1), q.real(2)});
+    while (q.step())
+        out.push_back({q.text(0), q.text(1), q.real(2), static_cast<std::uint64_t>(q.integer(3)), q.text(4),
+                       q.text(5)});
     return out;
+}
+
+std::uint64_t MissionStore::finished_artifact_bytes() const {
+    std::lock_guard lock(mutex_);
+    Statement q(db_, ("SELECT COALESCE(SUM(a.bytes), 0) FROM artifacts a JOIN missions m ON m.id = a.mission "
+                      "WHERE a.removed_at = '' AND m.status IN (" +
+                      final_statuses_sql() + ")")
+                         .c_str());
+    q.step();
+    return static_cast<std::uint64_t>(q.integer(0));
+}
+
+std::vector<RemovableArtifact> MissionStore::removable_artifacts() const {
+    std::lock_guard lock(mutex_);
+    Statement q(db_, ("SELECT a.mission, a.num, a.path, a.bytes FROM artifacts a "
+                      "JOIN missions m ON m.id = a.mission WHERE a.removed_at = '' "
+                      "AND a.kind IN ('video', 'snapshot', 'audio') AND m.status IN (" +
+                      final_statuses_sql() + ") ORDER BY a.kind <> 'video', m.finished_at, m.num, a.num")
+                         .c_str());
+    std::vector<RemovableArtifact> out;
+    while (q.step())
+        out.push_back({q.text(0), q.integer(1), q.text(2), static_cast<std::uint64_t>(q.integer(3))});
+    return out;
+}
+
+void MissionStore::mark_artifact_removed(const std::string& id, std::int64_t num, const std::string& reason) {
+    std::lock_guard lock(mutex_);
+    Statement(db_, "UPDATE artifacts SET removed_at = ?, removed_reason = ? WHERE mission = ? AND num = ?")
+        .bind(1, wall_time_now())
+        .bind(2, reason)
+        .bind(3, id)
+        .bind(4, num)
+        .run();
+}
+
+std::vector<std::string> MissionStore::expired_missions(std::int64_t keep,
+                                                        const std::string& finished_before) const {
+    std::lock_guard lock(mutex_);
+    Statement count(db_, "SELECT COUNT(*) FROM missions");
+    count.step();
+    const std::int64_t excess = keep > 0 ? std::max<std::int64_t>(0, count.integer(0) - keep) : 0;
+    const std::string final_in = "status IN (" + final_statuses_sql() + ")";
+    Statement q(
+        db_, ("SELECT id FROM missions WHERE " + final_in + " AND (num IN (SELECT num FROM missions WHERE " +
+              final_in + " ORDER BY num LIMIT ?) OR (? <> '' AND finished_at < ?)) ORDER BY num")
+                 .c_str());
+    q.bind(1, excess).bind(2, finished_before).bind(3, finished_before);
+    std::vector<std::string> out;
+    while (q.step()) out.push_back(q.text(0));
+    return out;
+}
+
+void MissionStore::remove_mission(const std::string& id) {
+    {
+        std::lock_guard lock(mutex_);
+        exec("BEGIN IMMEDIATE");
+        try {
+            for (const char* sql :
+                 {"DELETE FROM events WHERE mission = ?", "DELETE FROM plans WHERE mission = ?",
+                  "DELETE FROM artifacts WHERE mission = ?", "DELETE FROM missions WHERE id = ?"})
+                Statement(db_, sql).bind(1, id).run();
+            exec("COMMIT");
+        } catch (...) {
+            exec("ROLLBACK");
+            throw;
+        }
+    }
+    // The rows first: a folder left by a crash here is only disk, never a
+    // mission whose files are gone.
+    std::error_code ec;
+    std::filesystem::remove_all(artifact_dir(id), ec);
 }
 
 int MissionStore::mark_unfinished_interrupted() {
     // Started and not final: planning, executing, replanning.
-    std::string started;
-    for (mission::MissionStatus s : mission::kMissionStatuses)
-        if (s != mission::MissionStatus::queued && !mission::is_final(s))
-            started += std::string(started.empty() ? "'" : ", '") + std::string(to_string(s)) + "'";
+    const std::string started = statuses_sql([](mission::MissionStatus s) {
+        return s != mission::MissionStatus::queued && !mission::is_final(s);
+    });
     std::lock_guard lock(mutex_);
     std::vector<std::string> ids;
     Statement left(db_, ("SELECT id FROM missions WHERE status IN (" + started + ")").c_str());

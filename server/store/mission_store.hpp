@@ -8,6 +8,7 @@
 // Thread-safe: one connection behind a mutex.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <mutex>
@@ -53,6 +54,19 @@ struct ArtifactRecord {
     std::string kind;            // video, snapshot, audio, problem, plan, transcript
     std::filesystem::path path;  // relative to the mission's artifact folder
     double sim_time = 0;
+    std::uint64_t bytes = 0;  // the file's size when it was recorded
+    // Set when the file was deleted to keep the artifacts under the server's
+    // total quota: the record stays, so the API can say 410 and why.
+    std::string removed_at{}, removed_reason{};
+};
+
+// A stored artifact file that may be removed to bring the total under its
+// quota: of a finished mission, not removed yet.
+struct RemovableArtifact {
+    std::string mission;
+    std::int64_t num = 0;  // its index among the mission's artifacts
+    std::filesystem::path path;
+    std::uint64_t bytes = 0;
 };
 
 struct MissionFilter {
@@ -87,6 +101,20 @@ public:
     std::vector<nlohmann::json> plans(const std::string& id) const;
     std::vector<ArtifactRecord> artifacts(const std::string& id) const;
 
+    // Storage limits (MissionManager's housekeeping). Only final missions are
+    // counted here or touched: queued and running ones are never removed.
+    // The bytes of the finished missions' artifacts not removed.
+    std::uint64_t finished_artifact_bytes() const;
+    // Videos first, then snapshots and audio; within each, the missions that
+    // finished first. Plans, problems and transcripts are small and stay.
+    std::vector<RemovableArtifact> removable_artifacts() const;
+    void mark_artifact_removed(const std::string& id, std::int64_t num, const std::string& reason);
+    // Final missions, oldest first: those beyond the newest `keep` of all
+    // missions, or that finished before `finished_before` (ISO-8601 UTC; empty: no age limit).
+    std::vector<std::string> expired_missions(std::int64_t keep, const std::string& finished_before) const;
+    // The mission's rows (events, plans, artifacts) and its artifact folder.
+    void remove_mission(const std::string& id);
+
     // At start: every mission a previous process left running becomes
     // interrupted; returns how many. Queued ones stay queued (queued()), to run now.
     int mark_unfinished_interrupted();
@@ -98,7 +126,8 @@ public:
 private:
     class Statement;
     void exec(const char* sql) const;
-    void add_goals_column();
+    // A database made by an older version gains the columns added since.
+    void add_column(const char* table, const char* column, const char* declaration);
     void close_event_log(const std::string& id, const nlohmann::json& data);
     static MissionRecord record_of(Statement& row);
 
@@ -110,6 +139,7 @@ private:
 
 // Now, as ISO-8601 UTC with milliseconds: "2026-12-12T15:04:05.123Z".
 std::string wall_time_now();
+std::string wall_time_at(std::chrono::system_clock::time_point t);
 
 bool is_final_status(const std::string& status);
 
