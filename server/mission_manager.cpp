@@ -44,7 +44,11 @@ struct MissionManager::Job {
 };
 
 MissionManager::MissionManager(MissionStore& store, const WorldCatalog& worlds, ManagerOptions options)
-    : store_(store), worlds_(worlds), options_(options), events_(store, [this] { ring(); }) {
+    : store_(store),
+      worlds_(worlds),
+      options_(options),
+      events_(store, [this] { ring(); }),
+      keeper_(store, options.storage) {
     int interrupted = store_.mark_unfinished_interrupted();
     if (interrupted > 0)
         spdlog::info("{} mission(s) left running by the last process marked interrupted", interrupted);
@@ -61,6 +65,7 @@ MissionManager::MissionManager(MissionStore& store, const WorldCatalog& worlds, 
     if (!queue_.empty()) spdlog::info("{} queued mission(s) resumed", queue_.size());
     for (std::size_t i = 0; i < std::max<std::size_t>(1, options_.workers); ++i)
         workers_.emplace_back([this](std::stop_token stop) { work(stop); });
+    housekeeper_ = std::jthread([this](std::stop_token stop) { keep_house(stop); });
 }
 
 MissionManager::~MissionManager() { shutdown(); }
@@ -200,6 +205,8 @@ MissionManager::CancelResult MissionManager::cancel(const std::string& id) {
     std::erase(queue_, it->second);
     jobs_.erase(it);
     store_.finish(id, "cancelled", "cancelled before it started", 0, 0);
+    ++ended_;
+    house_cv_.notify_all();
     ring();
     return CancelResult::cancelled;
 }
@@ -232,7 +239,9 @@ void MissionManager::work(std::stop_token stop) {
             std::lock_guard lock(mutex_);
             jobs_.erase(job->id);
             --running_;
+            ++ended_;
         }
+        house_cv_.notify_all();
         ring();
     }
 }
@@ -241,9 +250,12 @@ void MissionManager::run_job(Job& job) {
     spdlog::info("mission {}: started", job.id);
     mission::MissionOutcome outcome;
     try {
+        // A mission that would start on a full disk would only fail there.
+        if (const std::string full = below_disk_floor(); !full.empty()) throw std::runtime_error(full);
         auto run = std::make_unique<mission::MissionRun>(job.spec, job.world->folder,
                                                          store_.artifact_dir(job.id), *job.sink);
         run->limit_events(options_.max_events_per_mission);
+        run->limit_artifacts(options_.artifact_quota_mission_bytes);
         {
             std::lock_guard lock(mutex_);
             job.run = std::move(run);
@@ -305,6 +317,63 @@ MissionManager::Disk MissionManager::disk() const {
     return {space.capacity, space.available};
 }
 
+namespace {
+
+constexpr auto kHouseTick = std::chrono::milliseconds(250);  // how soon a full disk is seen
+constexpr auto kSweepEvery = std::chrono::seconds(60);       // retention by age needs no more
+
+}  // namespace
+
+void MissionManager::keep_house(std::stop_token stop) {
+    std::uint64_t swept_at_ended = 0;
+    auto last_sweep = std::chrono::steady_clock::now() - kSweepEvery;  // at start too
+    while (!stop.stop_requested()) {
+        bool ended;
+        {
+            std::unique_lock lock(mutex_);
+            house_cv_.wait_for(lock, stop, kHouseTick, [&] { return ended_ != swept_at_ended; });
+            ended = ended_ != swept_at_ended;
+            swept_at_ended = ended_;
+        }
+        if (const std::string full = below_disk_floor(); !full.empty()) end_running_missions(full);
+        if (!ended && std::chrono::steady_clock::now() - last_sweep < kSweepEvery) continue;
+        last_sweep = std::chrono::steady_clock::now();
+        try {
+            keeper_.sweep(running_artifact_bytes());
+        } catch (const std::exception& e) {
+            spdlog::error("storage limits not applied: {}", e.what());
+        }
+    }
+}
+
+std::string MissionManager::below_disk_floor() const {
+    const Disk d = disk();
+    if (options_.disk_floor_bytes == 0 || d.total_bytes == 0 || d.free_bytes >= options_.disk_floor_bytes)
+        return "";
+    return "the data disk is full: " + std::to_string(d.free_bytes >> 20) +
+           " MiB free, below this server's floor of " + std::to_string(options_.disk_floor_bytes >> 20) +
+           " MiB; the mission was stopped so that its record stays whole";
+}
+
+void MissionManager::end_running_missions(const std::string& reason) {
+    std::lock_guard lock(mutex_);
+    for (auto& [id, job] : jobs_)
+        if (job->run && !is_final(job->run->status()) && job->run->end_failed(reason))
+            spdlog::warn("mission {}: {}", id, reason);
+}
+
+std::uint64_t MissionManager::running_artifact_bytes() const {
+    std::vector<std::string> running;
+    {
+        std::lock_guard lock(mutex_);
+        for (const auto& [id, job] : jobs_)
+            if (job->running) running.push_back(id);
+    }
+    std::uint64_t bytes = 0;
+    for (const std::string& id : running) bytes += mission::folder_bytes(store_.artifact_dir(id));
+    return bytes;
+}
+
 MissionManager::Load MissionManager::load() const {
     std::lock_guard lock(mutex_);
     return {queue_.size(), running_, workers_.size()};
@@ -324,6 +393,8 @@ void MissionManager::shutdown() {
     work_cv_.notify_all();
     for (auto& w : workers_) w.join();
     workers_.clear();
+    housekeeper_.request_stop();
+    if (housekeeper_.joinable()) housekeeper_.join();
     ring();
 }
 

@@ -28,6 +28,7 @@
 
 #include "planning/pddl/model.hpp"
 #include "server/mission/mission_run.hpp"
+#include "server/storage_keeper.hpp"
 #include "server/store/event_batcher.hpp"
 #include "server/store/mission_store.hpp"
 #include "server/world_catalog.hpp"
@@ -46,6 +47,12 @@ struct ManagerOptions {
     std::uint64_t min_free_disk_bytes = 256ull << 20;
     std::size_t max_events_per_mission =
         500000;  // beyond, the mission ends failed (MissionRun::limit_events)
+    // While missions run: below this much free space they end failed, so
+    // that the store still has room to record their end (0: no floor).
+    std::uint64_t disk_floor_bytes = 64ull << 20;
+    // A mission's own artifact files; beyond, it writes no more (MissionRun::limit_artifacts).
+    std::uint64_t artifact_quota_mission_bytes = 1024ull << 20;
+    StorageLimits storage;  // over finished missions (StorageKeeper)
 };
 
 // The data disk has less free space than ManagerOptions::min_free_disk_bytes.
@@ -120,6 +127,13 @@ private:
     void work(std::stop_token stop);
     void run_job(Job& job);
     void ring();
+    // The housekeeping thread: the disk floor every tick, the storage
+    // limits after each mission's end and now and then (retention by age).
+    void keep_house(std::stop_token stop);
+    // Empty while the data disk has at least the floor free; else why a running mission must end.
+    std::string below_disk_floor() const;
+    void end_running_missions(const std::string& reason);
+    std::uint64_t running_artifact_bytes() const;
 
     MissionStore& store_;
     const WorldCatalog& worlds_;
@@ -131,6 +145,8 @@ private:
     std::deque<std::shared_ptr<Job>> queue_;
     std::size_t running_ = 0;
     bool stopping_ = false;
+    std::uint64_t ended_ = 0;  // missions run to their end: wakes the housekeeping
+    std::condition_variable_any house_cv_;
 
     std::mutex models_mutex_;
     std::map<std::string, std::shared_ptr<const pddl::Model>> models_;
@@ -142,7 +158,9 @@ private:
     std::uint64_t generation_ = 0;
 
     EventBatcher events_;
+    StorageKeeper keeper_;
     std::vector<std::jthread> workers_;  // last: stopped before what they use
+    std::jthread housekeeper_;
 };
 
 }  // namespace plansim::server

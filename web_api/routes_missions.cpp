@@ -93,7 +93,14 @@ public:
         return out;
     }
 
+    // The file of a stored artifact; 410 Gone, saying when and why, for one
+    // removed to keep the server under its total artifact quota.
     std::filesystem::path artifact_file(const std::string& id, const server::ArtifactRecord& a) const {
+        if (!a.removed_at.empty())
+            throw ApiError(410, "artifact_removed",
+                           "the " + a.kind + " " + a.path.filename().string() + " of mission " + id +
+                               " was removed at " + a.removed_at + ": " + a.removed_reason,
+                           {{"removed_at", a.removed_at}, {"reason", a.removed_reason}});
         return m_.store().artifact_dir(id) / a.path;
     }
 
@@ -402,12 +409,15 @@ void add_artifact_routes(Router& router, std::shared_ptr<Missions> ms) {
         std::string id = req.matches[1];
         json list = json::array();
         auto all = ms->artifacts(id, "");
-        for (std::size_t n = 0; n < all.size(); ++n)
-            list.push_back({{"n", n},
-                            {"kind", all[n].kind},
-                            {"name", all[n].path.filename().string()},
-                            {"sim_time", all[n].sim_time},
-                            {"url", "/missions/" + id + "/artifacts/" + std::to_string(n)}});
+        for (std::size_t n = 0; n < all.size(); ++n) {
+            json entry = {{"n", n},
+                          {"kind", all[n].kind},
+                          {"name", all[n].path.filename().string()},
+                          {"sim_time", all[n].sim_time},
+                          {"url", "/missions/" + id + "/artifacts/" + std::to_string(n)}};
+            if (!all[n].removed_at.empty()) entry["removed_at"] = all[n].removed_at;
+            list.push_back(std::move(entry));
+        }
         send_json(res, 200, {{"artifacts", list}});
     });
     router.get(base + "/artifacts/([0-9]+)", [ms](const httplib::Request& req, httplib::Response& res) {
@@ -445,7 +455,7 @@ void add_artifact_routes(Router& router, std::shared_ptr<Missions> ms) {
             run->render_snapshot_now();
         } catch (const std::runtime_error& e) {
             // The mission renders nothing (its spec asks for no video or
-            // snapshots), or it ended meanwhile.
+            // snapshots), it reached its artifact quota, or it ended meanwhile.
             throw ApiError::conflict(std::string("cannot render: ") + e.what());
         }
         auto shots = ms->artifacts(id, "snapshot");

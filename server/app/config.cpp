@@ -12,7 +12,34 @@ std::filesystem::path default_worlds_dir() {
     return std::filesystem::path(PLANSIM_SOURCE_DIR) / "assets" / "worlds";
 }
 
+// "30d", "12h", "90m", "45s"; a bare number is days. Throws std::invalid_argument.
+std::chrono::seconds parse_age(const std::string& text) {
+    std::size_t used = 0;
+    const double n = std::stod(text, &used);
+    const std::string unit = text.substr(used);
+    const double seconds_per = unit == "s" ? 1 : unit == "m" ? 60 : unit == "h" ? 3600 : 86400;
+    if (n < 0 || (!unit.empty() && unit != "s" && unit != "m" && unit != "h" && unit != "d"))
+        throw std::invalid_argument(text);
+    return std::chrono::seconds(static_cast<std::int64_t>(n * seconds_per));
+}
+
+std::uint64_t mib(double m) { return static_cast<std::uint64_t>(m * (1 << 20)); }
+
 }  // namespace
+
+ManagerOptions manager_options(const ServerConfig& c) {
+    ManagerOptions o;
+    o.workers = c.workers;
+    o.queue_capacity = c.queue_capacity;
+    o.max_planner_time_s = c.api.planning.max_time_limit_s;
+    o.allow_planner_command = c.allow_planner_command;
+    o.min_free_disk_bytes = c.min_free_disk_mb << 20;
+    o.max_events_per_mission = c.max_events;
+    o.disk_floor_bytes = c.disk_floor_mb << 20;
+    o.artifact_quota_mission_bytes = mib(c.artifact_quota_mission_mb);
+    o.storage = {mib(c.artifact_quota_total_mb), c.max_missions, c.retention};
+    return o;
+}
 
 ServerConfig parse_config(int argc, char** argv) {
     ServerConfig c;
@@ -47,6 +74,42 @@ ServerConfig parse_config(int argc, char** argv) {
         ->envname("PLANSIM_MAX_EVENTS")
         ->check(CLI::Range(100ul, 100000000ul))
         ->capture_default_str();
+    app.add_option("--disk-floor", c.disk_floor_mb,
+                   "MiB free below which running missions end failed (at most --min-free-disk)")
+        ->envname("PLANSIM_DISK_FLOOR")
+        ->capture_default_str();
+    app.add_option("--artifact-quota-mission", c.artifact_quota_mission_mb,
+                   "MiB of artifacts a mission may write; beyond, it writes no more (0: no limit)")
+        ->envname("PLANSIM_ARTIFACT_QUOTA_MISSION")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app.add_option("--artifact-quota-total", c.artifact_quota_total_mb,
+                   "MiB of artifacts of all missions; beyond, the oldest finished missions' videos, then "
+                   "snapshots and audio, are removed (0: no limit)")
+        ->envname("PLANSIM_ARTIFACT_QUOTA_TOTAL")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app.add_option("--max-missions", c.max_missions,
+                   "missions kept; beyond, the oldest finished ones are deleted (0: no limit)")
+        ->envname("PLANSIM_MAX_MISSIONS")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    std::string retention = "0";
+    app.add_option("--retention", retention,
+                   "age (30d, 12h, 90m, 45s; a bare number is days) after which a finished mission is "
+                   "deleted (0: kept)")
+        ->envname("PLANSIM_RETENTION")
+        ->check(
+            [](const std::string& text) {
+                try {
+                    parse_age(text);
+                    return std::string();
+                } catch (const std::exception&) {
+                    return "not an age like 30d, 12h, 90m or 45s: " + text;
+                }
+            },
+            "AGE")
+        ->capture_default_str();
     app.add_flag("--allow-planner-command", c.allow_planner_command,
                  "let missions run an external planner command line (a shell command: trusted clients only)")
         ->envname("PLANSIM_ALLOW_PLANNER_COMMAND");
@@ -74,9 +137,13 @@ ServerConfig parse_config(int argc, char** argv) {
         ->capture_default_str();
     try {
         app.parse(argc, argv);
+        if (c.disk_floor_mb > c.min_free_disk_mb)
+            throw CLI::ValidationError("--disk-floor", "must be at most --min-free-disk (" +
+                                                           std::to_string(c.min_free_disk_mb) + " MiB)");
     } catch (const CLI::ParseError& e) {
         std::exit(app.exit(e));
     }
+    c.retention = parse_age(retention);
     if (c.worlds_dirs.empty()) c.worlds_dirs.push_back(default_worlds_dir());
     if (c.workers == 0) c.workers = std::max(1u, std::thread::hardware_concurrency());
     return c;

@@ -45,10 +45,7 @@ int main(int argc, char** argv) {
         std::string names;
         for (const auto* w : worlds.all()) names += (names.empty() ? "" : ", ") + w->name;
         spdlog::info("worlds: {}", names.empty() ? "none" : names);
-        server::MissionManager missions(
-            store, worlds,
-            {config.workers, config.queue_capacity, config.api.planning.max_time_limit_s,
-             config.allow_planner_command, config.min_free_disk_mb << 20});
+        server::MissionManager missions(store, worlds, server::manager_options(config));
         web_api::ApiServer api(config.api, worlds, missions);
         int port = api.bind();
         spdlog::info("plansim-server listening on http://{}:{} ({} worker(s), token {})", config.api.host,
