@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -86,14 +87,15 @@ public:
         std::vector<std::string> argv = {std::string(PLANSIM_BINARY_DIR) + "/server/plansim-server",
                                          "--port",
                                          std::to_string(port_),
-                                         "--data",
-                                         (dir_ / "data").string(),
                                          "--worlds",
                                          std::string(PLANSIM_SOURCE_DIR) + "/assets/worlds",
                                          "--worlds",
                                          std::string(PLANSIM_SOURCE_DIR) + "/tests/mission/worlds",
                                          "--log-level",
                                          "warn"};
+        // A test's own --data (a small file system, say) replaces the folder here.
+        if (std::find(extra_.begin(), extra_.end(), "--data") == extra_.end())
+            argv.insert(argv.end(), {"--data", data_dir().string()});
         argv.insert(argv.end(), extra_.begin(), extra_.end());
         std::vector<char*> args;
         for (auto& a : argv) args.push_back(a.data());
@@ -110,6 +112,17 @@ public:
             std::this_thread::sleep_for(std::chrono::milliseconds(50));
         }
         throw std::runtime_error("plansim-server did not answer /health; see " + log);
+    }
+
+    // The server again on the same data, with other flags (after stop()).
+    void start(std::vector<std::string> extra) {
+        extra_ = std::move(extra);
+        start();
+    }
+
+    fs::path data_dir() const {
+        auto flag = std::find(extra_.begin(), extra_.end(), "--data");
+        return flag != extra_.end() && flag + 1 != extra_.end() ? fs::path(flag[1]) : dir_ / "data";
     }
 
     // SIGTERM (graceful) or SIGKILL; returns the exit status (-1 when killed).
