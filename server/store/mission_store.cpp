@@ -116,7 +116,7 @@ MissionStore::MissionStore(const std::filesystem::path& data_dir) : data_dir_(da
               kind TEXT NOT NULL, path TEXT NOT NULL, sim_time REAL NOT NULL,
               PRIMARY KEY (mission, num));)");
     add_column("missions", "goals", "TEXT NOT NULL DEFAULT '[]'");
-    add_column("artifacts", "bytes", "INTEGER NOT NULL DEFAULT 0");
+    if (add_column("artifacts", "bytes", "INTEGER NOT NULL DEFAULT 0")) measure_artifacts();
     add_column("artifacts", "removed_at", "TEXT NOT NULL DEFAULT ''");
     add_column("artifacts", "removed_reason", "TEXT NOT NULL DEFAULT ''");
     Statement last(db_, "SELECT COALESCE(MAX(num), 0) FROM missions");
@@ -126,12 +126,44 @@ MissionStore::MissionStore(const std::filesystem::path& data_dir) : data_dir_(da
 
 MissionStore::~MissionStore() { sqlite3_close(db_); }
 
-void MissionStore::add_column(const char* table, const char* column, const char* declaration) {
+bool MissionStore::add_column(const char* table, const char* column, const char* declaration) {
     Statement columns(db_, "SELECT COUNT(*) FROM pragma_table_info(?) WHERE name = ?");
     columns.bind(1, std::string(table)).bind(2, std::string(column));
     columns.step();
-    if (columns.integer(0) == 0)
-        exec(("ALTER TABLE " + std::string(table) + " ADD COLUMN " + column + " " + declaration).c_str());
+    if (columns.integer(0) > 0) return false;
+    exec(("ALTER TABLE " + std::string(table) + " ADD COLUMN " + column + " " + declaration).c_str());
+    return true;
+}
+
+// The artifacts recorded before their sizes were: measured once, so that the
+// total quota counts them too.
+void MissionStore::measure_artifacts() {
+    struct Row {
+        std::string mission;
+        std::int64_t num;
+        std::int64_t bytes;
+    };
+    std::vector<Row> rows;
+    {
+        Statement q(db_, "SELECT mission, num, path FROM artifacts");
+        while (q.step()) {
+            std::error_code ec;
+            const std::uintmax_t bytes = std::filesystem::file_size(artifact_dir(q.text(0)) / q.text(2), ec);
+            rows.push_back({q.text(0), q.integer(1), ec ? 0 : static_cast<std::int64_t>(bytes)});
+        }
+    }
+    exec("BEGIN IMMEDIATE");
+    try {
+        Statement update(db_, "UPDATE artifacts SET bytes = ? WHERE mission = ? AND num = ?");
+        for (const Row& r : rows) {
+            update.bind(1, r.bytes).bind(2, r.mission).bind(3, r.num).run();
+            update.reset();
+        }
+        exec("COMMIT");
+    } catch (...) {
+        exec("ROLLBACK");
+        throw;
+    }
 }
 
 void MissionStore::exec(const char* sql) const {

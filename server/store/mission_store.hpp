@@ -126,8 +126,10 @@ public:
 private:
     class Statement;
     void exec(const char* sql) const;
-    // A database made by an older version gains the columns added since.
-    void add_column(const char* table, const char* column, const char* declaration);
+    // A database made by an older version gains the columns added since;
+    // returns whether the column is new.
+    bool add_column(const char* table, const char* column, const char* declaration);
+    void measure_artifacts();
     void close_event_log(const std::string& id, const nlohmann::json& data);
     static MissionRecord record_of(Statement& row);
 
