@@ -20,8 +20,10 @@ void StorageKeeper::expire_missions() {
                                    : "";
     for (const std::string& id : store_.expired_missions(limits_.max_missions, before)) {
         store_.remove_mission(id);
-        spdlog::info("mission {}: deleted (beyond {} stored missions or finished before {})", id,
-                     limits_.max_missions, before.empty() ? "-" : before);
+        spdlog::info(
+            "mission {}: deleted whole under the storage limits (missions kept: {}, finished before: {})", id,
+            limits_.max_missions > 0 ? std::to_string(limits_.max_missions) : "no limit",
+            before.empty() ? "no limit" : before);
     }
 }
 
