@@ -246,12 +246,12 @@ void MissionManager::work(std::stop_token stop) {
     }
 }
 
-void MissionManager::run_job(Job& job) {
-    spdlog::info("mission {}: started", job.id);
-    mission::MissionOutcome outcome;
+// Builds and runs the job's MissionRun; a spec it refuses, or a failure, is
+// a failed outcome with the reason.
+mission::MissionOutcome MissionManager::run_mission(Job& job) {
+    // A mission that would start on a full disk would only fail there.
+    if (std::string full = below_disk_floor(); !full.empty()) return {mission::MissionStatus::failed, full};
     try {
-        // A mission that would start on a full disk would only fail there.
-        if (const std::string full = below_disk_floor(); !full.empty()) throw std::runtime_error(full);
         auto run = std::make_unique<mission::MissionRun>(job.spec, job.world->folder,
                                                          store_.artifact_dir(job.id), *job.sink);
         run->limit_events(options_.max_events_per_mission);
@@ -260,11 +260,17 @@ void MissionManager::run_job(Job& job) {
             std::lock_guard lock(mutex_);
             job.run = std::move(run);
         }
-        outcome = job.run->run(job.stop.get_token());
+        return job.run->run(job.stop.get_token());
     } catch (const std::exception& e) {
-        outcome.status = mission::MissionStatus::failed;
-        outcome.reason = e.what();
+        // A write that failed first (ENOSPC before the housekeeping saw the floor) says why in words.
+        const std::string full = below_disk_floor();
+        return {mission::MissionStatus::failed, full.empty() ? e.what() : full + " (" + e.what() + ")"};
     }
+}
+
+void MissionManager::run_job(Job& job) {
+    spdlog::info("mission {}: started", job.id);
+    mission::MissionOutcome outcome = run_mission(job);
     std::string status(mission::to_string(outcome.status));
     bool interrupted;
     {

@@ -126,6 +126,7 @@ private:
     void check_world_fit(const mission::MissionSpec& spec, const WorldEntry& world);
     void work(std::stop_token stop);
     void run_job(Job& job);
+    mission::MissionOutcome run_mission(Job& job);
     void ring();
     // The housekeeping thread: the disk floor every tick, the storage
     // limits after each mission's end and now and then (retention by age).

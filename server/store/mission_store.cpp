@@ -161,9 +161,15 @@ void MissionStore::measure_artifacts() {
         }
         exec("COMMIT");
     } catch (...) {
-        exec("ROLLBACK");
+        roll_back();
         throw;
     }
+}
+
+// After a failed statement: SQLite itself rolls back on some errors (a full
+// disk, SQLITE_FULL), and a ROLLBACK then would throw over the real error.
+void MissionStore::roll_back() const {
+    if (!sqlite3_get_autocommit(db_)) exec("ROLLBACK");
 }
 
 void MissionStore::exec(const char* sql) const {
@@ -272,7 +278,7 @@ void MissionStore::write_events(const std::vector<EventWrite>& writes) {
         }
         exec("COMMIT");
     } catch (...) {
-        exec("ROLLBACK");
+        roll_back();
         throw;
     }
 }
@@ -466,7 +472,7 @@ void MissionStore::remove_mission(const std::string& id) {
                 Statement(db_, sql).bind(1, id).run();
             exec("COMMIT");
         } catch (...) {
-            exec("ROLLBACK");
+            roll_back();
             throw;
         }
     }

@@ -126,6 +126,7 @@ public:
 private:
     class Statement;
     void exec(const char* sql) const;
+    void roll_back() const;
     // A database made by an older version gains the columns added since;
     // returns whether the column is new.
     bool add_column(const char* table, const char* column, const char* declaration);
