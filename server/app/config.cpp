@@ -1,5 +1,6 @@
 #include "server/app/config.hpp"
 
+#include <algorithm>
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -74,10 +75,11 @@ ServerConfig parse_config(int argc, char** argv) {
         ->envname("PLANSIM_MAX_EVENTS")
         ->check(CLI::Range(100ul, 100000000ul))
         ->capture_default_str();
-    app.add_option("--disk-floor", c.disk_floor_mb,
-                   "MiB free below which running missions end failed (at most --min-free-disk)")
-        ->envname("PLANSIM_DISK_FLOOR")
-        ->capture_default_str();
+    CLI::Option* disk_floor =
+        app.add_option("--disk-floor", c.disk_floor_mb,
+                       "MiB free below which running missions end failed (at most --min-free-disk)")
+            ->envname("PLANSIM_DISK_FLOOR")
+            ->capture_default_str();
     app.add_option("--artifact-quota-mission", c.artifact_quota_mission_mb,
                    "MiB of artifacts a mission may write; beyond, it writes no more (0: no limit)")
         ->envname("PLANSIM_ARTIFACT_QUOTA_MISSION")
@@ -137,7 +139,10 @@ ServerConfig parse_config(int argc, char** argv) {
         ->capture_default_str();
     try {
         app.parse(argc, argv);
-        if (c.disk_floor_mb > c.min_free_disk_mb)
+        // The default floor follows a --min-free-disk set below it; one asked for must fit.
+        if (disk_floor->count() == 0)
+            c.disk_floor_mb = std::min(c.disk_floor_mb, c.min_free_disk_mb);
+        else if (c.disk_floor_mb > c.min_free_disk_mb)
             throw CLI::ValidationError("--disk-floor", "must be at most --min-free-disk (" +
                                                            std::to_string(c.min_free_disk_mb) + " MiB)");
     } catch (const CLI::ParseError& e) {
