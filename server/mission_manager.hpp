@@ -146,7 +146,7 @@ private:
     std::deque<std::shared_ptr<Job>> queue_;
     std::size_t running_ = 0;
     bool stopping_ = false;
-    std::uint64_t ended_ = 0;  // missions run to their end: wakes the housekeeping
+    std::uint64_t ended_ = 0;  // missions ended (run, or cancelled while queued): wakes the housekeeping
     std::condition_variable_any house_cv_;
 
     std::mutex models_mutex_;
