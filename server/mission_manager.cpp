@@ -264,7 +264,8 @@ mission::MissionOutcome MissionManager::run_mission(Job& job) {
     } catch (const std::exception& e) {
         // A write that failed first (ENOSPC before the housekeeping saw the floor) says why in words.
         const std::string full = below_disk_floor();
-        return {mission::MissionStatus::failed, full.empty() ? e.what() : full + " (" + e.what() + ")"};
+        const std::string what = without_data_dir(e.what());
+        return {mission::MissionStatus::failed, full.empty() ? what : full + " (" + what + ")"};
     }
 }
 
@@ -350,6 +351,19 @@ void MissionManager::keep_house(std::stop_token stop) {
             spdlog::error("storage limits not applied: {}", e.what());
         }
     }
+}
+
+// A failed write's message names the file by its path; a mission's reason
+// names it within the data folder, so no response shows the server's paths.
+std::string MissionManager::without_data_dir(std::string message) const {
+    for (const std::filesystem::path& dir :
+         {std::filesystem::absolute(store_.data_dir()), store_.data_dir()}) {
+        const std::string prefix = (dir / "").string();
+        if (prefix.empty()) continue;
+        for (std::size_t at; (at = message.find(prefix)) != std::string::npos;)
+            message.erase(at, prefix.size());
+    }
+    return message;
 }
 
 std::string MissionManager::below_disk_floor() const {

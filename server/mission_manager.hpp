@@ -133,6 +133,7 @@ private:
     void keep_house(std::stop_token stop);
     // Empty while the data disk has at least the floor free; else why a running mission must end.
     std::string below_disk_floor() const;
+    std::string without_data_dir(std::string message) const;
     void end_running_missions(const std::string& reason);
     std::uint64_t running_artifact_bytes() const;
 
