@@ -30,13 +30,23 @@ bool is_final_status(const std::string& s) {
     return status && mission::is_final(*status);
 }
 
-// A prepared statement, finalized on scope exit; bind() takes 1-based positions.
+// A prepared statement of the store's cache, reset and given back on scope
+// exit; bind() takes 1-based positions.
 class MissionStore::Statement {
 public:
-    Statement(sqlite3* db, const char* sql) : db_(db) {
-        if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) fail("prepare");
+    Statement(const Database& db, const std::string& sql) : db_(db), idle_(db.idle[sql]) {
+        if (!idle_.empty()) {
+            stmt_ = idle_.back();
+            idle_.pop_back();
+        } else if (sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt_, nullptr) != SQLITE_OK) {
+            fail("prepare");
+        }
     }
-    ~Statement() { sqlite3_finalize(stmt_); }
+    ~Statement() {
+        sqlite3_reset(stmt_);
+        sqlite3_clear_bindings(stmt_);
+        idle_.push_back(stmt_);
+    }
     Statement(const Statement&) = delete;
     Statement& operator=(const Statement&) = delete;
 
@@ -78,14 +88,15 @@ private:
     [[noreturn]] void fail(const char* what) const {
         throw std::runtime_error(std::string("sqlite ") + what + ": " + sqlite3_errmsg(db_));
     }
-    sqlite3* db_;
+    const Database& db_;
+    std::vector<sqlite3_stmt*>& idle_;  // stable: an unordered_map's elements do not move
     sqlite3_stmt* stmt_ = nullptr;
 };
 
 MissionStore::MissionStore(const std::filesystem::path& data_dir) : data_dir_(data_dir) {
     std::filesystem::create_directories(data_dir_ / "missions");
     std::filesystem::path file = data_dir_ / "plansim.db";
-    if (sqlite3_open(file.c_str(), &db_) != SQLITE_OK) {
+    if (sqlite3_open(file.c_str(), &db_.handle) != SQLITE_OK) {
         std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
         sqlite3_close(db_);
         throw std::runtime_error(file.string() + ": " + msg);
@@ -124,7 +135,11 @@ MissionStore::MissionStore(const std::filesystem::path& data_dir) : data_dir_(da
     last_num_ = last.integer(0);
 }
 
-MissionStore::~MissionStore() { sqlite3_close(db_); }
+MissionStore::~MissionStore() {
+    for (auto& [sql, statements] : db_.idle)
+        for (sqlite3_stmt* s : statements) sqlite3_finalize(s);
+    sqlite3_close(db_);
+}
 
 bool MissionStore::add_column(const char* table, const char* column, const char* declaration) {
     Statement columns(db_, "SELECT COUNT(*) FROM pragma_table_info(?) WHERE name = ?");

@@ -14,11 +14,13 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 struct sqlite3;
+struct sqlite3_stmt;
 
 namespace plansim::server {
 
@@ -125,6 +127,15 @@ public:
 
 private:
     class Statement;
+    // The connection and its prepared statements: each SQL text is prepared
+    // once and reset after each use (preparing was a fifth of the time of a
+    // GET /missions/{id}). Used under mutex_ only.
+    struct Database {
+        sqlite3* handle = nullptr;
+        operator sqlite3*() const { return handle; }
+        // Idle statements by their SQL: a Statement takes one and gives it back.
+        mutable std::unordered_map<std::string, std::vector<sqlite3_stmt*>> idle;
+    };
     void exec(const char* sql) const;
     void roll_back() const;
     // A database made by an older version gains the columns added since;
@@ -135,7 +146,7 @@ private:
     static MissionRecord record_of(Statement& row);
 
     std::filesystem::path data_dir_;
-    sqlite3* db_ = nullptr;
+    Database db_;
     mutable std::mutex mutex_;   // guards db_ and last_num_
     std::int64_t last_num_ = 0;  // the highest mission number given
 };
