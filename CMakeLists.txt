@@ -58,12 +58,22 @@ find_package(CLI11 REQUIRED)
 
 add_subdirectory(planning)
 
+# web_api/: Debian's cpp-httplib is a compiled library built with OpenSSL,
+# zlib and brotli support; its pkg-config -D flags must reach every file that
+# includes httplib.h (without them a program links, then crashes). The
+# imported target carries them as compile options. It and spdlog are found in
+# every build, the planning-only one too: the connection park's test and the
+# HTTP request fuzz target are built there.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
+add_library(plansim::httplib ALIAS PkgConfig::HTTPLIB)
+find_package(spdlog REQUIRED)
+
 # The other modules' libraries. sim/, render/, server/ and web_api/ have no code
 # yet, but every package they will build with is looked up now, so a machine
 # that lacks one fails here, at configure time, and not in a later issue.
 # Each becomes a plansim::<name> target for those modules to link.
 if(NOT PLANSIM_PLANNING_ONLY)
-  find_package(PkgConfig REQUIRED)
 
   # sim/: ODE (Debian's is double precision: never define dSINGLE), OMPL, assimp.
   pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
@@ -88,12 +98,6 @@ if(NOT PLANSIM_PLANNING_ONLY)
   target_link_libraries(plansim_opencv INTERFACE ${OpenCV_LIBS})
   add_library(plansim::opencv ALIAS plansim_opencv)
 
-  # server/ and web_api/: Debian's cpp-httplib is a compiled library built with
-  # OpenSSL, zlib and brotli support; its pkg-config -D flags must reach every
-  # file that includes httplib.h (without them a program links, then crashes).
-  # The imported target carries them as compile options.
-  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-  add_library(plansim::httplib ALIAS PkgConfig::HTTPLIB)
   find_package(SQLite3 REQUIRED)
   add_library(plansim::sqlite3 ALIAS SQLite::SQLite3)
   pkg_check_modules(ESPEAK REQUIRED IMPORTED_TARGET espeak-ng)
@@ -118,7 +122,6 @@ if(NOT PLANSIM_PLANNING_ONLY)
   add_subdirectory(sim)
   add_subdirectory(sim/speech)
   add_subdirectory(render)
-  find_package(spdlog REQUIRED)
   add_subdirectory(server)
   add_subdirectory(web_api)
 endif()

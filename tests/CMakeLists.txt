@@ -39,11 +39,6 @@ endif()
 
 # web_api/'s connection park alone: it needs cpp-httplib and no other module,
 # so the planning-only sanitizer build (scripts/sanitize.sh) runs it too.
-if(NOT TARGET plansim::httplib)
-  find_package(PkgConfig REQUIRED)
-  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-  add_library(plansim::httplib ALIAS PkgConfig::HTTPLIB)
-endif()
 add_executable(connection_park_test web_api/connection_park_test.cpp
   ${PROJECT_SOURCE_DIR}/web_api/connection_park.cpp ${PROJECT_SOURCE_DIR}/web_api/error.cpp)
 target_include_directories(connection_park_test PRIVATE ${PROJECT_SOURCE_DIR})
