@@ -91,8 +91,7 @@ TEST(HttpHostileInput, RangesOutsideTheFileAre416AndArtifactNumbersAreReadWhole)
     expect_alive(s);
 }
 
-// Rows 6, 9, 10: a fault posted mid-mission is answered with the sim time it
-// applies at; media types and the auth scheme are case-insensitive; an empty
+// Rows 9, 10: media types and the auth scheme are case-insensitive; an empty
 // goal is a PDDL error, not a goal that holds at once.
 TEST(HttpHostileInput, CaseInsensitiveHeadersAndAnEmptyGoal) {
     ServerProcess s("hostile_headers", {"--token", "s3cret"});
@@ -113,6 +112,41 @@ TEST(HttpHostileInput, CaseInsensitiveHeadersAndAnEmptyGoal) {
         submit(R"json({"world": "exam_symbolic", "goals": ["()"]})json", "application/json");
     EXPECT_EQ(empty.status, 422) << empty.body;
     EXPECT_EQ(error_field(empty), "goals[0]") << empty.body;
+    expect_alive(s);
+}
+
+// Row 6: faults posted to a running campus mission each get their own id and
+// the sim time they apply at; a door, room or waypoint the world does not
+// have is refused at once, naming the field, not accepted and rejected later.
+TEST(HttpHostileInput, PostedFaultsHaveTheirOwnIdsAndTimeAndUnknownNamesAreRefused) {
+    ServerProcess s("hostile_faults");
+    // Rendering a video slows the mission to a few seconds of wall time: time to post.
+    const Response created = s.post("/missions", {{"render", {{"video", true}, {"fps", 5}}}});
+    ASSERT_EQ(created.status, 202) << created.body;
+    const std::string faults = "/missions/" + created.json()["id"].get<std::string>() + "/faults";
+    Response first;
+    for (int i = 0; i < 200; ++i) {  // until the mission runs and its clock has moved
+        first = s.post(faults, {{"type", "noise"}, {"room", "room2"}, {"snr_db", 5}});
+        if (first.status == 202 && first.json()["fault"]["at"].get<double>() > 0) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    ASSERT_EQ(first.status, 202) << first.body;
+    expect_conforms("POST", faults, first);
+    const Response second = s.post(faults, {{"type", "noise"}, {"room", "room4"}, {"snr_db", 5}});
+    ASSERT_EQ(second.status, 202) << second.body;
+    EXPECT_NE(first.json()["fault"]["id"], second.json()["fault"]["id"]);
+    EXPECT_GT(first.json()["fault"]["at"].get<double>(), 0.0);
+    EXPECT_GE(second.json()["fault"]["at"].get<double>(), first.json()["fault"]["at"].get<double>());
+    const std::pair<json, std::string> unknown[] = {
+        {{{"type", "close_door"}, {"door", "door9"}}, "door"},
+        {{{"type", "noise"}, {"room", "attic"}, {"snr_db", 0}}, "room"},
+        {{{"type", "block_path"}, {"from", "wp1"}, {"to", "wp99"}}, "to"},
+    };
+    for (const auto& [fault, field] : unknown) {
+        const Response r = s.post(faults, fault);
+        EXPECT_TRUE(r.status == 400 || r.status == 422) << fault << ": " << r.body;
+        EXPECT_EQ(error_field(r), field) << fault << ": " << r.body;
+    }
     expect_alive(s);
 }
 
