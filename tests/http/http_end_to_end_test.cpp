@@ -14,15 +14,6 @@ namespace {
 
 using nlohmann::json;
 
-double ffprobe_duration(const fs::path& video) {
-    std::string cmd = "ffprobe -v error -show_entries format=duration -of csv=p=0 '" + video.string() + "'";
-    FILE* out = popen(cmd.c_str(), "r");
-    char buf[128] = {0};
-    if (!out || !fgets(buf, sizeof buf, out)) return -1;
-    pclose(out);
-    return std::atof(buf);
-}
-
 TEST(HttpEndToEnd, TheExamReminderOnTheCampusGivesAVideoAndSnapshots) {
     ServerProcess s("end_to_end");
     const double speed = 8, fps = 5;

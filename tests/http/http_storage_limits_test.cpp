@@ -90,15 +90,6 @@ std::uintmax_t folder_bytes(const fs::path& folder) {
     return total;
 }
 
-double ffprobe_duration(const fs::path& video) {
-    std::string cmd = "ffprobe -v error -show_entries format=duration -of csv=p=0 '" + video.string() + "'";
-    FILE* out = popen(cmd.c_str(), "r");
-    char buf[128] = {0};
-    if (!out || !fgets(buf, sizeof buf, out)) return -1;
-    pclose(out);
-    return std::atof(buf);
-}
-
 TEST(HttpStorageLimits, AMissionPastItsArtifactQuotaClosesItsVideoAndGoesOn) {
     const std::uint64_t quota = 256 << 10;  // 0.25 MiB
     ServerProcess s("quota_mission", {"--artifact-quota-mission", "0.25"});

@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -52,6 +54,16 @@ inline int run(const std::vector<std::string>& argv) {
     int status = 0;
     waitpid(pid, &status, 0);
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A video's length in seconds, as ffprobe reads it; -1 when it cannot.
+inline double ffprobe_duration(const fs::path& video) {
+    std::string cmd = "ffprobe -v error -show_entries format=duration -of csv=p=0 '" + video.string() + "'";
+    FILE* out = popen(cmd.c_str(), "r");
+    char buf[128] = {0};
+    if (!out || !fgets(buf, sizeof buf, out)) return -1;
+    pclose(out);
+    return std::atof(buf);
 }
 
 struct Response {
