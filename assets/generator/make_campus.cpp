@@ -14,11 +14,15 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
-#include <assimp/Exporter.hpp>
-#include <assimp/scene.h>
 #include <nlohmann/json.hpp>
 
+#include "assets/generator/scene_export.hpp"
+
 namespace {
+
+using plansim::assets::Box;
+using plansim::assets::FloorRect;
+using plansim::assets::Part;
 
 constexpr double wall_height = 2.5;
 constexpr double wall_thickness = 0.2;
@@ -34,10 +38,6 @@ struct Door {
     double x, y;
     double yaw;  // 0: the door lies in a wall running along x
     double width;
-};
-
-struct Box {  // an axis-aligned box resting on the floor
-    double cx, cy, sx, sy, height;
 };
 
 struct Waypoint {
@@ -200,94 +200,10 @@ Box wall_box(const Segment& s) {
     return {s.fixed, (a + b) / 2, wall_thickness, b - a, wall_height};
 }
 
-// Triangle soup for one material: boxes (walls, furniture) or floor quads.
-struct MeshBuilder {
-    std::vector<aiVector3D> vertices, normals;
-    void quad(aiVector3D a, aiVector3D b, aiVector3D c, aiVector3D d, aiVector3D n) {
-        for (const auto& v : {a, b, c, a, c, d}) {
-            vertices.push_back(v);
-            normals.push_back(n);
-        }
-    }
-    void box(const Box& bx) {
-        const float x0 = float(bx.cx - bx.sx / 2), x1 = float(bx.cx + bx.sx / 2);
-        const float y0 = float(bx.cy - bx.sy / 2), y1 = float(bx.cy + bx.sy / 2);
-        const float z0 = 0.0f, z1 = float(bx.height);
-        using V = aiVector3D;
-        quad(V(x0, y0, z1), V(x1, y0, z1), V(x1, y1, z1), V(x0, y1, z1), V(0, 0, 1));
-        quad(V(x0, y0, z0), V(x0, y1, z0), V(x1, y1, z0), V(x1, y0, z0), V(0, 0, -1));
-        quad(V(x0, y0, z0), V(x1, y0, z0), V(x1, y0, z1), V(x0, y0, z1), V(0, -1, 0));
-        quad(V(x1, y1, z0), V(x0, y1, z0), V(x0, y1, z1), V(x1, y1, z1), V(0, 1, 0));
-        quad(V(x0, y1, z0), V(x0, y0, z0), V(x0, y0, z1), V(x0, y1, z1), V(-1, 0, 0));
-        quad(V(x1, y0, z0), V(x1, y1, z0), V(x1, y1, z1), V(x1, y0, z1), V(1, 0, 0));
-    }
-    void floor(const Rect& r) {
-        using V = aiVector3D;
-        quad(V(float(r.x0), float(r.y0), 0), V(float(r.x1), float(r.y0), 0), V(float(r.x1), float(r.y1), 0),
-             V(float(r.x0), float(r.y1), 0), V(0, 0, 1));
-    }
-};
-
-struct Part {
-    std::string name;  // node and mesh name; the world file's "meshes" role says what collides
-    aiColor3D colour;
-    MeshBuilder mesh;
-};
-
-aiMesh* to_ai_mesh(const Part& part, unsigned material) {
-    auto* m = new aiMesh;
-    m->mName = part.name;
-    m->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
-    m->mMaterialIndex = material;
-    m->mNumVertices = unsigned(part.mesh.vertices.size());
-    m->mVertices = new aiVector3D[m->mNumVertices];
-    m->mNormals = new aiVector3D[m->mNumVertices];
-    std::copy(part.mesh.vertices.begin(), part.mesh.vertices.end(), m->mVertices);
-    std::copy(part.mesh.normals.begin(), part.mesh.normals.end(), m->mNormals);
-    m->mNumFaces = m->mNumVertices / 3;
-    m->mFaces = new aiFace[m->mNumFaces];
-    for (unsigned f = 0; f < m->mNumFaces; ++f) {
-        m->mFaces[f].mNumIndices = 3;
-        m->mFaces[f].mIndices = new unsigned[3]{3 * f, 3 * f + 1, 3 * f + 2};
-    }
-    return m;
-}
-
-// The vertices are in world coordinates, z up, as the world file contract
-// says (glTF's own convention is y up: a generic viewer shows the building
-// lying on its back). Every node transform is the identity, so a loader may
-// read the meshes' vertices as they are.
-aiScene* to_scene(const std::vector<Part>& parts) {
-    auto* scene = new aiScene;
-    scene->mRootNode = new aiNode("campus");
-    const unsigned n = unsigned(parts.size());
-    scene->mNumMeshes = scene->mNumMaterials = n;
-    scene->mMeshes = new aiMesh*[n];
-    scene->mMaterials = new aiMaterial*[n];
-    scene->mRootNode->mNumChildren = n;
-    scene->mRootNode->mChildren = new aiNode*[n];
-    for (unsigned i = 0; i < n; ++i) {
-        scene->mMeshes[i] = to_ai_mesh(parts[i], i);
-        auto* material = new aiMaterial;
-        aiString name(parts[i].name);
-        material->AddProperty(&name, AI_MATKEY_NAME);
-        aiColor4D colour(parts[i].colour.r, parts[i].colour.g, parts[i].colour.b, 1.0f);
-        material->AddProperty(&colour, 1, AI_MATKEY_COLOR_DIFFUSE);
-        material->AddProperty(&colour, 1, AI_MATKEY_BASE_COLOR);
-        scene->mMaterials[i] = material;
-        auto* node = new aiNode(parts[i].name);
-        node->mParent = scene->mRootNode;
-        node->mNumMeshes = 1;
-        node->mMeshes = new unsigned[1]{i};
-        scene->mRootNode->mChildren[i] = node;
-    }
-    return scene;
-}
-
 std::vector<Part> parts(const Layout& l) {
     Part floor{"floor", {0.78f, 0.76f, 0.72f}, {}}, wall{"walls", {0.92f, 0.91f, 0.86f}, {}};
     Part desks{"desks", {0.55f, 0.38f, 0.22f}, {}}, cabinets{"cabinets", {0.45f, 0.5f, 0.56f}, {}};
-    for (const auto& r : all_areas(l)) floor.mesh.floor(r);
+    for (const auto& r : all_areas(l)) floor.mesh.floor(FloorRect{r.x0, r.y0, r.x1, r.y1});
     for (const auto& s : walls(l)) wall.mesh.box(wall_box(s));
     for (const auto& room : l.rooms)
         for (const auto& b : room.furniture) (b.height > 1.0 ? cabinets : desks).mesh.box(b);
@@ -350,11 +266,11 @@ int main(int argc, char** argv) {
 
     const Layout layout = campus();
     std::filesystem::create_directories(out);
-    const auto scene = std::unique_ptr<aiScene>(to_scene(parts(layout)));
-    Assimp::Exporter exporter;
     const auto glb = std::filesystem::path(out) / "campus.glb";
-    if (exporter.Export(scene.get(), "glb2", glb.string()) != aiReturn_SUCCESS) {
-        std::cerr << "plansim-make-campus: cannot write " << glb << ": " << exporter.GetErrorString() << "\n";
+    try {
+        plansim::assets::write_glb(parts(layout), "campus", glb);
+    } catch (const std::exception& e) {
+        std::cerr << "plansim-make-campus: " << e.what() << "\n";
         return 1;
     }
     const auto world = std::filesystem::path(out) / "world.json";
