@@ -15,6 +15,8 @@ packages=(
   # sim/: ODE physics, OMPL path planning (links only with these Boost parts), Eigen, assimp
   libode-dev libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libeigen3-dev libassimp-dev assimp-utils
+  # assets/importer/: ROS map_server's YAML
+  libyaml-cpp-dev
   # render/: OSMesa offscreen GL (never libGL beside it), OpenCV image and video IO, ffprobe
   libosmesa6-dev libglm-dev libopencv-dev ffmpeg
   # server/: speech (espeak-ng synthesis, pocketsphinx recognition), HTTP, SQLite

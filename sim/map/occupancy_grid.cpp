@@ -86,6 +86,15 @@ OccupancyGrid::OccupancyGrid(Vec2 origin, double resolution, int width, int heig
         throw std::invalid_argument("occupancy grid: empty or bad resolution");
 }
 
+OccupancyGrid::OccupancyGrid(Vec2 origin, double resolution, int width, int height,
+                             std::vector<std::uint8_t> cells)
+    : OccupancyGrid(origin, resolution, width, height) {
+    if (cells.size() != cells_.size())
+        throw std::invalid_argument("an occupancy grid of " + std::to_string(width) + " x " +
+                                    std::to_string(height) + " cells given " + std::to_string(cells.size()));
+    cells_ = std::move(cells);
+}
+
 OccupancyGrid OccupancyGrid::slice(const TriangleSoup& soup, Vec2 min, Vec2 max, double resolution,
                                    double z_low, double z_high) {
     OccupancyGrid grid(min, resolution, int(std::ceil((max.x - min.x) / resolution)),

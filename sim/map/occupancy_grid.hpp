@@ -23,6 +23,9 @@ class OccupancyGrid {
 public:
     // All cells free.
     OccupancyGrid(Vec2 origin, double resolution, int width, int height);
+    // These cells (row-major, row 0 at origin.y; 0 free, else occupied): a
+    // map read from an image. Throws std::invalid_argument when the count is not width × height.
+    OccupancyGrid(Vec2 origin, double resolution, int width, int height, std::vector<std::uint8_t> cells);
 
     // The cells that the triangles' parts between z_low and z_high cover,
     // seen from above, over the rectangle [min, max].
