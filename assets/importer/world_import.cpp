@@ -78,6 +78,36 @@ sim::OccupancyGrid grid_of(const MapImage& map) {
     return sim::OccupancyGrid({0, 0}, map.file.resolution, map.width, map.height, std::move(cells));
 }
 
+// The free cells 8-connected to `start`: one flood fill answers every
+// waypoint's reachability, where a search per waypoint would cross a large
+// map again and again. 1 in the cells it reaches.
+std::vector<std::uint8_t> component(const sim::OccupancyGrid& g, sim::Cell start) {
+    const int w = g.width(), h = g.height();
+    const auto& occupied = g.cells();
+    std::vector<std::uint8_t> in(occupied.size(), 0);
+    if (g.occupied(start)) return in;
+    std::vector<std::uint32_t> frontier = {std::uint32_t(start.y * w + start.x)};
+    in[frontier.back()] = 1;
+    while (!frontier.empty()) {
+        const std::uint32_t i = frontier.back();
+        frontier.pop_back();
+        const int x = int(i % std::uint32_t(w)), y = int(i / std::uint32_t(w));
+        for (int ny = std::max(0, y - 1); ny <= std::min(h - 1, y + 1); ++ny)
+            for (int nx = std::max(0, x - 1); nx <= std::min(w - 1, x + 1); ++nx) {
+                const std::uint32_t n = std::uint32_t(ny * w + nx);
+                if (occupied[n] || in[n]) continue;
+                in[n] = 1;
+                frontier.push_back(n);
+            }
+    }
+    return in;
+}
+
+bool in_component(const std::vector<std::uint8_t>& in, const sim::OccupancyGrid& g, sim::Vec2 p) {
+    const sim::Cell c = g.cell(p);
+    return g.inside(c) && in[std::size_t(c.y) * std::size_t(g.width()) + std::size_t(c.x)] != 0;
+}
+
 Box box_of(const CellRect& r, const MapFrame& frame, double height) {
     const sim::Vec2 centre = frame.to_world((r.x0 + r.x1) / 2.0, (r.y0 + r.y1) / 2.0);
     return {centre.x, centre.y, (r.x1 - r.x0) * frame.resolution, (r.y1 - r.y0) * frame.resolution,
@@ -136,23 +166,25 @@ std::vector<ImportedWaypoint> waypoints_of_text(const fs::path& path, const std:
 // free cells at least min_distance from the others and within
 // casting_distance of one already placed, reproducible from the seed.
 std::vector<ImportedWaypoint> generate_prm(const sim::OccupancyGrid& inflated, const MapFrame& frame,
-                                           const PrmOptions& o) {
-    std::vector<sim::Cell> free;
-    for (int y = 0; y < inflated.height(); ++y)
-        for (int x = 0; x < inflated.width(); ++x)
-            if (!inflated.occupied(sim::Cell{x, y})) free.push_back({x, y});
-    if (free.empty()) throw MapError("the map has no free cell the robot fits in");
+                                           const PrmOptions& o, std::vector<std::uint8_t>& reachable) {
     std::mt19937 random(o.seed);
-    std::uniform_int_distribution<std::size_t> pick(0, free.size() - 1);
+    std::uniform_int_distribution<int> pick_x(0, inflated.width() - 1), pick_y(0, inflated.height() - 1);
     std::vector<sim::Vec2> placed;
-    for (int attempt = 0; attempt < 1000 * o.nr_waypoints && int(placed.size()) < o.nr_waypoints; ++attempt) {
-        const sim::Vec2 p = inflated.centre(free[pick(random)]);
+    for (int attempt = 0; attempt < 10000 * o.nr_waypoints && int(placed.size()) < o.nr_waypoints;
+         ++attempt) {
+        const sim::Cell cell{pick_x(random), pick_y(random)};
+        if (inflated.occupied(cell)) continue;
+        const sim::Vec2 p = inflated.centre(cell);
         double nearest = std::numeric_limits<double>::infinity();
         for (const auto& q : placed) nearest = std::min(nearest, std::hypot(p.x - q.x, p.y - q.y));
         if (nearest < o.min_distance || (!placed.empty() && nearest > o.casting_distance)) continue;
-        if (!placed.empty() && !sim::connected(inflated, placed.front(), p)) continue;
+        if (placed.empty())
+            reachable = component(inflated, cell);
+        else if (!in_component(reachable, inflated, p))
+            continue;
         placed.push_back(p);
     }
+    if (placed.empty()) throw MapError("the map has no free cell the robot fits in");
     std::vector<ImportedWaypoint> out;
     for (std::size_t i = 0; i < placed.size(); ++i) {
         const sim::Vec2 w = frame.to_world(placed[i].x / frame.resolution, placed[i].y / frame.resolution);
@@ -177,21 +209,28 @@ struct Connection {
     double distance;
 };
 
+// A roadmap's connections are create_prm's: waypoints within
+// connecting_distance with a free straight line, that line's length. Given
+// waypoints are all joined where a path exists, at its length (A* a pair).
 std::vector<Connection> connect(const sim::OccupancyGrid& inflated, const std::vector<sim::Vec2>& at,
                                 const std::optional<PrmOptions>& prm) {
     std::vector<Connection> out;
-    for (std::size_t i = 0; i < at.size(); ++i) {
-        const sim::DistanceField field(inflated, at[i]);
-        for (std::size_t j = 0; j < at.size(); ++j) {
-            if (i == j) continue;
-            const auto d = field.to(at[j]);
+    for (std::size_t i = 0; i < at.size(); ++i)
+        for (std::size_t j = i + 1; j < at.size(); ++j) {
+            std::optional<double> d;
+            if (!prm)
+                d = sim::shortest_length(inflated, at[i], at[j]);
+            else if (const double line = std::hypot(at[j].x - at[i].x, at[j].y - at[i].y);
+                     line <= prm->connecting_distance && line_of_sight(inflated, at[i], at[j]))
+                d = line;
             if (!d) continue;
-            if (prm && (std::hypot(at[j].x - at[i].x, at[j].y - at[i].y) > prm->connecting_distance ||
-                        !line_of_sight(inflated, at[i], at[j])))
-                continue;
-            out.push_back({i, j, std::round(*d * 10) / 10});
+            const double rounded = std::round(*d * 10) / 10;
+            out.push_back({i, j, rounded});
+            out.push_back({j, i, rounded});
         }
-    }
+    std::sort(out.begin(), out.end(), [](const Connection& a, const Connection& b) {
+        return std::pair(a.from, a.to) < std::pair(b.from, b.to);
+    });
     return out;
 }
 
@@ -285,9 +324,11 @@ json world_file(const std::string& name, const ImportOptions& o, const MapImage&
 }
 
 // Every waypoint named as PDDL allows, on the map, in free space the robot
-// fits in, and reachable from the first.
+// fits in, and reachable from the first (`reachable`: the cells it reaches,
+// found here when empty).
 void check_waypoints(const std::vector<ImportedWaypoint>& wps, const MapImage& map, const MapFrame& frame,
-                     const sim::OccupancyGrid& grid, const sim::OccupancyGrid& inflated) {
+                     const sim::OccupancyGrid& grid, const sim::OccupancyGrid& inflated,
+                     std::vector<std::uint8_t> reachable) {
     if (wps.empty()) throw MapError("no waypoints: give --waypoints or --prm N");
     for (std::size_t i = 0; i < wps.size(); ++i) {
         const auto& w = wps[i];
@@ -305,7 +346,8 @@ void check_waypoints(const std::vector<ImportedWaypoint>& wps, const MapImage& m
             throw MapError(where + ": in an " + (state == CellState::occupied ? "occupied" : "unknown") +
                            " cell");
         if (inflated.occupied(g)) throw MapError(where + ": too close to an obstacle for the robot");
-        if (i > 0 && !sim::connected(inflated, frame.to_grid(wps[0].x, wps[0].y), g))
+        if (i == 0 && reachable.empty()) reachable = component(inflated, inflated.cell(g));
+        if (!in_component(reachable, inflated, g))
             throw MapError(where + ": no free path joins it to " + wps[0].name);
     }
 }
@@ -360,10 +402,11 @@ ImportSummary import_world(const ImportOptions& o, const fs::path& out) {
     const sim::OccupancyGrid inflated =
         grid.inflated(navigation.robot.footprint_radius + navigation.clearance);
 
+    std::vector<std::uint8_t> reachable;  // from the first waypoint, when the roadmap has found it
     std::vector<ImportedWaypoint> wps = o.waypoints ? read_waypoints(*o.waypoints)
-                                        : o.prm     ? generate_prm(inflated, frame, *o.prm)
+                                        : o.prm     ? generate_prm(inflated, frame, *o.prm, reachable)
                                                     : std::vector<ImportedWaypoint>{};
-    check_waypoints(wps, map, frame, grid, inflated);
+    check_waypoints(wps, map, frame, grid, inflated, std::move(reachable));
     std::vector<sim::Vec2> at;
     for (const auto& w : wps) at.push_back(frame.to_grid(w.x, w.y));
     const auto connections = connect(inflated, at, o.prm && !o.waypoints ? o.prm : std::nullopt);
