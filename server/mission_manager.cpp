@@ -35,7 +35,7 @@ private:
 struct MissionManager::Job {
     std::string id;
     mission::MissionSpec spec;
-    const WorldEntry* world = nullptr;
+    std::shared_ptr<const WorldEntry> world;   // held: an uploaded world may be removed meanwhile
     std::unique_ptr<StoreSink> sink;           // declared first: outlives the run
     std::unique_ptr<mission::MissionRun> run;  // built by the worker; guarded by mutex_
     std::stop_source stop;
@@ -70,26 +70,39 @@ MissionManager::MissionManager(MissionStore& store, const WorldCatalog& worlds, 
 
 MissionManager::~MissionManager() { shutdown(); }
 
-const WorldEntry& MissionManager::world_of(const mission::MissionSpec& spec) const {
-    const WorldEntry* world = worlds_.find(spec.world);
+std::shared_ptr<const WorldEntry> MissionManager::world_of(const mission::MissionSpec& spec) const {
+    auto world = worlds_.find(spec.world);
     if (!world) {
         std::string known;
-        for (const auto* w : worlds_.all()) known += (known.empty() ? "" : ", ") + w->name;
+        for (const auto& w : worlds_.all()) known += (known.empty() ? "" : ", ") + w->name;
         throw mission::SpecError(
             "world", "unknown world '" + spec.world + "' (known: " + (known.empty() ? "none" : known) + ")");
     }
-    return *world;
+    return world;
 }
 
 std::shared_ptr<MissionManager::Job> MissionManager::make_job(const std::string& id,
                                                               const mission::MissionSpec& spec,
-                                                              const WorldEntry& world) {
+                                                              std::shared_ptr<const WorldEntry> world) {
     auto job = std::make_shared<Job>();
     job->id = id;
     job->spec = spec;
-    job->world = &world;
+    job->world = std::move(world);
     job->sink = std::make_unique<StoreSink>(*this, id);
     return job;
+}
+
+bool MissionManager::uses_world(const std::string& world) const {
+    std::lock_guard lock(mutex_);
+    for (const auto& [id, job] : jobs_)
+        if (job->world->name == world) return true;
+    return false;
+}
+
+void MissionManager::forget_world(const std::string& world) {
+    std::lock_guard lock(models_mutex_);
+    models_.erase(world);
+    geometries_.erase(world);
 }
 
 std::shared_ptr<const pddl::Model> MissionManager::world_model(const WorldEntry& world) {
@@ -162,9 +175,9 @@ MissionRecord MissionManager::submit(const nlohmann::json& body) {
         throw mission::SpecError("planner.command",
                                  "external planner commands are off on this server "
                                  "(start it with --allow-planner-command)");
-    const WorldEntry& world = world_of(spec);
-    check_model(spec, world);
-    check_world_fit(spec, world);
+    const std::shared_ptr<const WorldEntry> world = world_of(spec);
+    check_model(spec, *world);
+    check_world_fit(spec, *world);
     if (const Disk d = disk(); d.free_bytes < options_.min_free_disk_bytes)
         throw DiskFull("the data disk has " + std::to_string(d.free_bytes >> 20) +
                        " MiB free, less than the " + std::to_string(options_.min_free_disk_bytes >> 20) +
@@ -174,7 +187,7 @@ MissionRecord MissionManager::submit(const nlohmann::json& body) {
         if (stopping_) throw QueueFull(5);
         if (queue_.size() >= options_.queue_capacity) throw QueueFull(2);
     }
-    MissionRecord record = store_.create(world.name, mission::to_json(spec));
+    MissionRecord record = store_.create(world->name, mission::to_json(spec));
     std::shared_ptr<Job> job = make_job(record.id, spec, world);
     {
         std::lock_guard lock(mutex_);

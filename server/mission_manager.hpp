@@ -110,13 +110,18 @@ public:
 
     MissionStore& store() { return store_; }
     const WorldCatalog& worlds() const { return worlds_; }
+    // Whether a queued or running mission is in `world` (an uploaded world
+    // may not be removed then).
+    bool uses_world(const std::string& world) const;
+    // Forgets what was read of a world that was removed: its model and map.
+    void forget_world(const std::string& world);
 
 private:
     struct Job;
     class StoreSink;
     std::shared_ptr<Job> make_job(const std::string& id, const mission::MissionSpec& spec,
-                                  const WorldEntry& world);
-    const WorldEntry& world_of(const mission::MissionSpec& spec) const;
+                                  std::shared_ptr<const WorldEntry> world);
+    std::shared_ptr<const WorldEntry> world_of(const mission::MissionSpec& spec) const;
     // A world's PDDL, parsed once, to check the goals of specs against; null
     // when the world has none.
     std::shared_ptr<const pddl::Model> world_model(const WorldEntry& world);

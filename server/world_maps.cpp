@@ -26,4 +26,9 @@ std::string WorldMaps::png(const WorldEntry& world) {
     return cache_[world.name] = bytes.str();
 }
 
+void WorldMaps::forget(const std::string& world) {
+    std::lock_guard lock(mutex_);
+    cache_.erase(world);
+}
+
 }  // namespace plansim::server

@@ -17,6 +17,8 @@ public:
     // The PNG bytes; throws std::runtime_error when the world has no geometry
     // to slice (a purely symbolic world) or its meshes cannot be read.
     std::string png(const WorldEntry& world);
+    // Drops the image of a world that was removed (a new upload may take its name).
+    void forget(const std::string& world);
 
 private:
     std::mutex mutex_;

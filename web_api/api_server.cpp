@@ -76,7 +76,7 @@ struct ApiServer::Impl {
     RouteContext ctx;
     Router router{http};
 
-    Impl(ApiOptions opts, const server::WorldCatalog& worlds, server::MissionManager& missions)
+    Impl(ApiOptions opts, server::WorldCatalog& worlds, server::MissionManager& missions)
         : options(std::move(opts)),
           http(connection_limits(options), options.http_threads + options.max_streams),
           ctx{options, worlds, missions, stopping} {
@@ -84,6 +84,7 @@ struct ApiServer::Impl {
         guard();
         add_service_routes(router, ctx);
         add_planning_routes(router, ctx);
+        add_world_routes(router, ctx);
         add_mission_routes(router, ctx);
     }
 
@@ -180,8 +181,7 @@ struct ApiServer::Impl {
     }
 };
 
-ApiServer::ApiServer(ApiOptions options, const server::WorldCatalog& worlds,
-                     server::MissionManager& missions) {
+ApiServer::ApiServer(ApiOptions options, server::WorldCatalog& worlds, server::MissionManager& missions) {
     if (!is_loopback(options.host) && options.token.empty())
         throw std::invalid_argument("binding " + options.host +
                                     " (not loopback) needs a token (--token or PLANSIM_TOKEN)");

@@ -40,7 +40,7 @@ bool is_loopback(const std::string& host);
 class ApiServer {
 public:
     // Throws std::invalid_argument when a non-loopback host has no token.
-    ApiServer(ApiOptions options, const server::WorldCatalog& worlds, server::MissionManager& missions);
+    ApiServer(ApiOptions options, server::WorldCatalog& worlds, server::MissionManager& missions);
     ~ApiServer();
 
     // Binds the socket (throws std::runtime_error when it cannot); returns the port.

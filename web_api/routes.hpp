@@ -31,12 +31,12 @@ private:
 
 // What every route group may read: the options and the shutdown flag.
 struct RouteContext {
-    RouteContext(const ApiOptions& o, const server::WorldCatalog& w, server::MissionManager& m,
+    RouteContext(const ApiOptions& o, server::WorldCatalog& w, server::MissionManager& m,
                  std::atomic<bool>& s)
         : options(o), worlds(w), missions(m), stopping(s) {}
 
     const ApiOptions& options;
-    const server::WorldCatalog& worlds;
+    server::WorldCatalog& worlds;
     server::MissionManager& missions;
     std::atomic<bool>& stopping;
     server::WorldMaps maps;
@@ -46,8 +46,11 @@ struct RouteContext {
 
 // GET /health, GET /openapi.json
 void add_service_routes(Router& router, RouteContext& ctx);
-// POST /plan, POST /validate, GET /worlds, /worlds/{world}, /worlds/{world}/map.png
+// POST /plan, POST /validate
 void add_planning_routes(Router& router, RouteContext& ctx);
+// GET /worlds, /worlds/{world}, /worlds/{world}/map.png; POST /worlds (a ROS
+// map uploaded and imported), DELETE /worlds/{world}
+void add_world_routes(Router& router, RouteContext& ctx);
 // /missions and everything under it
 void add_mission_routes(Router& router, RouteContext& ctx);
 

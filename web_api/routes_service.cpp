@@ -68,27 +68,6 @@ void add_planning_routes(Router& router, RouteContext& ctx) {
     router.post("/validate", [&ctx](const httplib::Request& req, httplib::Response& res) {
         send_json(res, 200, validate_endpoint(json_body(req), ctx.options.planning));
     });
-    router.get("/worlds", [&ctx](const httplib::Request&, httplib::Response& res) {
-        nlohmann::json list = nlohmann::json::array();
-        for (const auto* w : ctx.worlds.all()) list.push_back(server::WorldCatalog::summary(*w));
-        send_json(res, 200, {{"worlds", list}});
-    });
-    router.get(R"(/worlds/([^/]+))", [&ctx](const httplib::Request& req, httplib::Response& res) {
-        const auto* w = ctx.worlds.find(req.matches[1]);
-        if (!w) throw ApiError::not_found("world '" + std::string(req.matches[1]) + "'");
-        send_json(res, 200, server::WorldCatalog::details(*w));
-    });
-    router.get(R"(/worlds/([^/]+)/map\.png)", [&ctx](const httplib::Request& req, httplib::Response& res) {
-        const auto* w = ctx.worlds.find(req.matches[1]);
-        if (!w) throw ApiError::not_found("world '" + std::string(req.matches[1]) + "'");
-        std::string png;
-        try {
-            png = ctx.maps.png(*w);
-        } catch (const std::exception& e) {
-            throw ApiError(404, "not_found", "no map of world '" + w->name + "': " + e.what());
-        }
-        res.set_content(png, "image/png");
-    });
 }
 
 }  // namespace plansim::web_api

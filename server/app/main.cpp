@@ -56,11 +56,12 @@ int main(int argc, char** argv) {
     raise_file_limit(config.api.connections.max_connections);
 
     try {
-        server::WorldCatalog worlds(config.worlds_dirs);
+        // Worlds uploaded over HTTP live beside the missions, under --data.
+        server::WorldCatalog worlds(config.worlds_dirs, config.data_dir / "worlds");
         server::MissionStore store(config.data_dir);
         spdlog::info("data in {}", config.data_dir.string());
         std::string names;
-        for (const auto* w : worlds.all()) names += (names.empty() ? "" : ", ") + w->name;
+        for (const auto& w : worlds.all()) names += (names.empty() ? "" : ", ") + w->name;
         spdlog::info("worlds: {}", names.empty() ? "none" : names);
         server::MissionManager missions(store, worlds, server::manager_options(config));
         web_api::ApiServer api(config.api, worlds, missions);
