@@ -112,8 +112,11 @@ TEST(HttpConnections, ConnectionCapsAre503AndFreedOnClose) {
           std::vector<std::string>{"--max-connections", "4"}}) {
         ServerProcess s("conn_caps", flags);
         std::vector<std::unique_ptr<RawClient>> held;
-        for (int i = 0; i < 4; ++i) held.push_back(std::make_unique<RawClient>(s.port()));
-        std::this_thread::sleep_for(300ms);  // accepted and counted
+        for (int i = 0; i < 4; ++i) {  // each answered once, so it is surely accepted and counted
+            held.push_back(std::make_unique<RawClient>(s.port()));
+            held.back()->send("GET /health HTTP/1.1\r\nHost: x\r\n\r\n");
+            ASSERT_EQ(held.back()->read(1s).rfind("HTTP/1.1 200", 0), 0u) << flags[0] << " " << i;
+        }
         RawClient over(s.port());
         over.send("GET /health HTTP/1.1\r\nHost: x\r\n\r\n");
         const std::string refused = over.read(2s);
@@ -121,8 +124,12 @@ TEST(HttpConnections, ConnectionCapsAre503AndFreedOnClose) {
         EXPECT_EQ(body_of(refused)["error"]["code"], "too_many_connections") << refused;
         EXPECT_NE(refused.find("Retry-After: 1"), std::string::npos);
         held.clear();
-        std::this_thread::sleep_for(300ms);
-        EXPECT_EQ(s.get("/health").status, 200) << flags[0];
+        int status = 0;
+        for (int i = 0; i < 50 && status != 200; ++i) {  // the closes are seen within moments
+            std::this_thread::sleep_for(100ms);
+            status = s.get("/health").status;
+        }
+        EXPECT_EQ(status, 200) << flags[0];
     }
 }
 
