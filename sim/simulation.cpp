@@ -208,6 +208,8 @@ double Simulation::snr_db_at(const std::string& waypoint) const {
     for (auto it = active_.rbegin(); it != active_.rend(); ++it)
         if (it->spec.type == FaultType::noise && noisy_waypoint(it->spec, world_->spec()) == waypoint)
             return it->spec.snr_db;
+    for (const RoomSpec& room : world_->spec().rooms)
+        if (room.waypoint == waypoint && room.snr_db) return *room.snr_db;
     return options_.quiet_snr_db;
 }
 

@@ -265,7 +265,7 @@ std::vector<ImportedRoom> default_rooms(const std::vector<ImportedWaypoint>& wps
     std::vector<ImportedRoom> rooms;
     for (std::size_t i = 1; i < wps.size(); ++i)  // the start is where kenny waits, not a place to notify
         rooms.push_back({"room_" + wps[i].name, wps[i].name, wps[i].name, wps[i].x - 1, wps[i].y - 1,
-                         wps[i].x + 1, wps[i].y + 1});
+                         wps[i].x + 1, wps[i].y + 1, std::nullopt});
     return rooms;
 }
 
@@ -312,6 +312,8 @@ json world_file(const std::string& name, const ImportOptions& o, const MapImage&
                               {"waypoint", r.waypoint},
                               {"min", {r.min_x, r.min_y}},
                               {"max", {r.max_x, r.max_y}}});
+    for (std::size_t i = 0; i < rooms.size(); ++i)
+        if (rooms[i].snr_db) j["rooms"][i]["snr_db"] = *rooms[i].snr_db;
     j["cameras"] = cameras(free_corners);
     j["domain"] = "domain.pddl";
     j["problem"] = "problem.pddl";
@@ -383,9 +385,11 @@ std::vector<ImportedRoom> read_rooms(const fs::path& path) {
             const auto& r = doc[i];
             rooms.push_back({r.at("name"), r.value("label", r.at("name").get<std::string>()),
                              r.at("waypoint"), r.at("min").at(0), r.at("min").at(1), r.at("max").at(0),
-                             r.at("max").at(1)});
+                             r.at("max").at(1), std::nullopt});
+            if (r.contains("snr_db")) rooms.back().snr_db = r.at("snr_db").get<double>();
         } catch (const nlohmann::json::exception&) {
-            throw MapError(at + ": a room needs name, waypoint, min [x, y] and max [x, y]");
+            throw MapError(at +
+                           ": a room needs name, waypoint, min [x, y] and max [x, y] (and snr_db a number)");
         }
         if (rooms.back().min_x >= rooms.back().max_x || rooms.back().min_y >= rooms.back().max_y)
             throw MapError(at + ": min must lie below max");

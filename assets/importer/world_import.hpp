@@ -38,9 +38,10 @@ struct PrmOptions {
 struct ImportedRoom {
     std::string name, label, waypoint;
     double min_x, min_y, max_x, max_y;
+    std::optional<double> snr_db;  // the room's noise for speech there; none: quiet
 };
 
-// Rooms as JSON: [{"name", "label"?, "waypoint", "min": [x, y], "max": [x, y]}].
+// Rooms as JSON: [{"name", "label"?, "waypoint", "min": [x, y], "max": [x, y], "snr_db"?}].
 std::vector<ImportedRoom> read_rooms(const std::filesystem::path& file);
 
 struct ImportOptions {

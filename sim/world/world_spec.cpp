@@ -140,13 +140,15 @@ void read_places(const Reader& r, WorldSpec& w) {
     r.each("rooms", false, [&](const Reader& m) {
         RoomSpec room{m.string("name"),     m.string_or("label", m.string("name")),
                       m.string("waypoint"), m.string_or("door", ""),
-                      m.vec2("min"),        m.vec2("max")};
+                      m.vec2("min"),        m.vec2("max"),
+                      std::nullopt};
         if (!waypoints.count(room.waypoint))
             m.fail_at(m.field_path("waypoint"), "no waypoint '" + room.waypoint + "'");
         if (!room.door.empty() && !doors.count(room.door))
             m.fail_at(m.field_path("door"), "no door '" + room.door + "'");
         if (room.min.x >= room.max.x || room.min.y >= room.max.y)
             m.fail_at(m.field_path("max"), "must exceed min");
+        if (m.has("snr_db")) room.snr_db = m.number("snr_db");
         w.rooms.push_back(std::move(room));
     });
     require_unique(r, "rooms", w.rooms);

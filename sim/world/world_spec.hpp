@@ -6,6 +6,7 @@
 #include <array>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -43,6 +44,7 @@ struct DoorSpec {
 struct RoomSpec {
     std::string name, label, waypoint, door;
     Vec2 min, max;
+    std::optional<double> snr_db;  // how loud the room is to a speaker there; none: quiet
 };
 
 // A named stretch of corridor between two waypoints' routes, which a

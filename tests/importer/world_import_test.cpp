@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -285,6 +286,11 @@ TEST(WorldImport, TheExamReminderRunsOnAnImportedMapWithVideo) {
     std::ofstream(dir / "waypoints.yaml")
         << "wp0: [0.5, 0.5, 0.0]\nwp1: [1.5, 1.5, 0.0]\nwp2: [5.0, 0.5, 1.57]\n";
     o.waypoints = dir / "waypoints.yaml";
+    // A room of its own for each: the first is loud (12 dB), the second quiet.
+    std::ofstream(dir / "rooms.json") << R"json([
+        {"name": "office", "waypoint": "wp1", "min": [0.5, 0.5], "max": [2.5, 2.5], "snr_db": 12},
+        {"name": "lab", "label": "The lab", "waypoint": "wp2", "min": [4.0, -0.5], "max": [6.0, 1.5]}])json";
+    o.rooms = dir / "rooms.json";
     import_world(o, dir / "worlds/lab");
     mission::testing::RecordingSink sink;
     mission::MissionRun run(
@@ -295,6 +301,14 @@ TEST(WorldImport, TheExamReminderRunsOnAnImportedMapWithVideo) {
     bool video = false;
     for (const auto& a : run.artifacts()) video |= a.kind == "video" && fs::file_size(a.path) > 10000;
     EXPECT_TRUE(video);
+    // Each notification was spoken into its room's noise.
+    std::map<std::string, double> snr;
+    for (const auto& e : sink.of_type("action_achieved"))
+        if (e.data.contains("details") && e.data["details"].contains("snr_db"))
+            snr[e.data["action"].get<std::string>().find("wp1") != std::string::npos ? "wp1" : "wp2"] =
+                e.data["details"]["snr_db"].get<double>();
+    EXPECT_EQ(snr["wp1"], 12.0);
+    EXPECT_EQ(snr["wp2"], 30.0);  // a quiet room
 }
 
 }  // namespace
