@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "assets/generator/exam_reminder.hpp"
 #include "assets/generator/scene_export.hpp"
 
 namespace {
@@ -248,11 +249,7 @@ nlohmann::ordered_json world_file(const Layout& l) {
     });
     j["domain"] = "../../../pddl/exam_reminder/domain_distance.pddl";
     j["problem"] = "../../../pddl/exam_reminder/problem_distance.pddl";
-    j["controllers"] = {
-        {"goto_waypoint", {{"type", "navigate"}}},
-        {"notify_waypoint", {{"type", "speak"}, {"message", "The exam ends in {minutes} minutes."}}},
-        {"*", {{"type", "symbolic"}}}};
-    j["sensing"] = json::array({{{"predicate", "robot_at"}, {"from", "robot_pose"}, {"tolerance", 0.3}}});
+    plansim::assets::wire_exam_reminder(j);
     return j;
 }
 

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "assets/generator/exam_reminder.hpp"
 #include "assets/generator/scene_export.hpp"
 #include "sim/map/geodesic.hpp"
 #include "sim/map/occupancy_grid.hpp"
@@ -317,11 +318,7 @@ json world_file(const std::string& name, const ImportOptions& o, const MapImage&
     j["cameras"] = cameras(free_corners);
     j["domain"] = "domain.pddl";
     j["problem"] = "problem.pddl";
-    j["controllers"] = {
-        {"goto_waypoint", {{"type", "navigate"}}},
-        {"notify_waypoint", {{"type", "speak"}, {"message", "The exam ends in {minutes} minutes."}}},
-        {"*", {{"type", "symbolic"}}}};
-    j["sensing"] = json::array({{{"predicate", "robot_at"}, {"from", "robot_pose"}, {"tolerance", 0.3}}});
+    wire_exam_reminder(j);
     return j;
 }
 
