@@ -102,17 +102,20 @@ std::string field_of(const std::string& message, const std::string& image_file) 
     return "waypoints_yaml";
 }
 
-// The image's file name as the YAML gives it (a bare name: the upload is one folder).
-std::string image_file_of(const std::string& map_yaml) {
-    static const std::regex image_line(R"((?:^|\n)\s*image\s*:\s*["']?([^"'\r\n]+?)["']?\s*(?:\r?\n|$))");
-    std::smatch m;
-    if (!std::regex_search(map_yaml, m, image_line))
-        throw ApiError(422, "invalid_map", "map.yaml: image: missing", {{"field", "map_yaml"}});
-    const std::string name = m[1];
-    if (name.find('/') != std::string::npos || name.find('\\') != std::string::npos || name == ".." ||
-        name == ".")
+// The image's file name, as map_server's reader takes it from the YAML
+// written at `yaml`: a bare name, since the upload is one folder.
+std::string image_file_of(const fs::path& yaml) {
+    fs::path image;
+    try {
+        image = assets::read_map_yaml(yaml).image;
+    } catch (const assets::MapError& e) {
+        throw ApiError(422, "invalid_map", e.what(), {{"field", "map_yaml"}});
+    }
+    const std::string name = image.filename().string();
+    if (image.parent_path() != yaml.parent_path() || name == ".." || name == ".")
         throw ApiError(422, "invalid_map",
-                       "map.yaml: image: must be a file name, not a path ('" + name + "')",
+                       "map.yaml: image: must be a file name, not a path ('" +
+                           image.lexically_relative(yaml.parent_path()).string() + "')",
                        {{"field", "map_yaml"}});
     return name;
 }
@@ -123,7 +126,6 @@ json import_upload(RouteContext& ctx, const Upload& u) {
     if (ctx.worlds.find(u.name))
         throw ApiError::conflict("a world named '" + u.name +
                                  "' exists; DELETE it first (built-in ones stay)");
-    const std::string image_file = image_file_of(u.map_yaml);
     // The files land in a folder of their own, removed whatever happens.
     fs::create_directories(uploads);
     const fs::path inbox = uploads / (".upload-" + u.name);
@@ -134,6 +136,7 @@ json import_upload(RouteContext& ctx, const Upload& u) {
         ~Cleanup() { fs::remove_all(dir); }
     } cleanup{inbox};
     std::ofstream(inbox / "map.yaml") << u.map_yaml;
+    const std::string image_file = image_file_of(inbox / "map.yaml");
     std::ofstream(inbox / image_file, std::ios::binary) << u.image;
     assets::ImportOptions o;
     o.map_yaml = inbox / "map.yaml";
