@@ -20,7 +20,27 @@ void require_file(const std::filesystem::path& path, const char* what) {
                                  " not found (is pocketsphinx-en-us installed?)");
 }
 
-// The dictionary's words, alternative pronunciations ("two(2)") folded in.
+// What ps_set_jsgf_string does, without its leak: this pocketsphinx never
+// frees the parsed grammar.
+bool set_grammar(ps_decoder_t* decoder, const std::string& jsgf_text, const char* search) {
+    jsgf_t* jsgf = jsgf_parse_string(jsgf_text.c_str(), nullptr);
+    if (jsgf == nullptr) return false;
+    jsgf_rule_t* rule = jsgf_get_public_rule(jsgf);
+    fsg_model_t* fsg = rule == nullptr ? nullptr
+                                       : jsgf_build_fsg(jsgf, rule, ps_get_logmath(decoder),
+                                                        cmd_ln_float32_r(ps_get_config(decoder), "-lw"));
+    jsgf_grammar_free(jsgf);
+    if (fsg == nullptr) return false;
+    const bool ok = ps_set_fsg(decoder, search, fsg) == 0 && ps_set_search(decoder, search) == 0;
+    fsg_model_free(fsg);  // the search holds its own reference
+    return ok;
+}
+
+constexpr const char* kMain = "message";
+constexpr const char* kCheck = "check";
+
+}  // namespace
+
 std::set<std::string> dictionary_words(const std::filesystem::path& dict,
                                        const std::vector<std::string>& wanted) {
     const std::set<std::string> want(wanted.begin(), wanted.end());
@@ -33,24 +53,6 @@ std::set<std::string> dictionary_words(const std::filesystem::path& dict,
     }
     return found;
 }
-
-// What ps_set_jsgf_string does, without its leak: this pocketsphinx never
-// frees the parsed grammar.
-bool set_grammar(ps_decoder_t* decoder, const std::string& jsgf_text) {
-    jsgf_t* jsgf = jsgf_parse_string(jsgf_text.c_str(), nullptr);
-    if (jsgf == nullptr) return false;
-    jsgf_rule_t* rule = jsgf_get_public_rule(jsgf);
-    fsg_model_t* fsg = rule == nullptr ? nullptr
-                                       : jsgf_build_fsg(jsgf, rule, ps_get_logmath(decoder),
-                                                        cmd_ln_float32_r(ps_get_config(decoder), "-lw"));
-    jsgf_grammar_free(jsgf);
-    if (fsg == nullptr) return false;
-    const bool ok = ps_set_fsg(decoder, "message", fsg) == 0 && ps_set_search(decoder, "message") == 0;
-    fsg_model_free(fsg);  // the search holds its own reference
-    return ok;
-}
-
-}  // namespace
 
 Recognizer::Recognizer(const std::string& jsgf, const std::vector<std::string>& words,
                        RecognizerOptions options)
@@ -77,7 +79,7 @@ Recognizer::Recognizer(const std::string& jsgf, const std::vector<std::string>& 
     cmd_ln_free_r(config);  // the decoder holds its own reference
     if (decoder_ == nullptr)
         throw std::runtime_error("recognizer: pocketsphinx did not start; see " + options_.log_file.string());
-    if (!set_grammar(decoder_, jsgf)) {
+    if (!set_grammar(decoder_, jsgf, kMain)) {
         ps_free(decoder_);
         throw std::runtime_error("recognizer: pocketsphinx rejected the grammar; see " +
                                  options_.log_file.string());
@@ -87,10 +89,30 @@ Recognizer::Recognizer(const std::string& jsgf, const std::vector<std::string>& 
 Recognizer::~Recognizer() { ps_free(decoder_); }
 
 Transcript Recognizer::recognize(const Audio& audio) {
+    std::lock_guard guard(lock_);
+    return decode(audio);
+}
+
+Transcript Recognizer::recognize(const Audio& audio, const std::string& jsgf) {
+    std::lock_guard guard(lock_);
+    if (!set_grammar(decoder_, jsgf, kCheck))
+        throw std::invalid_argument("recognizer: pocketsphinx rejected the grammar; see " +
+                                    options_.log_file.string());
+    Transcript t;
+    try {
+        t = decode(audio);
+    } catch (...) {
+        ps_set_search(decoder_, kMain);
+        throw;
+    }
+    ps_set_search(decoder_, kMain);
+    return t;
+}
+
+Transcript Recognizer::decode(const Audio& audio) {
     if (audio.sample_rate != sample_rate)
         throw std::invalid_argument("recognizer: audio at " + std::to_string(audio.sample_rate) +
                                     " Hz, needs " + std::to_string(sample_rate) + " Hz");
-    std::lock_guard guard(lock_);
     const auto start = std::chrono::steady_clock::now();
     // The whole utterance in one call (full_utt): the model's batch cepstral
     // mean normalisation then uses this utterance's own mean. Fed block by
@@ -106,6 +128,15 @@ Transcript Recognizer::recognize(const Audio& audio) {
     if (hyp != nullptr) transcript.text = hyp;
     transcript.confidence =
         hyp != nullptr ? logmath_exp(ps_get_logmath(decoder_), ps_get_prob(decoder_)) : 0.0;
+    const double frame_s = 1.0 / cmd_ln_int32_r(ps_get_config(decoder_), "-frate");
+    for (ps_seg_t* seg = hyp ? ps_seg_iter(decoder_) : nullptr; seg != nullptr; seg = ps_seg_next(seg)) {
+        std::string word = ps_seg_word(seg);
+        word = word.substr(0, word.find('('));  // "two(2)": an alternative pronunciation
+        if (word.empty() || word.front() == '<' || word.front() == '[') continue;  // <s>, <sil>, [NOISE]
+        int first = 0, last = 0;
+        ps_seg_frames(seg, &first, &last);
+        transcript.words.push_back({word, first * frame_s, (last + 1) * frame_s});
+    }
     transcript.decode_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return transcript;

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -21,11 +22,18 @@ struct ps_decoder_s;
 
 namespace plansim::speech {
 
+// A word of the hypothesis and when it was heard, in seconds from the start.
+struct WordTiming {
+    std::string word;
+    double start_s = 0, end_s = 0;
+};
+
 struct Transcript {
-    std::string text;         // the words heard, lower case; empty when nothing was
-    double confidence = 0.0;  // posterior probability of the hypothesis, 0..1
-    int score = 0;            // pocketsphinx's path score (log domain)
-    double decode_ms = 0.0;   // wall-clock time of the decoding
+    std::string text;               // the words heard, lower case; empty when nothing was
+    double confidence = 0.0;        // posterior probability of the hypothesis, 0..1
+    int score = 0;                  // pocketsphinx's path score (log domain)
+    double decode_ms = 0.0;         // wall-clock time of the decoding
+    std::vector<WordTiming> words;  // the words heard, silences and fillers left out
 };
 
 struct RecognizerOptions {
@@ -34,6 +42,12 @@ struct RecognizerOptions {
     // pocketsphinx's log; empty: a per-process file in the temporary directory.
     std::filesystem::path log_file;
 };
+
+// Those of `wanted` that a pocketsphinx dictionary has (alternative
+// pronunciations, "two(2)", folded in), so that a grammar can leave out what
+// the recogniser cannot hear.
+std::set<std::string> dictionary_words(const std::filesystem::path& dictionary,
+                                       const std::vector<std::string>& wanted);
 
 class Recognizer {
 public:
@@ -51,10 +65,17 @@ public:
     // audio must be 16 kHz mono. Throws std::invalid_argument otherwise and
     // std::runtime_error when the decoder fails.
     Transcript recognize(const Audio& audio);
+    // The same audio heard with another grammar, e.g. one reading's
+    // alternatives, to weigh it against them (path scores of one audio are
+    // comparable); the recogniser's own grammar stays. Throws
+    // std::invalid_argument when pocketsphinx rejects the grammar.
+    Transcript recognize(const Audio& audio, const std::string& jsgf);
 
     const std::filesystem::path& log_file() const { return options_.log_file; }
 
 private:
+    Transcript decode(const Audio& audio);  // lock_ held
+
     RecognizerOptions options_;
     ps_decoder_s* decoder_ = nullptr;
     std::mutex lock_;

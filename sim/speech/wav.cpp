@@ -5,6 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace plansim::speech {
 namespace {
@@ -25,6 +26,9 @@ std::uint16_t get_u16(const unsigned char* p) { return static_cast<std::uint16_t
 
 [[noreturn]] void bad_wav(const std::filesystem::path& path, const std::string& why) {
     throw std::runtime_error(path.string() + ": " + why);
+}
+[[noreturn]] void bad_wav(const std::string& name, const std::string& why) {
+    throw std::runtime_error(name + ": " + why);
 }
 
 }  // namespace
@@ -53,35 +57,45 @@ void write_wav(const std::filesystem::path& path, const Audio& audio) {
 Audio read_wav(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) bad_wav(path, "cannot open for reading");
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return parse_wav(bytes, path.string());
+}
+
+Audio parse_wav(std::string_view bytes, const std::string& name) {
     const auto* p = reinterpret_cast<const unsigned char*>(bytes.data());
     if (bytes.size() < 12 || std::memcmp(p, "RIFF", 4) != 0 || std::memcmp(p + 8, "WAVE", 4) != 0)
-        bad_wav(path, "not a RIFF/WAVE file");
+        bad_wav(name, "not a RIFF/WAVE file");
     Audio audio;
-    bool have_format = false;
+    int channels = 0;
     std::size_t at = 12;
     while (at + 8 <= bytes.size()) {
-        const std::string id(bytes, at, 4);
+        const std::string id(bytes.substr(at, 4));
         const std::uint32_t size = get_u32(p + at + 4);
         const std::size_t body = at + 8;
-        if (body + size > bytes.size()) bad_wav(path, "chunk '" + id + "' runs past the end of the file");
+        if (body + size > bytes.size()) bad_wav(name, "chunk '" + id + "' runs past the end of the file");
         if (id == "fmt ") {
-            if (size < 16) bad_wav(path, "format chunk too short");
-            if (get_u16(p + body) != 1) bad_wav(path, "not PCM");
-            if (get_u16(p + body + 2) != 1) bad_wav(path, "not mono");
-            if (get_u16(p + body + 14) != 16) bad_wav(path, "not 16 bits per sample");
+            if (size < 16) bad_wav(name, "format chunk too short");
+            if (get_u16(p + body) != 1) bad_wav(name, "not PCM");
+            channels = get_u16(p + body + 2);
+            if (channels != 1 && channels != 2) bad_wav(name, "not mono or stereo");
+            if (get_u16(p + body + 14) != 16) bad_wav(name, "not 16 bits per sample");
             audio.sample_rate = static_cast<int>(get_u32(p + body + 4));
-            have_format = true;
+            if (audio.sample_rate <= 0) bad_wav(name, "no sample rate");
         } else if (id == "data") {
-            if (!have_format) bad_wav(path, "data chunk before the format chunk");
-            audio.samples.resize(size / 2);
-            for (std::size_t i = 0; i < audio.samples.size(); ++i)
-                audio.samples[i] = static_cast<std::int16_t>(get_u16(p + body + 2 * i));
+            if (channels == 0) bad_wav(name, "data chunk before the format chunk");
+            // Stereo is heard as one microphone: the channels' mean.
+            audio.samples.resize(size / (2 * channels));
+            for (std::size_t i = 0; i < audio.samples.size(); ++i) {
+                int sum = 0;
+                for (int c = 0; c < channels; ++c)
+                    sum += static_cast<std::int16_t>(get_u16(p + body + 2 * (channels * i + c)));
+                audio.samples[i] = static_cast<std::int16_t>(sum / channels);
+            }
             return audio;
         }
         at = body + size + (size & 1);  // chunks are padded to an even size
     }
-    bad_wav(path, "no data chunk");
+    bad_wav(name, "no data chunk");
 }
 
 }  // namespace plansim::speech
