@@ -3,15 +3,17 @@
 ;; wp0 lobby (0, 0), wp1 (8, 6), wp2 (20, 6), wp3 (28, -4), wp4 (14, -10),
 ;; wp5 (-6, -8); corridors run along the axes, so a distance is the sum of the
 ;; coordinate differences. kenny drives at 0.2 m/s (a TurtleBot3 Burger tops
-;; out at 0.22 m/s).
+;; out at 0.22 m/s). His dock (-3.2, 0) is in the lobby, reached from wp0 only:
+;; no goal names it unless a mission sends him home.
 (define (problem exam_reminder_distance_five_rooms)
   (:domain exam_reminder_distance)
   (:objects
-    wp0 wp1 wp2 wp3 wp4 wp5 - waypoint
+    dock wp0 wp1 wp2 wp3 wp4 wp5 - waypoint
     kenny - robot)
   (:init
     (robot_at kenny wp0)
     (= (speed kenny) 0.2)
+    (connected dock wp0) (connected wp0 dock) (= (distance dock wp0) 3.2) (= (distance wp0 dock) 3.2)
     (connected wp0 wp1) (connected wp0 wp2) (connected wp0 wp3) (connected wp0 wp4) (connected wp0 wp5)
     (connected wp1 wp0) (connected wp1 wp2) (connected wp1 wp3) (connected wp1 wp4) (connected wp1 wp5)
     (connected wp2 wp0) (connected wp2 wp1) (connected wp2 wp3) (connected wp2 wp4) (connected wp2 wp5)

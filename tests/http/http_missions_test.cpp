@@ -59,7 +59,7 @@ TEST(HttpRunningMission, KnowledgeBaseServicesFaultsQueueAndCancel) {
     EXPECT_TRUE(op["durative"]);
     EXPECT_EQ(op["parameters"].size(), 3u);
     EXPECT_EQ(kb(s, a, "operators/fly").status, 404);
-    EXPECT_EQ(kb(s, a, "instances?type=waypoint").json()["instances"].size(), 6u);
+    EXPECT_EQ(kb(s, a, "instances?type=waypoint").json()["instances"].size(), 7u);  // the dock and wp0..wp5
     EXPECT_EQ(kb(s, a, "propositions?predicate=robot_at").json()["propositions"],
               json::array({"(robot_at kenny wp0)"}));
     EXPECT_EQ(kb(s, a, "fluents").status, 200);
