@@ -60,8 +60,29 @@ std::vector<std::size_t> GoalLedger::pending() const {
     return out;
 }
 
+// Achieved once counts: a drive's "robot_at" stops holding when the robot
+// moves on, and what waited for it must not wait again.
+bool GoalLedger::settled(const std::string& text) const {
+    auto it = std::find_if(goals_.begin(), goals_.end(), [&](const GoalRecord& g) { return g.text == text; });
+    return it == goals_.end() || it->achieved_at || it->status == GoalStatus::dropped;
+}
+
+bool GoalLedger::held(const GoalRecord& g) const {
+    return g.status == GoalStatus::pending &&
+           std::any_of(order_.begin(), order_.end(),
+                       [&](const auto& edge) { return edge.second == g.text && !settled(edge.first); });
+}
+
+std::vector<std::size_t> GoalLedger::held_by_order() const {
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < goals_.size(); ++i)
+        if (held(goals_[i])) out.push_back(i);
+    return out;
+}
+
 bool GoalLedger::only_deferred_pending() const {
-    const std::vector<std::size_t> open = pending();
+    std::vector<std::size_t> open = pending();
+    std::erase_if(open, [&](std::size_t i) { return held(goals_[i]); });
     return !open.empty() &&
            std::all_of(open.begin(), open.end(), [&](std::size_t i) { return goals_[i].deferred; });
 }
@@ -78,7 +99,7 @@ std::vector<pddl::Condition> GoalLedger::plan_goals() const {
     std::vector<pddl::Condition> out;
     for (const GoalRecord& g : goals_)
         if (g.status == GoalStatus::achieved ||
-            (g.status == GoalStatus::pending && (!g.deferred || only_deferred)))
+            (g.status == GoalStatus::pending && !held(g) && (!g.deferred || only_deferred)))
             out.push_back(g.goal);
     return out;
 }

@@ -11,6 +11,9 @@
 //     when it is the only goal left, the loop waits replan.retry_delay_s
 //     before it tries again, for the same reason;
 //   - after max_attempts failures it is dropped, naming the last failure.
+//   - a goal the mission orders after others ("visit room 1, then room 2")
+//     is held back until each of those has been achieved once or dropped:
+//     the planner never sees it early, so no plan can reach it first.
 // Goals are the knowledge base's: one posted or removed while the mission
 // runs joins or leaves the ledger.
 #pragma once
@@ -18,6 +21,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -51,11 +55,17 @@ public:
     void update(const std::vector<pddl::Condition>& goals, const std::vector<pddl::Condition>& open,
                 double now);
 
+    // (before, after) pairs of goal texts as to_pddl writes them.
+    void set_order(std::vector<std::pair<std::string, std::string>> order) { order_ = std::move(order); }
+
     // The goals to plan for: those achieved (a plan must keep them) and the
-    // pending ones, less the deferred ones while others are pending.
+    // pending ones, less those held by the order, and less the deferred ones
+    // while others are pending.
     std::vector<pddl::Condition> plan_goals() const;
     std::vector<std::size_t> pending() const;
-    // Every pending goal is deferred: none can wait behind another.
+    // Pending goals that wait for an earlier goal of the order.
+    std::vector<std::size_t> held_by_order() const;
+    // Every pending goal not held by the order is deferred: none can wait behind another.
     bool only_deferred_pending() const;
     // Dropped as unreachable: candidates to come back.
     std::vector<std::size_t> unreachable() const;
@@ -79,7 +89,11 @@ public:
     std::string dropped_summary() const;
 
 private:
+    bool held(const GoalRecord& g) const;
+    bool settled(const std::string& text) const;
+
     int max_attempts_;
+    std::vector<std::pair<std::string, std::string>> order_;
     EventLog& log_;
     std::vector<GoalRecord> goals_;
     std::vector<std::size_t> deferred_now_;  // deferred by the plan that is running

@@ -102,6 +102,7 @@ MissionRun::MissionRun(MissionSpec spec, std::filesystem::path world_dir, std::f
             } catch (const knowledge::KnowledgeError& e) {
                 throw SpecError("goals[" + std::to_string(i) + "]", e.what());
             }
+        ledger_.set_order(ordered_goals(model.goals));
     }
     if (world_.simulated) {
         simulated_ = std::make_unique<SimulatedWorld>(world_dir / "world.json", spec_.seed);
@@ -128,6 +129,25 @@ MissionRun::MissionRun(MissionSpec spec, std::filesystem::path world_dir, std::f
 
 MissionRun::~MissionRun() = default;
 
+// The spec's goal order in the ledger's words: each goal as the parser read it.
+std::vector<std::pair<std::string, std::string>> MissionRun::ordered_goals(
+    const std::vector<pddl::Condition>& goals) const {
+    auto text = [&](const std::string& goal) {
+        const auto at = std::find(spec_.goals.begin(), spec_.goals.end(), goal) - spec_.goals.begin();
+        return pddl::to_pddl(goals.at(static_cast<std::size_t>(at)));
+    };
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const auto& [before, after] : spec_.goal_order) out.emplace_back(text(before), text(after));
+    return out;
+}
+
+// The world's message, saying the minutes the mission asks for where it asks.
+SpeakOptions MissionRun::speak_options(const nlohmann::json& options, const std::string& field) const {
+    SpeakOptions out = parse_speak_options(options, field);
+    out.minutes_at = spec_.message_minutes;
+    return out;
+}
+
 void MissionRun::bind_controllers() {
     for (const std::string& op : kb_->operators()) {
         const ControllerConfig config = world_.controller_for(op);
@@ -142,7 +162,7 @@ void MissionRun::bind_controllers() {
                     *simulated_, kb_->domain(), parse_navigate_options(config.options, field));
             else if (config.type == "speak")
                 controllers_[op] = std::make_unique<SpeakController>(
-                    *simulated_, parse_speak_options(config.options, field), artifact_dir_,
+                    *simulated_, speak_options(config.options, field), artifact_dir_,
                     [this](const std::string& kind, const std::filesystem::path& path) {
                         std::lock_guard lock(records_mutex_);
                         artifacts_.push_back({kind, path, clock_.now()});
@@ -210,6 +230,8 @@ MissionOutcome MissionRun::run(std::stop_token stop) {
         apply_timed_literals(writer);
         if (!goals_left(writer, stop)) return settle(replans);
         if (ledger_.only_deferred_pending()) wait_before_retry(writer, stop);
+        std::vector<std::string> held;  // by text: the ledger may change before the plan ends
+        for (std::size_t i : ledger_.held_by_order()) held.push_back(ledger_.goals()[i].text);
         PlanAttempt attempt = make_plan(cause, ledger_.plan_goals(), cancel_planner_);
         if (stop.stop_requested())
             return finish(MissionStatus::cancelled, "cancelled while planning", replans);
@@ -233,6 +255,13 @@ MissionOutcome MissionRun::run(std::stop_token stop) {
             return finish(MissionStatus::failed, why, replans);
         count_failure(attempt, e);
         if (!goals_left(writer, stop)) return settle(replans);
+        if (e.end == Execution::End::goals_reached)
+            if (std::string next = release_held(held); !next.empty()) {
+                // The plan did its part of the mission's order: the next plan
+                // is for the goals it held back, which is no re-plan.
+                cause = next;
+                continue;
+            }
         const std::string why = e.end == Execution::End::failed ? e.reason
                                 : e.end == Execution::End::goals_reached
                                     ? "goals left out of the plan are still open"
@@ -247,6 +276,22 @@ MissionOutcome MissionRun::run(std::stop_token stop) {
         set_status(MissionStatus::replanning);
         log_.record(clock_.now(), "replan", {{"cause", why}, {"replan", replans}});
     }
+}
+
+std::string MissionRun::release_held(const std::vector<std::string>& held) {
+    std::vector<std::string> still;
+    for (std::size_t i : ledger_.held_by_order()) still.push_back(ledger_.goals()[i].text);
+    std::vector<std::string> released;
+    std::string words;
+    for (const std::string& g : held)
+        if (std::find(still.begin(), still.end(), g) == still.end()) {
+            released.push_back(g);
+            words += (words.empty() ? "" : " ") + g;
+        }
+    if (released.empty()) return "";
+    log_.record(clock_.now(), "goals_released",
+                {{"goals", released}, {"reason", "the goals before them are done"}});
+    return "next in the mission's order: " + words;
 }
 
 std::string MissionRun::forced_end() const {

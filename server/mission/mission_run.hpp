@@ -40,6 +40,8 @@
 
 namespace plansim::mission {
 
+struct SpeakOptions;
+
 struct Artifact {
     std::string kind;  // video | snapshot | audio | problem | plan | plan_graph | transcript
     std::filesystem::path path;
@@ -133,6 +135,9 @@ private:
     };
 
     void bind_controllers();
+    std::vector<std::pair<std::string, std::string>> ordered_goals(
+        const std::vector<pddl::Condition>& goals) const;
+    SpeakOptions speak_options(const nlohmann::json& options, const std::string& field) const;
     PlanAttempt make_plan(const std::string& cause, const std::vector<pddl::Condition>& goals,
                           const std::atomic<bool>& cancel);
     planner::PlanResult solve(const pddl::Problem& problem, const std::atomic<bool>& cancel) const;
@@ -156,6 +161,9 @@ private:
     void wait_before_retry(KnowledgeWriter& writer, std::stop_token stop);
     MissionOutcome settle(int replans);
     void publish_goals();
+    // Logs the goals the order held back during the plan that ended and no
+    // longer holds; returns the next plan's cause, or "" when none came free.
+    std::string release_held(const std::vector<std::string>& held);
     Execution execute(const PlanAttempt& attempt, KnowledgeWriter& writer, std::stop_token stop,
                       int& next_id);
     bool plan_still_valid(Dispatcher& dispatcher, KnowledgeWriter& writer, const pddl::Condition& goal);

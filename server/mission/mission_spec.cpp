@@ -1,6 +1,8 @@
 #include "server/mission/mission_spec.hpp"
 
+#include <algorithm>
 #include <array>
+#include <functional>
 
 namespace plansim::mission {
 namespace {
@@ -39,6 +41,79 @@ void read_goals(ObjectReader& r, MissionSpec& spec) {
         const std::string field = "goals[" + std::to_string(i) + "]";
         if (!g.is_string()) throw SpecError(field, "must be a string such as \"(notified wp1)\"");
         spec.goals.push_back(g.get<std::string>());
+    }
+}
+
+// Each later goal must wait for an earlier one the spec names, and no goal
+// may wait for itself.
+void check_goal_order(const MissionSpec& spec) {
+    if (!spec.goal_order.empty() && spec.goals.empty())
+        throw SpecError("goal_order", "orders the spec's goals: give goals too");
+    for (std::size_t i = 0; i < spec.goal_order.size(); ++i)
+        for (const std::string& g : {spec.goal_order[i].first, spec.goal_order[i].second})
+            if (!spec.goals.empty() && std::find(spec.goals.begin(), spec.goals.end(), g) == spec.goals.end())
+                throw SpecError("goal_order[" + std::to_string(i) + "]",
+                                g + " is not one of the spec's goals");
+    std::map<std::string, int> state;  // 0 new, 1 on the path, 2 done
+    std::function<void(const std::string&)> visit = [&](const std::string& g) {
+        state[g] = 1;
+        for (const auto& [before, after] : spec.goal_order) {
+            if (before != g) continue;
+            if (state[after] == 1) throw SpecError("goal_order", "the order has a cycle through " + after);
+            if (state[after] == 0) visit(after);
+        }
+        state[g] = 2;
+    };
+    for (const auto& [before, after] : spec.goal_order)
+        if (state[before] == 0) visit(before);
+}
+
+void read_goal_order(ObjectReader& r, MissionSpec& spec) {
+    const json* order = r.find("goal_order");
+    if (!order) return;
+    if (!order->is_array()) throw SpecError("goal_order", "must be a list of [before, after] goal pairs");
+    for (size_t i = 0; i < order->size(); ++i) {
+        const json& pair = (*order)[i];
+        if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_string())
+            throw SpecError("goal_order[" + std::to_string(i) + "]",
+                            "must be a pair of goals such as [\"(notified wp1)\", \"(notified wp2)\"]");
+        spec.goal_order.emplace_back(pair[0].get<std::string>(), pair[1].get<std::string>());
+    }
+    check_goal_order(spec);
+}
+
+void read_message(ObjectReader& r, MissionSpec& spec) {
+    const json* v = r.find("message");
+    if (!v) return;
+    ObjectReader message(*v, "message");
+    const json* minutes = message.find("minutes");
+    auto check = [](const json& n, const std::string& field) {
+        if (!n.is_number_integer() || n.get<int>() < 1 || n.get<int>() > 99)
+            throw SpecError(field, "must be a whole number of minutes from 1 to 99");
+        return n.get<int>();
+    };
+    if (minutes && minutes->is_object()) {
+        for (const auto& [waypoint, n] : minutes->items())
+            spec.message_minutes[waypoint] = check(n, "message.minutes." + waypoint);
+    } else if (minutes) {
+        spec.message_minutes["*"] = check(*minutes, "message.minutes");
+    }
+    message.finish();
+}
+
+void read_text(ObjectReader& r, MissionSpec& spec) {
+    spec.text = r.string("text");
+    if (spec.text) {
+        if (spec.text->find_first_not_of(" \t\r\n") == std::string::npos)
+            throw SpecError("text", "must say what the robot should do");
+        for (const char* other : {"goals", "goal_order", "message"})
+            if (r.has(other))
+                throw SpecError("text", std::string("a mission said in text makes its own ") + other +
+                                            ": give one or the other");
+    }
+    if (const json* from = r.find("from_text")) {
+        if (!from->is_object()) throw SpecError("from_text", "must be an object");
+        spec.from_text = *from;
     }
 }
 
@@ -111,7 +186,10 @@ MissionSpec parse_mission_spec(const nlohmann::json& body) try {
     if (spec.world.empty() || spec.world.find_first_of("/\\") != std::string::npos ||
         spec.world.front() == '.')
         throw SpecError("world", "must be the name of a world folder, not \"" + spec.world + "\"");
+    read_text(r, spec);
     read_goals(r, spec);
+    read_goal_order(r, spec);
+    read_message(r, spec);
     spec.domain = r.string("domain");
     spec.problem = r.string("problem");
     if (spec.domain.has_value() != spec.problem.has_value())
@@ -161,6 +239,17 @@ nlohmann::json to_json(const MissionSpec& spec) {
           {"snapshot_every_s", spec.render.snapshot_every_s}}},
         {"seed", spec.seed},
     };
+    if (!spec.goal_order.empty()) {
+        out["goal_order"] = json::array();
+        for (const auto& [before, after] : spec.goal_order) out["goal_order"].push_back({before, after});
+    }
+    if (!spec.message_minutes.empty()) {
+        json minutes = json::object();
+        for (const auto& [waypoint, n] : spec.message_minutes) minutes[waypoint] = n;
+        out["message"] = {{"minutes", minutes}};
+    }
+    if (spec.text) out["text"] = *spec.text;
+    if (spec.from_text) out["from_text"] = *spec.from_text;
     if (spec.planner_command) out["planner"]["command"] = *spec.planner_command;
     if (spec.domain) out["domain"] = *spec.domain;
     if (spec.problem) out["problem"] = *spec.problem;

@@ -5,10 +5,12 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -54,7 +56,19 @@ struct RenderSpec {
 
 struct MissionSpec {
     std::string world = "campus";
-    std::vector<std::string> goals;              // PDDL literals; replace the world problem's goals
+    std::vector<std::string> goals;  // PDDL literals; replace the world problem's goals
+    // (before, after) pairs of goals: the later one is planned for only once
+    // the earlier is achieved or dropped ("visit room 1, then room 2").
+    std::vector<std::pair<std::string, std::string>> goal_order;
+    // The minutes the robot's message says, by waypoint ("*": every other);
+    // none: the world's speak controller's own.
+    std::map<std::string, int> message_minutes;
+    // A mission said in English ("Remind rooms 1 and 3 ..."): the server reads
+    // it into goals, goal_order and message_minutes at submission
+    // (mission_text.hpp) and keeps how in `from_text`: the sentence, the
+    // goals in words, and for a spoken mission its transcript.
+    std::optional<std::string> text;
+    std::optional<nlohmann::json> from_text;
     std::optional<std::string> domain, problem;  // PDDL text; replace the world's model
     ReplanStrategy replan_strategy = ReplanStrategy::on_failure;
     int max_replans = 5;

@@ -160,6 +160,12 @@ NavigateOptions parse_navigate_options(const nlohmann::json& o, const std::strin
     return out;
 }
 
+int SpeakOptions::minutes_for(const std::string& waypoint) const {
+    if (auto it = minutes_at.find(waypoint); it != minutes_at.end()) return it->second;
+    if (auto it = minutes_at.find("*"); it != minutes_at.end()) return it->second;
+    return minutes;
+}
+
 SpeakOptions parse_speak_options(const nlohmann::json& o, const std::string& field) {
     no_other_options(o, {"message", "minutes", "waypoint_parameter"}, field, "speak");
     SpeakOptions out;
@@ -225,7 +231,7 @@ std::unique_ptr<ActionExecution> SpeakController::execute(const ActionRequest& r
                                  ", " + pddl::format_number(at.y) + ")"));
     speech::SpeechChannel& channel = world_.speech(options_.message);
     const speech::Utterance u =
-        channel.say({"", options_.minutes}, {world_.snr_db_at(waypoint)},
+        channel.say({"", options_.minutes_for(waypoint)}, {world_.snr_db_at(waypoint)},
                     sim::derive_seed(sim::derive_seed(seed_, sim::SeedStream::speech), request.id));
     nlohmann::json details = {{"said", u.text},
                               {"heard", u.transcript.text},

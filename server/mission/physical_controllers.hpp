@@ -14,6 +14,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -47,6 +48,10 @@ struct SpeakOptions {
     std::string message = speech::MessageTemplate::exam_reminder;
     int minutes = 5;                      // said in the message ({minutes})
     std::string waypoint_parameter = "";  // "": the operator's last parameter
+    // The mission's own minutes by waypoint ("*": any other), over `minutes`.
+    std::map<std::string, int> minutes_at;
+
+    int minutes_for(const std::string& waypoint) const;
 };
 
 // Records a file as one of the mission's artifacts; returns its reference,

@@ -76,5 +76,33 @@ TEST(GoalLedger, AnUnreachableGoalComesBackAndAGoalPostedLaterJoins) {
     EXPECT_EQ(f.sink.of_type("goal_restored").size(), 1u);
 }
 
+// "Notify r2, then r1": r1 is left out of the plans until r2 has been
+// achieved once, and stays released if r2 stops holding.
+TEST(GoalLedger, AGoalOrderedLaterWaitsForTheEarlierOne) {
+    Fixture f;
+    GoalLedger ledger(3, f.log);
+    ledger.set_order({{"(notified r2)", "(notified r1)"}});
+    ledger.update(f.goals, f.goals, 0);
+    EXPECT_EQ(ledger.plan_goals(), std::vector{f.goals[1]});
+    EXPECT_EQ(ledger.held_by_order(), std::vector<std::size_t>{0});
+    ledger.update(f.goals, {f.goals[0]}, 5);  // r2 achieved
+    EXPECT_TRUE(ledger.held_by_order().empty());
+    EXPECT_EQ(ledger.plan_goals().size(), 2u);
+    ledger.update(f.goals, f.goals, 6);  // r2 no longer holds
+    EXPECT_TRUE(ledger.held_by_order().empty());
+}
+
+// A goal held back is no "other goal" for a deferred one to wait behind.
+TEST(GoalLedger, ADeferredGoalIsRetriedWhenWhatWaitsForItIsHeld) {
+    Fixture f;
+    GoalLedger ledger(3, f.log);
+    ledger.set_order({{"(notified r1)", "(notified r2)"}});
+    ledger.update(f.goals, f.goals, 0);
+    ledger.action_failed(f.graph, 0, "not heard", 1);
+    ledger.plan_ended();
+    EXPECT_TRUE(ledger.only_deferred_pending());
+    EXPECT_EQ(ledger.plan_goals(), std::vector{f.goals[0]});
+}
+
 }  // namespace
 }  // namespace plansim::mission

@@ -94,6 +94,39 @@ TEST(MissionSpec, ErrorsNameTheField) {
     EXPECT_EQ(error_field({{"render", {{"video", "yes"}}}}), "render.video");
 }
 
+TEST(MissionSpec, TextOrderAndMinutesAreReadStrictly) {
+    const json goals = {"(visited wp1)", "(robot_at kenny wp0)"};
+    // Pairs as arrays: {{a, b}} alone would be read as an object.
+    auto pairs = [](std::vector<std::vector<std::string>> p) {
+        json out = json::array();
+        for (const auto& pair : p) out.push_back(json(pair));
+        return out;
+    };
+    const MissionSpec spec =
+        parse_mission_spec({{"goals", goals},
+                            {"goal_order", pairs({{"(visited wp1)", "(robot_at kenny wp0)"}})},
+                            {"message", {{"minutes", {{"wp1", 15}}}}}});
+    ASSERT_EQ(spec.goal_order.size(), 1u);
+    EXPECT_EQ(spec.message_minutes.at("wp1"), 15);
+    EXPECT_EQ(to_json(parse_mission_spec(to_json(spec))), to_json(spec));
+    EXPECT_EQ(parse_mission_spec({{"message", {{"minutes", 7}}}}).message_minutes.at("*"), 7);
+    EXPECT_EQ(parse_mission_spec({{"text", "Visit room 1."}}).text, "Visit room 1.");
+    EXPECT_EQ(error_field({{"text", "Visit room 1."}, {"goals", goals}}), "text");
+    EXPECT_EQ(error_field({{"text", "  "}}), "text");
+    EXPECT_EQ(error_field({{"goal_order", pairs({{"(visited wp1)", "(robot_at kenny wp0)"}})}}),
+              "goal_order");
+    EXPECT_EQ(error_field({{"goals", goals}, {"goal_order", pairs({{"(visited wp1)"}})}}), "goal_order[0]");
+    EXPECT_EQ(error_field({{"goals", goals}, {"goal_order", pairs({{"(visited wp1)", "(visited wp9)"}})}}),
+              "goal_order[0]");
+    EXPECT_EQ(error_field({{"goals", goals},
+                           {"goal_order", pairs({{"(visited wp1)", "(robot_at kenny wp0)"},
+                                                 {"(robot_at kenny wp0)", "(visited wp1)"}})}}),
+              "goal_order");
+    EXPECT_EQ(error_field({{"message", {{"minutes", 0}}}}), "message.minutes");
+    EXPECT_EQ(error_field({{"message", {{"minutes", {{"wp1", 100}}}}}}), "message.minutes.wp1");
+    EXPECT_EQ(error_field({{"message", {{"words", "hi"}}}}), "message.words");
+}
+
 TEST(MissionSpec, MessageSaysWhatIsExpected) {
     try {
         parse_mission_spec({{"replan", {{"strategy", "sometimes"}}}});
