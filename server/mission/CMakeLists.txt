@@ -2,6 +2,9 @@
 # action controllers, MissionRun). server/README.md documents its API.
 add_library(plansim_mission STATIC
   action_interface.cpp
+  command_grammar.cpp
+  command_listener.cpp
+  command_vocabulary.cpp
   dispatcher.cpp
   events.cpp
   goal_ledger.cpp
@@ -10,6 +13,7 @@ add_library(plansim_mission STATIC
   mission_recording.cpp
   mission_run.cpp
   mission_spec.cpp
+  mission_text.cpp
   physical_controllers.cpp
   plan_graph.cpp
   plan_monitor.cpp

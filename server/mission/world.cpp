@@ -73,6 +73,20 @@ void read_waypoints(ObjectReader& world, WorldModel& out) {
     }
 }
 
+void read_rooms(ObjectReader& world, WorldModel& out) {
+    const json* rooms = world.find("rooms");
+    if (!rooms) return;
+    if (!rooms->is_array()) world.fail("rooms", "must be a list");
+    for (size_t i = 0; i < rooms->size(); ++i) {
+        ObjectReader r((*rooms)[i], "rooms[" + std::to_string(i) + "]");  // sim/ reads the rest
+        Room room;
+        room.name = r.required_string("name");
+        room.label = r.string("label").value_or("");
+        room.waypoint = r.string("waypoint").value_or("");
+        out.rooms.push_back(room);
+    }
+}
+
 WorldModel read_world(const json& document, const std::filesystem::path& dir) {
     ObjectReader world(document, "");
     WorldModel out;
@@ -89,6 +103,7 @@ WorldModel read_world(const json& document, const std::filesystem::path& dir) {
     read_controllers(world, out);
     read_sensing(world, out);
     read_waypoints(world, out);
+    read_rooms(world, out);
     return out;
 }
 

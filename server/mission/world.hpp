@@ -38,6 +38,11 @@ struct Waypoint {
     double x = 0, y = 0, yaw = 0;
 };
 
+// A room of the world: a label people say and the waypoint inside it.
+struct Room {
+    std::string name, label, waypoint;
+};
+
 struct WorldModel {
     std::string name;
     std::filesystem::path dir;
@@ -45,6 +50,7 @@ struct WorldModel {
     std::map<std::string, ControllerConfig> controllers;   // by operator; "*" for the rest
     std::vector<SensingRule> sensing;
     std::vector<Waypoint> waypoints;
+    std::vector<Room> rooms;
     bool simulated = false;  // the world has physical geometry (meshes)
 
     // The controller configured for `op`, else "*", else symbolic.
