@@ -1,0 +1,176 @@
+#include "server/mission/command_grammar.hpp"
+
+#include <cctype>
+#include <functional>
+#include <set>
+#include <stdexcept>
+
+#include "sim/speech/recognizer.hpp"
+#include "sim/speech/spoken_number.hpp"
+
+namespace plansim::mission {
+namespace {
+
+// A name's words as they are said: digits spelled out.
+std::string spoken(const std::vector<std::string>& words) {
+    std::string out;
+    for (const std::string& w : words) {
+        const bool number = std::isdigit(static_cast<unsigned char>(w[0]));
+        const int n = number ? std::stoi(w) : 0;
+        if (number && (n < 1 || n > speech::max_spoken_number)) return "";
+        out += (out.empty() ? "" : " ") + (number ? speech::spoken_number(n) : w);
+    }
+    return out;
+}
+
+std::string alternatives(const std::vector<std::string>& options) {
+    std::string out;
+    for (const std::string& o : options) out += (out.empty() ? "" : " | ") + o;
+    return out;
+}
+
+class Builder {
+public:
+    explicit Builder(const std::function<bool(const std::string&)>& known) : known_(known) {}
+
+    // Keeps the phrases whose every word the dictionary has.
+    std::vector<std::string> keep(const std::vector<std::string>& phrases) {
+        std::vector<std::string> out;
+        for (const std::string& p : phrases)
+            if (!p.empty() && all_known(p)) {
+                out.push_back(p);
+                add_words(p);
+            }
+        return out;
+    }
+    std::vector<std::string> words() const { return {words_.begin(), words_.end()}; }
+
+private:
+    bool all_known(const std::string& phrase) const {
+        for (const std::string& w : split(phrase))
+            if (w.front() != '<' && w != "[" && w != "]" && w != "(" && w != ")" && w != "|" && !known_(w))
+                return false;
+        return true;
+    }
+    void add_words(const std::string& phrase) {
+        for (const std::string& w : split(phrase))
+            if (std::isalpha(static_cast<unsigned char>(w.front()))) words_.insert(w);
+    }
+    static std::vector<std::string> split(const std::string& s) {
+        std::vector<std::string> out;
+        std::string w;
+        for (char c : s + " ") {
+            if (c == ' ') {
+                if (!w.empty()) out.push_back(w);
+                w.clear();
+            } else {
+                w += c;
+            }
+        }
+        return out;
+    }
+
+    const std::function<bool(const std::string&)>& known_;
+    std::set<std::string> words_;
+};
+
+// The places as they are said: a numbered room by its number, others with
+// an optional "the" ("the lobby").
+std::vector<std::string> place_phrases(const CommandVocabulary& v, const Without& without) {
+    std::vector<std::string> out;
+    std::set<std::string> seen;
+    for (const Place& p : v.places) {
+        if (!p.in_problem) continue;
+        for (const auto& name : p.names) {
+            const std::string s = spoken(name);
+            const bool numbered = std::isdigit(static_cast<unsigned char>(name.back()[0]));
+            if (numbered && without.rooms.count(std::stoi(name.back()))) continue;
+            if (!s.empty() && seen.insert(s).second) out.push_back(numbered ? s : "[ the ] " + s);
+        }
+    }
+    return out;
+}
+
+// Deliberately narrow: each extra freedom is a wrong command the recogniser
+// can hear in noise. Lists have "and" before their last item, a command has
+// at most three clauses, and "every room" takes one exception list or one
+// room first or last.
+CommandGrammar build(const CommandVocabulary& v, const std::function<bool(const std::string&)>& known,
+                     const Without& without) {
+    Builder b(known);
+    std::vector<std::string> room_numbers, numbers;
+    for (const Place& p : v.places)
+        if (p.in_problem && p.room_number && *p.room_number >= 1 &&
+            *p.room_number <= speech::max_spoken_number && !without.rooms.count(*p.room_number))
+            room_numbers.push_back(speech::spoken_number(*p.room_number));
+    for (int n = 1; n <= speech::max_spoken_number; ++n)
+        if (!without.minutes.count(n)) numbers.push_back(speech::spoken_number(n));
+    const std::vector<std::string> places = b.keep(place_phrases(v, without));
+    if (places.empty())
+        throw std::invalid_argument("world " + v.world + ": no place has a name that can be spoken");
+    room_numbers = b.keep(room_numbers);
+    numbers = b.keep(numbers);
+    b.keep({"and"});
+
+    std::string g = "#JSGF V1.0;\ngrammar mission_command;\n";
+    g += "public <command> = [<courtesy>] <clause> [<next>] [<next>];\n";
+    g += "<courtesy> = " + alternatives(b.keep({"please", "kenny", "kenny please"})) + ";\n";
+    g += "<next> = <link> <clause> | " + alternatives(b.keep({"then <place>"})) + ";\n";
+    g += "<link> = " + alternatives(b.keep({"and", "then", "and then", "after that", "and finally"})) + ";\n";
+    std::vector<std::string> clauses;
+    if (v.shapes.count(Verb::notify)) {
+        g += "<notify> = (" + alternatives(b.keep({"remind", "tell", "notify", "inform", "warn"})) +
+             ") <targets> [<message>];\n";
+        g += "<message> = " +
+             alternatives(b.keep({"that the exam ends in <minutes>", "that there are <minutes> left",
+                                  "that <minutes> remain", "there are <minutes> left"})) +
+             ";\n";
+        g += "<minutes> = " + alternatives(b.keep({"<number> minutes", "one minute"})) + ";\n";
+        g += "<number> = " + alternatives(numbers) + ";\n";
+        clauses.push_back("<notify>");
+    }
+    if (v.shapes.count(Verb::visit)) {
+        g += "<visit> = (" + alternatives(b.keep({"visit", "check on", "inspect"})) + ") <targets> [" +
+             alternatives(b.keep({"in that order"})) + "];\n";
+        clauses.push_back("<visit>");
+    }
+    if (v.shapes.count(Verb::go)) {
+        g += "<go> = (" + alternatives(b.keep({"go to", "go back to", "return to", "drive to", "head to"})) +
+             ") <place>;\n";
+        clauses.push_back("<go>");
+    }
+    if (clauses.empty())
+        throw std::invalid_argument("world " + v.world + ": its domain has no verb a command can use");
+    g += "<clause> = " + alternatives(clauses) + ";\n";
+    std::vector<std::string> targets = {"<list>"};
+    if (!v.rooms().empty())
+        for (const std::string& all : b.keep({"every room", "all rooms", "all the rooms"}))
+            targets.push_back(all + " [" +
+                              alternatives(b.keep({"except <list>", "<place> first", "<place> last"})) + "]");
+    g += "<targets> = " + alternatives(targets) + ";\n";
+    std::vector<std::string> lists = {"<place>", "<place> and <place>", "<place> <place> and <place>"};
+    if (!room_numbers.empty())
+        for (const std::string& l : b.keep({"rooms <room_number> and <room_number>",
+                                            "rooms <room_number> <room_number> and <room_number>"}))
+            lists.push_back(l);
+    g += "<list> = " + alternatives(lists) + ";\n";
+    g += "<place> = " + alternatives(places) + ";\n";
+    if (!room_numbers.empty()) g += "<room_number> = " + alternatives(room_numbers) + ";\n";
+    return {g, b.words()};
+}
+
+}  // namespace
+
+// Built twice: once to learn which words it would use, once with those the
+// dictionary has.
+CommandGrammar command_grammar(const CommandVocabulary& v, const std::filesystem::path& dictionary,
+                               const Without& without) {
+    std::set<std::string> asked;
+    build(
+        v, [&](const std::string& w) { return asked.insert(w), true; }, without);
+    const std::set<std::string> known = speech::dictionary_words(dictionary, {asked.begin(), asked.end()});
+    return build(
+        v, [&](const std::string& w) { return known.count(w) > 0; }, without);
+}
+
+}  // namespace plansim::mission
