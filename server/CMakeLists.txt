@@ -6,6 +6,7 @@ add_subdirectory(mission)
 # that includes web_api/, so the layers read app -> web_api -> core -> mission.
 add_library(plansim_server_core STATIC
   mission_manager.cpp
+  mission_reader.cpp
   world_catalog.cpp
   world_maps.cpp
   storage_keeper.cpp

@@ -100,6 +100,7 @@ bool MissionManager::uses_world(const std::string& world) const {
 }
 
 void MissionManager::forget_world(const std::string& world) {
+    reader_.forget(world);
     std::lock_guard lock(models_mutex_);
     models_.erase(world);
     geometries_.erase(world);
@@ -166,7 +167,10 @@ void MissionManager::check_world_fit(const mission::MissionSpec& spec, const Wor
     }
 }
 
-MissionRecord MissionManager::submit(const nlohmann::json& body) {
+// The spec a body asks for, checked whole; a mission said in text (or in
+// `wav`, spoken) is read into its goals first.
+mission::MissionSpec MissionManager::prepare(const nlohmann::json& body,
+                                             std::optional<std::string_view> wav) {
     mission::MissionSpec spec = mission::parse_mission_spec(body);
     if (spec.planner_time_limit_s > options_.max_planner_time_s)
         throw mission::SpecError("planner.time_limit_s",
@@ -176,8 +180,45 @@ MissionRecord MissionManager::submit(const nlohmann::json& body) {
                                  "external planner commands are off on this server "
                                  "(start it with --allow-planner-command)");
     const std::shared_ptr<const WorldEntry> world = world_of(spec);
+    if (wav || spec.text) spec = read_text(std::move(spec), *world, wav);
     check_model(spec, *world);
     check_world_fit(spec, *world);
+    return spec;
+}
+
+mission::MissionSpec MissionManager::read_text(mission::MissionSpec spec, const WorldEntry& world,
+                                               std::optional<std::string_view> wav) {
+    if (wav && spec.text) throw mission::SpecError("text", "a spoken mission brings its words in the audio");
+    if (!spec.goals.empty() || !spec.goal_order.empty() || !spec.message_minutes.empty())
+        throw mission::SpecError("goals", "a spoken mission makes its own goals: give one or the other");
+    std::shared_ptr<const pddl::Model> model;
+    if (spec.domain) {
+        try {
+            model = std::make_shared<const pddl::Model>(
+                pddl::load_model(*spec.domain, "domain", *spec.problem, "problem", {}));
+        } catch (const pddl::ModelError& e) {
+            throw mission::SpecError(e);
+        }
+    } else {
+        model = world_model(world);
+    }
+    if (!model)
+        throw mission::SpecError("text", "world " + world.name + " has no PDDL model to read a mission into");
+    try {
+        return wav ? reader_.hear(*wav, std::move(spec), world, *model)
+                   : reader_.understand(std::move(spec), world, *model);
+    } catch (const std::invalid_argument& e) {
+        throw mission::SpecError("text", e.what());  // the world's words cannot make a vocabulary or grammar
+    }
+}
+
+nlohmann::json MissionManager::parse(const nlohmann::json& body, std::optional<std::string_view> wav) {
+    return mission::to_json(prepare(body, wav));
+}
+
+MissionRecord MissionManager::submit(const nlohmann::json& body, std::optional<std::string_view> wav) {
+    const mission::MissionSpec spec = prepare(body, wav);
+    const std::shared_ptr<const WorldEntry> world = world_of(spec);
     if (const Disk d = disk(); d.free_bytes < options_.min_free_disk_bytes)
         throw DiskFull("the data disk has " + std::to_string(d.free_bytes >> 20) +
                        " MiB free, less than the " + std::to_string(options_.min_free_disk_bytes >> 20) +

@@ -19,8 +19,10 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -28,6 +30,7 @@
 
 #include "planning/pddl/model.hpp"
 #include "server/mission/mission_run.hpp"
+#include "server/mission_reader.hpp"
 #include "server/storage_keeper.hpp"
 #include "server/store/event_batcher.hpp"
 #include "server/store/mission_store.hpp"
@@ -81,8 +84,14 @@ public:
     MissionManager(const MissionManager&) = delete;
     MissionManager& operator=(const MissionManager&) = delete;
 
-    // Throws mission::SpecError (the field at fault), QueueFull or DiskFull.
-    MissionRecord submit(const nlohmann::json& spec);
+    // Throws mission::SpecError (the field at fault), mission::TextError (a
+    // mission said in words that cannot be mapped), QueueFull or DiskFull.
+    // wav: the mission spoken (its words replace the spec's text), the rest
+    // of the spec from `spec`.
+    MissionRecord submit(const nlohmann::json& spec, std::optional<std::string_view> wav = std::nullopt);
+    // The spec submit() would run, checked, without running it; a mission
+    // in words comes back as goals (POST /missions/parse).
+    nlohmann::json parse(const nlohmann::json& spec, std::optional<std::string_view> wav = std::nullopt);
 
     enum class CancelResult { cancelled, stopping, already_finished, not_found };
     CancelResult cancel(const std::string& id);
@@ -126,6 +135,9 @@ private:
     // when the world has none.
     std::shared_ptr<const pddl::Model> world_model(const WorldEntry& world);
     void check_model(const mission::MissionSpec& spec, const WorldEntry& world);
+    mission::MissionSpec prepare(const nlohmann::json& body, std::optional<std::string_view> wav);
+    mission::MissionSpec read_text(mission::MissionSpec spec, const WorldEntry& world,
+                                   std::optional<std::string_view> wav);
     // The world's geometry, read once; null for a world without (symbolic).
     std::shared_ptr<const sim::WorldSpec> world_geometry(const WorldEntry& world);
     void check_world_fit(const mission::MissionSpec& spec, const WorldEntry& world);
@@ -159,6 +171,7 @@ private:
     std::map<std::string, std::shared_ptr<const pddl::Model>> models_;
 
     std::map<std::string, std::shared_ptr<const sim::WorldSpec>> geometries_;  // under models_mutex_
+    MissionReader reader_;
 
     mutable std::mutex bell_mutex_;
     mutable std::condition_variable bell_cv_;

@@ -38,6 +38,7 @@ if(NOT PLANSIM_PLANNING_ONLY)
   add_dependencies(http_restart_cycles_test plansim-server)
   add_dependencies(http_storage_limits_test plansim-server)
   add_dependencies(http_worlds_test plansim-server)
+  add_dependencies(http_mission_text_test plansim-server)
 endif()
 
 # web_api/'s connection park alone: it needs cpp-httplib and no other module,

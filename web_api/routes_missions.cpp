@@ -2,6 +2,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "server/mission/mission_text.hpp"
 #include "server/mission_manager.hpp"
 #include "web_api/error.hpp"
 #include "web_api/kb_resources.hpp"
@@ -55,6 +56,56 @@ ApiError spec_error(const mission::SpecError& e) {
             422, "pddl_error", e.what(),
             {{"field", e.field()}, {"item", e.field()}, {"line", where->line}, {"column", where->column}});
     return ApiError(400, "invalid_field", e.what(), {{"field", e.field()}});
+}
+
+// A mission said in words that cannot be mapped: 400 naming the words, with
+// the nearest valid name or the readings of an ambiguous sentence.
+ApiError text_error(const mission::TextError& e) {
+    json details = {{"field", "text"}, {"phrase", e.phrase()}};
+    if (!e.suggestion().empty()) details["suggestion"] = e.suggestion();
+    if (!e.readings().empty()) details["readings"] = e.readings();
+    return ApiError(400, "not_understood", e.what(), details);
+}
+
+// POST /missions and /missions/parse answer the same faults the same way.
+template <typename Submit>
+auto answering_spec_errors(Submit submit) {
+    try {
+        return submit();
+    } catch (const mission::TextError& e) {
+        throw text_error(e);
+    } catch (const mission::SpecError& e) {
+        throw spec_error(e);
+    } catch (const mission::WorldError& e) {
+        throw ApiError(422, "world_unusable", e.what(), {{"field", "world"}});
+    } catch (const server::QueueFull& e) {
+        throw ApiError::busy(503, std::string(e.what()) + "; retry later", e.retry_after_s());
+    } catch (const server::DiskFull& e) {
+        throw ApiError(507, "insufficient_storage", e.what());
+    }
+}
+
+bool is_audio(const httplib::Request& req) {
+    const std::string type = req.get_header_value("Content-Type");
+    return type.rfind("audio/wav", 0) == 0 || type.rfind("audio/x-wav", 0) == 0 ||
+           type.rfind("audio/wave", 0) == 0;
+}
+
+// A spoken mission's other fields come in the query: ?world=campus&seed=3.
+json spoken_spec(const httplib::Request& req) {
+    json spec = json::object();
+    for (const auto& [key, value] : req.params) {
+        if (key == "world") {
+            spec["world"] = value;
+        } else if (key == "seed") {
+            spec["seed"] = query_integer("seed", value, true, 1, 0, std::numeric_limits<std::int64_t>::max());
+        } else {
+            throw ApiError::invalid_field(key,
+                                          "a spoken mission takes world and seed in the query; "
+                                          "post JSON with \"text\" for more");
+        }
+    }
+    return spec;
 }
 
 class Missions {
@@ -170,21 +221,20 @@ void add_artifact_routes(Router& router, std::shared_ptr<Missions> ms);
 
 void add_mission_resources(Router& router, std::shared_ptr<Missions> ms) {
     router.post("/missions", [ms](const httplib::Request& req, httplib::Response& res) {
-        json body = json_body(req);
-        MissionRecord r;
-        try {
-            r = ms->manager().submit(body);
-        } catch (const mission::SpecError& e) {
-            throw spec_error(e);
-        } catch (const mission::WorldError& e) {
-            throw ApiError(422, "world_unusable", e.what(), {{"field", "world"}});
-        } catch (const server::QueueFull& e) {
-            throw ApiError::busy(503, std::string(e.what()) + "; retry later", e.retry_after_s());
-        } catch (const server::DiskFull& e) {
-            throw ApiError(507, "insufficient_storage", e.what());
-        }
+        const MissionRecord r = answering_spec_errors([&] {
+            return is_audio(req) ? ms->manager().submit(spoken_spec(req), req.body)
+                                 : ms->manager().submit(json_body(req));
+        });
         res.set_header("Location", "/missions/" + r.id);
         send_json(res, 202, mission_json(r, ms->manager().live(r.id)));
+    });
+    // The spec a body would run, without running it: how a sentence was read.
+    router.post("/missions/parse", [ms](const httplib::Request& req, httplib::Response& res) {
+        const json spec = answering_spec_errors([&] {
+            return is_audio(req) ? ms->manager().parse(spoken_spec(req), req.body)
+                                 : ms->manager().parse(json_body(req));
+        });
+        send_json(res, 200, {{"spec", spec}});
     });
     router.get("/missions", [ms](const httplib::Request& req, httplib::Response& res) {
         server::MissionFilter f;

@@ -1,0 +1,93 @@
+// plansim-bench-text: issue 19's numbers. The time to read a sentence into a
+// mission on the campus (target < 5 ms each; median and p90 over a set of
+// typical sentences, each read `--repeat` times), and the time to hear a
+// spoken command (synthesised by espeak-ng, 20 dB SNR) with its number
+// checks.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "planning/pddl/model.hpp"
+#include "server/mission/command_listener.hpp"
+#include "server/mission/command_vocabulary.hpp"
+#include "server/mission/mission_text.hpp"
+#include "server/mission/world.hpp"
+#include "sim/speech/resampler.hpp"
+#include "sim/speech/room_acoustics.hpp"
+#include "sim/speech/synthesizer.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using plansim::mission::CommandVocabulary;
+
+const std::vector<std::string> sentences = {
+    "Remind rooms 1, 3 and 5 that the exam ends in 15 minutes.",
+    "Tell exam room 2 there are ten minutes left, then go back to the dock.",
+    "Visit every room except room 4.",
+    "Notify all rooms, room 3 first.",
+    "Go to the lobby.",
+    "Notify the students of room 2 that the exam ends in 45 minutes, then visit room 3, then go to the dock.",
+    "Before going to the dock, remind room 2 that the exam ends in 10 minutes.",
+    "Visit room 2 and room 1, then notify room 3 and room 4.",
+};
+
+double percentile(std::vector<double> v, double p) {
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
+}
+
+double ms_since(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"plansim-bench-text: reading missions from sentences, typed and spoken"};
+    int repeat = 200;
+    app.add_option("--repeat", repeat, "times each sentence is read")->check(CLI::PositiveNumber);
+    CLI11_PARSE(app, argc, argv);
+
+    const auto world =
+        plansim::mission::load_world(std::filesystem::path(PLANSIM_SOURCE_DIR) / "assets/worlds/campus");
+    const auto model = plansim::pddl::load_model_files(world.domain->string(), world.problem->string());
+    auto start = Clock::now();
+    const CommandVocabulary v = plansim::mission::make_vocabulary(world, model.domain, model.problem);
+    std::printf("vocabulary of the campus: %.2f ms\n", ms_since(start));
+
+    std::vector<double> typed;
+    for (int r = 0; r < repeat; ++r)
+        for (const std::string& s : sentences) {
+            start = Clock::now();
+            plansim::mission::understand_text(s, v);
+            typed.push_back(ms_since(start));
+        }
+    std::printf("typed: %zu readings, median %.3f ms, p90 %.3f ms, max %.3f ms (target < 5 ms)\n",
+                typed.size(), percentile(typed, 0.5), percentile(typed, 0.9), percentile(typed, 1.0));
+
+    start = Clock::now();
+    plansim::mission::CommandListener listener(v);
+    std::printf("listener (grammar + pocketsphinx): %.0f ms\n", ms_since(start));
+    const plansim::speech::Synthesizer voice;
+    const plansim::speech::Resampler to_16k(22050, plansim::speech::Recognizer::sample_rate);
+    std::vector<double> heard;
+    for (const char* said : {"go to the lobby", "visit every room except room four",
+                             "tell exam room two that there are ten minutes left then go back to the dock"}) {
+        const auto audio = plansim::speech::RoomAcoustics{}.play(to_16k(voice.synthesize(said)), {20.0}, 1);
+        start = Clock::now();
+        try {
+            listener.hear(audio);
+        } catch (const plansim::mission::TextError& e) {
+            std::printf("  refused: %s\n", e.what());
+        }
+        heard.push_back(ms_since(start));
+        std::printf("spoken %.1f s \"%s\": %.0f ms\n", audio.seconds(), said, heard.back());
+    }
+    return 0;
+}
