@@ -126,6 +126,7 @@ if(NOT PLANSIM_PLANNING_ONLY)
   find_package(yaml-cpp REQUIRED)
   add_subdirectory(assets/importer)
   add_subdirectory(server)
+  add_subdirectory(web)
   add_subdirectory(web_api)
 endif()
 

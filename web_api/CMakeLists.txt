@@ -12,11 +12,13 @@ add_library(plansim_web_api STATIC
   planning_endpoints.cpp
   request_json.cpp
   router.cpp
+  routes_mission_control.cpp
   routes_missions.cpp
   routes_service.cpp
+  routes_web.cpp
   routes_worlds.cpp
   kb_resources.cpp
   schema_check.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp)
-target_link_libraries(plansim_web_api PUBLIC plansim_server_core plansim_planning plansim_world_import
+target_link_libraries(plansim_web_api PUBLIC plansim_server_core plansim_web_assets plansim_planning plansim_world_import
   nlohmann_json::nlohmann_json plansim::httplib spdlog::spdlog)

@@ -86,6 +86,8 @@ struct ApiServer::Impl {
         add_planning_routes(router, ctx);
         add_world_routes(router, ctx);
         add_mission_routes(router, ctx);
+        add_mission_control_routes(router, ctx);
+        add_web_routes(router);
     }
 
     void tune() {
@@ -119,7 +121,7 @@ struct ApiServer::Impl {
                 res.status = 204;
                 return httplib::Server::HandlerResponse::Handled;
             }
-            if (options.token.empty() || req.path == "/health")
+            if (options.token.empty() || req.path == "/health" || is_web_page(req.path))
                 return httplib::Server::HandlerResponse::Unhandled;
             // The scheme is case-insensitive (RFC 9110 11.1): "bearer" is "Bearer".
             const std::string auth = req.get_header_value("Authorization");

@@ -53,6 +53,13 @@ void add_planning_routes(Router& router, RouteContext& ctx);
 void add_world_routes(Router& router, RouteContext& ctx);
 // /missions and everything under it
 void add_mission_routes(Router& router, RouteContext& ctx);
+// POST /missions/{id}/pause, /missions/{id}/resume
+void add_mission_control_routes(Router& router, RouteContext& ctx);
+// The viewer: GET /, /ui/... (the page), /web/{file} (its scripts and styles)
+void add_web_routes(Router& router);
+// The viewer's pages and assets: static, holding no mission data, so they
+// are served without the token (the page asks for it and sends it itself).
+bool is_web_page(const std::string& path);
 
 // The request body as JSON (415/400 on faults).
 nlohmann::json json_body(const httplib::Request& req);

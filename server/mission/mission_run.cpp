@@ -612,8 +612,10 @@ void MissionRun::sync_world(KnowledgeWriter& writer) {
         const std::string type(sim::to_string(f.type));
         try {
             simulated_->inject(f, "fault");
-            log_.record(clock_.now(), "fault_injected",
-                        {{"id", f.id}, {"type", type}, {"at", f.at.value_or(0)}});
+            // The whole fault, so a viewer can draw it from the event alone.
+            nlohmann::json data = sim::to_json(f);
+            data["at"] = f.at.value_or(0);
+            log_.record(clock_.now(), "fault_injected", std::move(data));
         } catch (const SpecError& e) {
             log_.record(clock_.now(), "fault_rejected", {{"id", f.id}, {"type", type}, {"reason", e.what()}});
         }
