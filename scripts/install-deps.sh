@@ -24,7 +24,12 @@ packages=(
   libcpp-httplib-dev libsqlite3-dev sqlite3 curl
   # the HTTP benchmark's load generator; jq for the README's curl lines
   wrk jq
+  # the web viewer's browser tests (tests/browser): headless chromium, and a font for its screenshots
+  chromium fonts-dejavu-core
 )
+# node and npm run the browser tests' puppeteer-core. Debian's only where no
+# node is there: a nodesource nodejs conflicts with Debian's npm package.
+if ! command -v node >/dev/null; then packages+=(nodejs npm); fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -38,4 +43,11 @@ if ((${#missing[@]})); then
   apt-get install -y --no-install-recommends "${missing[@]}"
 else
   echo "install-deps: all ${#packages[@]} packages present"
+fi
+
+# puppeteer-core, as pinned by tests/browser/package-lock.json (it downloads no browser).
+browser_tests="$(dirname "$0")/../tests/browser"
+if [[ ! -d "$browser_tests/node_modules/puppeteer-core" ]]; then
+  echo "install-deps: npm ci in tests/browser"
+  (cd "$browser_tests" && PUPPETEER_SKIP_DOWNLOAD=1 npm ci --no-audit --no-fund)
 fi

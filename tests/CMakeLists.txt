@@ -38,6 +38,7 @@ if(NOT PLANSIM_PLANNING_ONLY)
   add_dependencies(http_restart_cycles_test plansim-server)
   add_dependencies(http_storage_limits_test plansim-server)
   add_dependencies(http_worlds_test plansim-server)
+  add_dependencies(http_web_viewer_test plansim-server)
 endif()
 
 # web_api/'s connection park alone: it needs cpp-httplib and no other module,
@@ -48,3 +49,22 @@ target_include_directories(connection_park_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(connection_park_test PRIVATE plansim::httplib nlohmann_json::nlohmann_json
   Threads::Threads GTest::gtest_main)
 gtest_discover_tests(connection_park_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The web viewer in a real browser: each tests/browser/*.test.mjs starts its own
+# plansim-server and drives Debian's chromium with puppeteer-core (npm ci in
+# tests/browser, scripts/install-deps.sh does it); 77 is a skip, with the reason.
+if(NOT PLANSIM_PLANNING_ONLY)
+  find_program(PLANSIM_NODE node)
+  if(PLANSIM_NODE)
+    file(GLOB browser_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/browser/*.test.mjs)
+    foreach(src ${browser_tests})
+      get_filename_component(name ${src} NAME)
+      string(REPLACE ".test.mjs" "" name ${name})
+      add_test(NAME browser.${name} COMMAND ${PLANSIM_NODE} ${src})
+      set_tests_properties(browser.${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
+        ENVIRONMENT "PLANSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};PLANSIM_BINARY_DIR=${PROJECT_BINARY_DIR}")
+    endforeach()
+  else()
+    message(STATUS "browser tests: no node found, not registered")
+  endif()
+endif()

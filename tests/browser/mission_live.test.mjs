@@ -1,0 +1,42 @@
+// A mission submitted through the form runs to its end on its page, which
+// updates from the event stream without a reload: the map's robot moves, the
+// Gantt chart fills, the goal is achieved. Measures the mission page's first
+// paint and how long live events take to reach it.
+import { browserTest, check, waitForEnd } from './harness.mjs';
+
+const FIRST_PAINT_MS = 300;
+const LATENCY_MS = 200;
+
+function median(values) {
+  const sorted = [...values].sort((a, b) => a - b);
+  return sorted[Math.floor(sorted.length / 2)];
+}
+
+browserTest('mission_live', async ({ page, url }) => {
+  await page.goto(`${url}/ui/new`);
+  await page.waitForSelector('input[name=goal][value="(notified wp1)"]');
+  await page.click('input[name=goal][value="(notified wp1)"]');
+  await Promise.all([page.waitForNavigation(), page.click('form.new-mission button[type=submit]')]);
+  check(/\/ui\/missions\/m[0-9]+$/.test(page.url()), `the form leads to the mission page: ${page.url()}`);
+  await page.evaluate(() => { window.sameDocument = true; });
+  check(await waitForEnd(page) === 'succeeded', 'the mission succeeds');
+  check(await page.evaluate(() => window.sameDocument === true), 'the page was not reloaded');
+  await page.waitForSelector('.goals .goal.achieved');
+  check(await page.$('.overlay .robot[data-at="wp1"]'), 'the robot is drawn at wp1');
+  check(await page.$$eval('.gantt rect.actual', (r) => r.length) > 0, 'the Gantt chart shows what ran');
+  check(await page.$('.plan-graph .node'), 'the plan graph is drawn');
+  check(await page.$('.events tr[data-type=mission_finished]'), 'the log ends with mission_finished');
+
+  const paint = await page.evaluate(() => ({
+    fcp: performance.getEntriesByName('first-contentful-paint')[0]?.startTime,
+    shown: performance.getEntriesByName('mission-shown')[0]?.startTime,
+    latencies: window.plansimViewer.latencies.map((l) => l.ms),
+  }));
+  const latency = median(paint.latencies);
+  console.log(`mission page: first contentful paint ${paint.fcp.toFixed(0)} ms, mission drawn ${paint.shown.toFixed(0)} ms `
+    + `(target < ${FIRST_PAINT_MS} ms); live events: ${paint.latencies.length}, median ${latency} ms, `
+    + `max ${Math.max(...paint.latencies)} ms (target < ${LATENCY_MS} ms)`);
+  check(paint.latencies.length > 0, 'events arrived live');
+  check(paint.fcp < FIRST_PAINT_MS, `first paint < ${FIRST_PAINT_MS} ms`);
+  check(latency < LATENCY_MS, `live events reach the page in < ${LATENCY_MS} ms`);
+});
