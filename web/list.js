@@ -48,13 +48,18 @@ export function showMissionList(view) {
   const body = el('tbody');
   const total = el('p', { class: 'total' });
   let filters;
+  let shown = '';
   const refresh = async () => {
     const query = new URLSearchParams({ limit: '1000' });
     for (const [k, v] of new FormData(filters)) if (v) query.set(k, v);
     const list = await api(`/missions?${query}`);
+    const text = JSON.stringify(list);
+    if (text === shown) return;  // unchanged: keep the rows (and the reader's place)
+    shown = text;
     const started = performance.now();
     renderMissions(body, list.missions);
     total.textContent = `${list.total} missions`;
+    body.getBoundingClientRect();  // the layout, due at the next frame anyway, done now so it is timed
     view.dataset.renderMs = (performance.now() - started).toFixed(1);
   };
   filters = filterForm(refresh);

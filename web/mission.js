@@ -146,7 +146,8 @@ class MissionPage {
     this.log.add(e);
     if (live) window.plansimViewer.latencies.push({ seq: e.seq, ms: Date.now() - Date.parse(e.wall_time) });
     if (live && e.type === 'plan_found') this.refreshPlans().then(() => this.draw());
-    if (this.log.category(e.type) === 'kb' && !this.state.finished) this.kb.refreshSoon();
+    // A KB change, or the mission starting (its KB opens): read the KB again.
+    if ((this.log.category(e.type) === 'kb' || e.type === 'status_changed') && !this.state.finished) this.kb.refreshSoon();
     if (/^goal_|^status_changed$|^mission_/.test(e.type)) this.refreshRecordSoon();
   }
 

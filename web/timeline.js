@@ -40,7 +40,8 @@ export function drawGantt(plan, actions, replans, now) {
   const height = steps.length * ROW + 30;
   const marks = replans.filter((t) => t >= t0 && t <= t1).map((t) => svg('g', { class: 'replan-mark' },
     svg('line', { x1: x(t), x2: x(t), y1: 0, y2: height }), svg('text', { x: x(t) + 2, y: 10 }, 're-plan')));
-  const axis = [t0, (t0 + t1) / 2, t1].map((t) => svg('text', { class: 'axis', x: x(t), y: height - 2 }, `${t.toFixed(0)} s`));
+  const axis = [[t0, 'start'], [(t0 + t1) / 2, 'middle'], [t1, 'end']].map(([t, anchor]) =>
+    svg('text', { class: 'axis', x: x(t), y: height - 2, 'text-anchor': anchor }, `${t.toFixed(0)} s`));
   return svg('svg', { class: 'gantt', width: WIDTH, height, viewBox: `0 0 ${WIDTH} ${height}` }, rows, marks, axis);
 }
 
