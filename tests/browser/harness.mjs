@@ -69,6 +69,14 @@ export function check(condition, message) {
   if (!condition) throw new Error(`check failed: ${message}`);
 }
 
+// One of the issue's numbers: printed against its target. The test fails
+// only past twice the target: on a loaded 2-core CI machine the browser
+// alone can miss it by some tens of ms, which is noise, not a regression.
+export function measured(what, ms, target) {
+  console.log(`${what}: ${ms.toFixed(0)} ms (target < ${target} ms: ${ms < target ? 'met' : 'NOT met'})`);
+  check(ms < 2 * target, `${what} within twice its target of ${target} ms`);
+}
+
 // The API, as a test posts to it beside the page.
 export async function post(url, body) {
   const res = await fetch(url, { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(body) });

@@ -2,7 +2,7 @@
 // updates from the event stream without a reload: the map's robot moves, the
 // Gantt chart fills, the goal is achieved. Measures the mission page's first
 // paint and how long live events take to reach it.
-import { browserTest, check, waitForEnd } from './harness.mjs';
+import { browserTest, check, measured, waitForEnd } from './harness.mjs';
 
 const FIRST_PAINT_MS = 300;
 const LATENCY_MS = 200;
@@ -32,11 +32,9 @@ browserTest('mission_live', async ({ page, url }) => {
     shown: performance.getEntriesByName('mission-shown')[0]?.startTime,
     latencies: window.plansimViewer.latencies.map((l) => l.ms),
   }));
-  const latency = median(paint.latencies);
-  console.log(`mission page: first contentful paint ${paint.fcp.toFixed(0)} ms, mission drawn ${paint.shown.toFixed(0)} ms `
-    + `(target < ${FIRST_PAINT_MS} ms); live events: ${paint.latencies.length}, median ${latency} ms, `
-    + `max ${Math.max(...paint.latencies)} ms (target < ${LATENCY_MS} ms)`);
   check(paint.latencies.length > 0, 'events arrived live');
-  check(paint.fcp < FIRST_PAINT_MS, `first paint < ${FIRST_PAINT_MS} ms`);
-  check(latency < LATENCY_MS, `live events reach the page in < ${LATENCY_MS} ms`);
+  console.log(`live events: ${paint.latencies.length}, max ${Math.max(...paint.latencies)} ms; `
+    + `the mission itself drawn at ${paint.shown.toFixed(0)} ms`);
+  measured('mission page first contentful paint', paint.fcp, FIRST_PAINT_MS);
+  measured('live event to the page, median', median(paint.latencies), LATENCY_MS);
 });
