@@ -77,20 +77,20 @@ export function createMap(world, mapUrl) {
   overlay.append(image, layer);
   const position = new Map(world.waypoints.map((w) => [w.name, w.pose.slice(0, 2)]));
 
-  // state: robotAt (a waypoint), trail (waypoints), path (waypoints ahead), faults (by id)
+  // state: robot ([x, y]) and robotAt (its waypoint, if at one), trail
+  // (points), path (the plan's waypoints ahead), faults (by id)
   overlay.update = (state) => {
     const marks = faultMarks(world, state.faults);
-    const at = position.get(state.robotAt);
-    const trail = state.trail.map((w) => position.get(w)).filter(Boolean);
-    const path = [state.robotAt, ...state.path].map((w) => position.get(w)).filter(Boolean);
+    const at = state.robot;
+    const path = [at, ...state.path.map((w) => position.get(w))].filter(Boolean);
     clear(layer,
       ...world.rooms.map((r) => room(r, marks.noise)),
       ...world.doors.map((d) => door(d, marks.closedDoors.has(d.name))),
       ...marks.barriers.map(barrier),
-      svg('polyline', { class: 'trail', points: points(trail) }),
+      svg('polyline', { class: 'trail', points: points(state.trail) }),
       svg('polyline', { class: 'path', points: points(path) }),
       ...world.waypoints.map(waypoint),
-      at && svg('circle', { class: 'robot', cx: at[0], cy: -at[1], r: ROBOT_RADIUS, 'data-at': state.robotAt }));
+      at && svg('circle', { class: 'robot', cx: at[0], cy: -at[1], r: ROBOT_RADIUS, 'data-at': state.robotAt || undefined }));
   };
   return overlay;
 }

@@ -11,16 +11,29 @@ import { finishedArtifacts } from './artifacts.js';
 import { kbBrowser } from './kb.js';
 
 const ROBOT_AT = /^\(robot_at \S+ (\S+)\)$/;
+// sim/'s drives and bumps say where the robot is: "wp3 from (1.20, -4.00)", "... at (3.10, 2.00)".
+const SIM_POSE = /(?:from|at) \((-?[0-9.]+), (-?[0-9.]+)\)$/;
 const DRIVES = /\(goto_waypoint \S+ \S+ (\S+)\)/g;
 
 // Read by the browser tests: when each live event reached the page.
 window.plansimViewer = { latencies: [] };
 
-function newState(record) {
+// The robot seen at `pose` ([x, y]); `waypoint` when it is at one.
+function moveRobot(state, pose, waypoint) {
+  if (!pose) return;
+  state.robot = pose;
+  state.robotAt = waypoint;
+  const last = state.trail.at(-1);
+  if (!last || last[0] !== pose[0] || last[1] !== pose[1]) state.trail.push(pose);
+}
+
+function newState(record, world) {
   const faults = new Map();
   (record.spec.faults || []).forEach((f, i) => faults.set(f.id || `spec${i}`, f));
+  const start = world.robot?.start?.slice(0, 2) || null;
   return { record, status: record.status, planIndex: -1, plansSeen: 0, actions: [], byId: new Map(), replans: [],
-    robotAt: null, trail: [], path: [], faults, now: 0, finished: false };
+    positions: new Map((world.waypoints || []).map((w) => [w.name, w.pose.slice(0, 2)])),
+    robot: start, robotAt: null, trail: start ? [start] : [], path: [], faults, now: 0, finished: false };
 }
 
 function fold(state, e) {
@@ -49,10 +62,14 @@ function fold(state, e) {
     case 'fact_added': {
       const at = d.fact.match(ROBOT_AT);
       if (!at) break;
-      state.robotAt = at[1];
-      if (state.trail.at(-1) !== at[1]) state.trail.push(at[1]);
+      moveRobot(state, state.positions.get(at[1]), at[1]);
       const reached = state.path.indexOf(at[1]);
       if (reached >= 0) state.path = state.path.slice(reached + 1);
+      break;
+    }
+    case 'sim_navigation_started': case 'sim_bumper': {
+      const pose = d.detail.match(SIM_POSE);
+      if (pose) moveRobot(state, [Number(pose[1]), Number(pose[2])], null);
       break;
     }
     case 'fault_injected':
@@ -100,7 +117,7 @@ class MissionPage {
   async start() {
     const [record, stored] = await Promise.all([api(`/missions/${this.id}`), storedEvents(this.id)]);
     const [world] = await Promise.all([api(`/worlds/${encodeURIComponent(record.world)}`), this.refreshPlans()]);
-    this.state = newState(record);
+    this.state = newState(record, world);
     // A symbolic world has no geometry, so no bounds and no map.
     const mapUrl = world.bounds && await mediaUrl(`/worlds/${encodeURIComponent(record.world)}/map.png`);
     this.layout(record, world, mapUrl);

@@ -7,6 +7,9 @@ browserTest('fault', async ({ page, url }) => {
   const mission = await post(`${url}/missions`, { goals: ['(notified wp3)', '(notified wp4)', '(notified wp1)'], render: { video: false } });
   await page.goto(`${url}/ui/missions/${mission.id}`);
   await page.waitForSelector('.controls');
+  // Only a running mission can be paused (409 while it is queued).
+  await page.waitForFunction(() => /^(planning|executing|replanning)$/.test(document.getElementById('view').dataset.status),
+    { timeout: 15000 });
   const pause = await page.$$('form.control button[type=submit]');
   await pause[1].click();  // Pause
   await page.waitForSelector('.events tr[data-type=mission_paused]', { timeout: 15000 });
