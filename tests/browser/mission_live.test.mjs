@@ -1,6 +1,7 @@
-// A mission submitted through the form runs to its end on its page, which
-// updates from the event stream without a reload: the map's robot moves, the
-// Gantt chart fills, the goal is achieved. Measures the mission page's first
+// A mission submitted through the form (a goal, a noisy room among its
+// faults) runs to its end on its page, which updates from the event stream
+// without a reload: the map's robot moves, the Gantt chart fills, the goal is
+// achieved. Measures the mission page's first
 // paint and how long live events take to reach it.
 import { browserTest, check, measured, waitForEnd } from './harness.mjs';
 
@@ -16,6 +17,10 @@ browserTest('mission_live', async ({ page, url }) => {
   await page.goto(`${url}/ui/new`);
   await page.waitForSelector('input[name=goal][value="(notified wp1)"]');
   await page.click('input[name=goal][value="(notified wp1)"]');
+  // A noisy exam room 3, from the form's fault list: drawn on the map from the spec.
+  await page.click('fieldset[data-field=faults] > button');
+  await page.select('ol.faults select[name=type]', 'noise');
+  await page.select('ol.faults select[name=room]', 'room3');
   await Promise.all([page.waitForNavigation(), page.click('form.new-mission button[type=submit]')]);
   check(/\/ui\/missions\/m[0-9]+$/.test(page.url()), `the form leads to the mission page: ${page.url()}`);
   await page.evaluate(() => { window.sameDocument = true; });
@@ -23,6 +28,10 @@ browserTest('mission_live', async ({ page, url }) => {
   check(await page.evaluate(() => window.sameDocument === true), 'the page was not reloaded');
   await page.waitForSelector('.goals .goal.achieved');
   check(await page.$('.overlay .robot[data-at="wp1"]'), 'the robot is drawn at wp1');
+  check(await page.$('.overlay .room.noisy[data-room=room3]'), 'room 3 is drawn noisy');
+  const spec = await page.$eval('pre.spec-text', (pre) => JSON.parse(pre.textContent));
+  check(spec.faults.length === 1 && spec.faults[0].room === 'room3' && spec.faults[0].snr_db === -5,
+    `the form's fault reached the spec: ${JSON.stringify(spec.faults)}`);
   check(await page.$$eval('.gantt rect.actual', (r) => r.length) > 0, 'the Gantt chart shows what ran');
   check(await page.$('.plan-graph .node'), 'the plan graph is drawn');
   check(await page.$('.events tr[data-type=mission_finished]'), 'the log ends with mission_finished');
