@@ -37,7 +37,9 @@ function specOf(form, faults) {
   const spec = { world: v('world'), replan: { strategy: v('strategy'), max_replans: Number(v('max_replans')) } };
   const goals = [...form.querySelectorAll('input[name=goal]:checked')].map((g) => g.value);
   const typed = v('extra_goals').split('\n').map((g) => g.trim()).filter(Boolean);
-  if (goals.length + typed.length) spec.goals = [...goals, ...typed];
+  // A mission said in words makes its own goals (the API refuses both).
+  if (v('text').trim()) spec.text = v('text');
+  else if (goals.length + typed.length) spec.goals = [...goals, ...typed];
   if (faults.children.length) spec.faults = [...faults.children].map((f) => f.querySelector('.fault').fault());
   spec.render = { video: form.elements.video.checked, snapshot_every_s: Number(v('snapshot_every_s')) };
   if (v('seed')) spec.seed = Number(v('seed'));
@@ -56,6 +58,38 @@ function faultList(world) {
   return { list, add };
 }
 
+// "Say it": as the user types, the server reads the sentence
+// (POST /missions/parse) and the goals it makes, or why it cannot, show
+// beneath; the newest answer wins.
+function sentenceField(form) {
+  const text = el('textarea', { name: 'text', rows: 2,
+    placeholder: 'Remind rooms 1, 3 and 5 that the exam ends in 15 minutes, then go back to the dock.' });
+  const reading = el('div', { class: 'text-reading', 'aria-live': 'polite' });
+  let timer = null;
+  let asked = 0;
+  text.addEventListener('input', () => {
+    clearTimeout(timer);
+    timer = setTimeout(async () => {
+      const ask = ++asked;
+      if (!text.value.trim()) return clear(reading);
+      try {
+        const { spec } = await api('/missions/parse', {
+          method: 'POST', body: { world: form.elements.world.value, text: text.value } });
+        if (ask !== asked) return;
+        const order = (spec.goal_order || []).map(([a, b]) => el('li', { class: 'order' }, `${a} before ${b}`));
+        clear(reading, el('ul', { class: 'understood' },
+          (spec.from_text.understood || []).map((g) => el('li', {}, g)), order));
+      } catch (failure) {
+        if (ask !== asked) return;
+        const error = failure instanceof ApiFailure ? failure.error : { message: String(failure) };
+        const readings = (error.readings || []).map((r) => el('li', {}, r));
+        clear(reading, el('p', { class: 'not-understood' }, error.message), el('ul', {}, readings));
+      }
+    }, 150);
+  });
+  return el('fieldset', { 'data-field': 'text' }, el('legend', {}, 'Say it (instead of picking goals)'), text, reading);
+}
+
 function field(label, name, control) {
   return el('label', { 'data-field': name }, `${label} `, control);
 }
@@ -63,7 +97,7 @@ function field(label, name, control) {
 async function fillForWorld(form, body, worldName) {
   const world = await api(`/worlds/${encodeURIComponent(worldName)}`);
   const faults = faultList(world);
-  clear(body,
+  clear(body, sentenceField(form),
     el('fieldset', { 'data-field': 'goals' }, el('legend', {}, 'Goals'), goalChoices(world),
       field('more goals, one a line', 'extra_goals', el('textarea', { name: 'extra_goals', rows: 2 }))),
     field('strategy', 'replan.strategy', el('select', { name: 'strategy' },
