@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs the fuzz targets of tests/fuzz/ under ASan+UBSan with libFuzzer:
 #   scripts/fuzz.sh TARGET SECONDS     TARGET: pddl_reader, plan_reader,
-#                                      mission_spec, http_body, http_request, or all
+#                                      mission_spec, mission_text, http_body, http_request, or all
 # Builds in build-fuzz (PLANSIM_FUZZ_BUILD_DIR) with clang, planning/ alone.
 # Each run starts from the seed corpus tests/fuzz/corpus/TARGET, copied into
 # the build folder so the tree is never written to. A crash, leak or hang is
@@ -10,7 +10,7 @@
 # keeps it fixed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-all=(pddl_reader plan_reader mission_spec http_body http_request)
+all=(pddl_reader plan_reader mission_spec mission_text http_body http_request)
 if (($# != 2)); then
   echo "usage: scripts/fuzz.sh TARGET SECONDS   (TARGET: ${all[*]} or all)" >&2
   exit 2

@@ -22,5 +22,6 @@ add_library(plansim_mission STATIC
   simulated_world.cpp
   symbolic_controller.cpp
   unreachable_cause.cpp
-  world.cpp)
+  world.cpp
+  world_vocabulary.cpp)
 target_link_libraries(plansim_mission PUBLIC plansim_planning plansim_sim plansim_speech plansim_render nlohmann_json::nlohmann_json Threads::Threads)

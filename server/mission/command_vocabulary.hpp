@@ -1,17 +1,15 @@
 // What a sentence may name in a world, and what each of its verbs asks of the
 // domain: the vocabulary the mission text reader (mission_text.hpp) and the
-// spoken-command grammar (command_grammar.hpp) share. It is built from the
-// world (waypoints, rooms, their labels) and the mission's PDDL, never from a
-// list written for one world, so an imported map's rooms are words too.
+// spoken-command grammar (command_grammar.hpp) share. world_vocabulary.hpp
+// builds it from the world (waypoints, rooms, their labels) and the mission's
+// PDDL, never from a list written for one world, so an imported map's rooms
+// are words too. Plain data with lookups: it needs nothing of sim/.
 #pragma once
 
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "planning/pddl/model.hpp"
-#include "server/mission/world.hpp"
 
 namespace plansim::mission {
 
@@ -58,9 +56,5 @@ struct CommandVocabulary {
 // Lower-case words of a label or name, letters and digits apart ("wp3" ->
 // "wp", "3"), numbers written as words turned into digits ("one" -> "1").
 std::vector<std::string> name_words(const std::string& text);
-
-// Throws std::invalid_argument when the problem has no objects at all.
-CommandVocabulary make_vocabulary(const WorldModel& world, const pddl::Domain& domain,
-                                  const pddl::Problem& problem);
 
 }  // namespace plansim::mission

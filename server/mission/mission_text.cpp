@@ -236,7 +236,7 @@ private:
     const Place* place_name();
     [[noreturn]] void unknown_place() const;
     void message(Clause& c);
-    void refuse_timed(const Clause& c);
+    void refuse_timed();
     bool at_boundary(std::size_t k = 0) const;
 
     // Building
@@ -254,7 +254,6 @@ private:
     std::vector<Clause> clauses_;
     std::vector<std::vector<std::size_t>> segments_;          // "then" separates them
     std::vector<std::pair<std::size_t, std::size_t>> after_;  // clause a before clause b
-    std::set<std::string> last_goals_;                        // goals of the last segment
 };
 
 UnderstoodMission Reader::read() {
@@ -387,7 +386,7 @@ std::size_t Reader::clause(std::optional<Verb> carried) {
     }
     targets(c);
     if (c.verb == Verb::notify) message(c);
-    refuse_timed(c);
+    refuse_timed();
     if (!at_boundary()) fail_here("not understood here");
     c.end = i_;
     clauses_.push_back(c);
@@ -664,8 +663,7 @@ void Reader::message(Clause& c) {
 }
 
 // "check on room 5 in 20 minutes": a goal at a time or by a deadline.
-void Reader::refuse_timed(const Clause& c) {
-    (void)c;
+void Reader::refuse_timed() {
     static const std::set<std::string> when = {"in", "within", "by", "at", "before", "after"};
     if (!when.count(word())) return;
     std::size_t k = 1;

@@ -15,6 +15,7 @@
 #include "planning/pddl/model.hpp"
 #include "server/mission/command_listener.hpp"
 #include "server/mission/command_vocabulary.hpp"
+#include "server/mission/world_vocabulary.hpp"
 #include "server/mission/mission_text.hpp"
 #include "server/mission/world.hpp"
 #include "sim/speech/resampler.hpp"

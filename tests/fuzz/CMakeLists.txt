@@ -19,12 +19,16 @@ set(fuzz_sources_http_request
   ${PROJECT_SOURCE_DIR}/server/mission/planner_json.cpp
   ${PROJECT_SOURCE_DIR}/sim/json/object_reader.cpp)
 set(fuzz_libraries_http_request plansim::httplib spdlog::spdlog)
+set(fuzz_sources_mission_text
+  ${PROJECT_SOURCE_DIR}/server/mission/mission_text.cpp
+  ${PROJECT_SOURCE_DIR}/server/mission/command_vocabulary.cpp
+  ${PROJECT_SOURCE_DIR}/sim/speech/spoken_number.cpp)
 set(fuzz_sources_http_body
   ${PROJECT_SOURCE_DIR}/web_api/request_json.cpp
   ${PROJECT_SOURCE_DIR}/web_api/error.cpp
   ${PROJECT_SOURCE_DIR}/sim/json/object_reader.cpp)
 
-foreach(name pddl_reader plan_reader mission_spec http_body http_request)
+foreach(name pddl_reader plan_reader mission_spec mission_text http_body http_request)
   set(sources ${CMAKE_CURRENT_SOURCE_DIR}/${name}_fuzz.cpp ${fuzz_sources_${name}})
   if(PLANSIM_FUZZ)
     add_executable(plansim-fuzz-${name} ${sources})

@@ -10,6 +10,7 @@
 
 #include "planning/pddl/model.hpp"
 #include "server/mission/command_vocabulary.hpp"
+#include "server/mission/world_vocabulary.hpp"
 #include "server/mission/world.hpp"
 
 namespace plansim::mission {

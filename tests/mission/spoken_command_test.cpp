@@ -9,6 +9,7 @@
 #include "server/mission/command_grammar.hpp"
 #include "server/mission/command_listener.hpp"
 #include "server/mission/command_vocabulary.hpp"
+#include "server/mission/world_vocabulary.hpp"
 #include "server/mission/mission_text.hpp"
 #include "server/mission/world.hpp"
 #include "sim/speech/recognizer.hpp"
