@@ -1,8 +1,8 @@
 #include "server/mission_reader.hpp"
 
 #include "server/mission/mission_text.hpp"
-#include "server/mission/world_vocabulary.hpp"
 #include "server/mission/world.hpp"
+#include "server/mission/world_vocabulary.hpp"
 #include "sim/speech/resampler.hpp"
 #include "sim/speech/wav.hpp"
 

@@ -10,8 +10,8 @@
 
 #include "planning/pddl/model.hpp"
 #include "server/mission/command_vocabulary.hpp"
-#include "server/mission/world_vocabulary.hpp"
 #include "server/mission/world.hpp"
+#include "server/mission/world_vocabulary.hpp"
 
 namespace plansim::mission {
 namespace {
