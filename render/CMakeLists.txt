@@ -5,6 +5,7 @@ find_package(glm REQUIRED)
 add_library(plansim_render STATIC
   camera.cpp
   demo_tour.cpp
+  end_card.cpp
   gl_context.cpp
   hud.cpp
   mesh_file.cpp

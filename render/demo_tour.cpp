@@ -46,6 +46,19 @@ double DemoTour::distance_at(double t) const {
     return distance;
 }
 
+// The robot speaks for the first kSpokenShare of its stop, then the check is shown.
+Caption DemoTour::caption_at(const Leg& leg, double t) const {
+    Caption caption;
+    caption.said = leg.to_label + ": the exam ends in 10 minutes";
+    const double speaking = kSpokenShare * (leg.end - leg.arrive);
+    caption.spoken = std::clamp((t - leg.arrive) / std::max(speaking, 1e-9), 0.0, 1.0);
+    if (caption.spoken >= 1) {
+        caption.heard = "the exam ends in ten minutes";
+        caption.check = SpeechCheck::passed;
+    }
+    return caption;
+}
+
 FrameState DemoTour::frame(double t) const {
     t = std::clamp(t, 0.0, duration_);
     FrameState frame;
@@ -54,6 +67,9 @@ FrameState DemoTour::frame(double t) const {
     frame.left_wheel_angle = frame.right_wheel_angle = distance_at(t) / kWheelRadius;
     const Leg& leg = leg_at(t);
     if (t < leg.arrive) frame.planned_path = {{frame.robot.x, frame.robot.y}, {leg.to.x, leg.to.y}};
+    const double speaking = kSpokenShare * (leg.end - leg.arrive);
+    if (t >= leg.arrive && t < leg.arrive + speaking && t < duration_)
+        frame.speech_progress = (t - leg.arrive) / speaking;
     for (double s = 0; s < t; s += kTrailStep) {
         const Pose2 p = pose_at(s);
         frame.trail.push_back({p.x, p.y});
@@ -70,10 +86,11 @@ HudState DemoTour::hud(double t, double playback_speed) const {
         auto state_of = [&](double start, double end) {
             return t >= end ? ActionState::done : t >= start ? ActionState::running : ActionState::pending;
         };
-        hud.timeline.push_back({"goto_waypoint " + robot_ + " " + leg.from_name + " " + leg.to_name,
-                                leg.start, leg.arrive, state_of(leg.start, leg.arrive)});
-        hud.timeline.push_back({"notify " + leg.to_name, leg.arrive, leg.end, state_of(leg.arrive, leg.end)});
-        if (t >= leg.arrive) hud.kb_changes.push_back("+ (visited " + leg.to_name + ")");
+        hud.timeline.push_back({"-> " + leg.to_name, leg.start, leg.arrive, state_of(leg.start, leg.arrive),
+                                leg.start, leg.arrive});
+        hud.timeline.push_back({"notify " + leg.to_name, leg.arrive, leg.end, state_of(leg.arrive, leg.end),
+                                leg.arrive, leg.end});
+        if (t >= leg.arrive) hud.kb_changes.push_back({"(visited " + leg.to_name + ")"});
     }
     if (t < duration_) {
         const Leg& leg = leg_at(t);
@@ -82,10 +99,7 @@ HudState DemoTour::hud(double t, double playback_speed) const {
                              : "notify " + leg.to_name;
         const double start = driving ? leg.start : leg.arrive, end = driving ? leg.arrive : leg.end;
         hud.action_progress = (t - start) / std::max(end - start, 1e-9);
-        if (!driving) {
-            hud.caption.said = leg.to_label + ": the exam ends in 10 minutes";
-            hud.caption.heard = "the exam ends in ten minutes";
-        }
+        if (!driving) hud.caption = caption_at(leg, t);
     }
     return hud;
 }

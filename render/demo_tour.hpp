@@ -27,7 +27,9 @@ private:
         double arrive = 0;  // driving ends, speaking starts
         double end = 0;
     };
+    static constexpr double kSpokenShare = 0.6;
     const Leg& leg_at(double t) const;
+    Caption caption_at(const Leg& leg, double t) const;
     Pose2 pose_at(double t) const;
     double distance_at(double t) const;
 

@@ -14,7 +14,8 @@ namespace plansim::render {
 namespace {
 
 constexpr int kMaxLanes = 3;
-constexpr int kTopBar = 30;  // rows at 480
+constexpr double kOffPlan = 0.5;  // sim seconds a run may differ from its plan before the plan is drawn
+constexpr int kTopBar = 30;       // rows at 480
 constexpr int kTimeline = 72;
 constexpr std::size_t kKbLines = 5;
 const cv::Scalar kPanel(25, 22, 20);
@@ -31,18 +32,13 @@ void darken(cv::Mat& image, cv::Rect area, double opacity = 0.62) {
     cv::addWeighted(panel, opacity, roi, 1 - opacity, 0, roi);
 }
 
-// Shortens text with "..." until it fits `width` pixels.
-std::string fit(std::string text, const TextStyle& style, int width) {
-    if (text_size(text, style).width <= width) return text;
-    while (!text.empty() && text_size(text + "...", style).width > width) text.pop_back();
-    return text.empty() ? text : text + "...";
-}
-
 std::string format(const char* pattern, double value) {
     char buffer[64];
     std::snprintf(buffer, sizeof buffer, pattern, value);
     return buffer;
 }
+
+}  // namespace
 
 cv::Scalar status_color(const std::string& status) {
     if (status == "succeeded") return {80, 175, 76};
@@ -51,6 +47,8 @@ cv::Scalar status_color(const std::string& status) {
     if (status == "replanning") return kReplanColor;
     return {243, 150, 33};
 }
+
+namespace {
 
 void draw_top_bar(cv::Mat& image, double sim_time, const HudState& hud, double s) {
     darken(image, {0, 0, image.cols, px(kTopBar, s)});
@@ -74,7 +72,7 @@ void draw_top_bar(cv::Mat& image, double sim_time, const HudState& hud, double s
         const int bar_width = px(90, s);
         const int text_width = image.cols - x - bar_width - px(16, s);
         const TextStyle action_style{0.45 * s, {255, 255, 255}, 1, false};
-        draw_text(image, fit(hud.action, action_style, text_width), {x, px(20, s)}, action_style);
+        draw_text(image, fit_text(hud.action, action_style, text_width), {x, px(20, s)}, action_style);
         const cv::Rect bar(image.cols - bar_width - px(8, s), px(10, s), bar_width, px(11, s));
         cv::rectangle(image, bar, {90, 90, 90}, cv::FILLED);
         const double progress = std::clamp(hud.action_progress, 0.0, 1.0);
@@ -84,9 +82,24 @@ void draw_top_bar(cv::Mat& image, double sim_time, const HudState& hud, double s
     }
 }
 
+// Plan effects green (added) or red (removed); what the robot sensed pale
+// blue; what came from outside the mission magenta, marked "ext".
+TextStyle kb_style(const KbChange& change, double s) {
+    TextStyle style{0.38 * s, change.added ? cv::Scalar(150, 255, 150) : cv::Scalar(150, 150, 255), 1, false};
+    if (change.source == KbSource::sensed) style.color = {255, 215, 160};
+    if (change.source == KbSource::exogenous) style.color = {255, 120, 255};
+    return style;
+}
+
+std::string kb_line(const KbChange& change) {
+    const std::string sign = change.added ? "+ " : "- ";
+    if (change.source == KbSource::sensed) return "sensed " + sign + change.fact;
+    if (change.source == KbSource::exogenous) return "ext " + sign + change.fact;
+    return sign + change.fact;
+}
+
 void draw_kb_changes(cv::Mat& image, const HudState& hud, double s) {
     if (hud.kb_changes.empty()) return;
-    const TextStyle style{0.38 * s, {235, 235, 235}, 1, false};
     const int width = px(200, s), line = px(15, s);
     const std::size_t first = hud.kb_changes.size() > kKbLines ? hud.kb_changes.size() - kKbLines : 0;
     const int lines = int(hud.kb_changes.size() - first);
@@ -95,36 +108,76 @@ void draw_kb_changes(cv::Mat& image, const HudState& hud, double s) {
     draw_text(image, "KB changes", {panel.x + px(6, s), panel.y + px(14, s)},
               {0.38 * s, {180, 200, 255}, 1, false});
     for (int i = 0; i < lines; ++i) {
-        const std::string& change = hud.kb_changes[first + std::size_t(i)];
-        TextStyle change_style = style;
-        if (!change.empty() && change[0] == '-') change_style.color = {150, 150, 255};
-        if (!change.empty() && change[0] == '+') change_style.color = {150, 255, 150};
-        draw_text(image, fit(change, change_style, width - px(12, s)),
-                  {panel.x + px(6, s), panel.y + px(14, s) + line * (i + 1)}, change_style);
+        const KbChange& change = hud.kb_changes[first + std::size_t(i)];
+        const TextStyle style = kb_style(change, s);
+        draw_text(image, fit_text(kb_line(change), style, width - px(12, s)),
+                  {panel.x + px(6, s), panel.y + px(14, s) + line * (i + 1)}, style);
+    }
+}
+
+// The faults that just happened, under the top bar on the left.
+void draw_notices(cv::Mat& image, const HudState& hud, double s) {
+    const TextStyle style{0.42 * s, {120, 200, 255}, 1, false};
+    int y = px(36, s);
+    const int max_width = image.cols - px(230, s);
+    for (const std::string& notice : hud.notices) {
+        const std::string text = fit_text("fault: " + notice, style, max_width);
+        const cv::Size size = text_size(text, style);
+        darken(image, {px(6, s), y, size.width + px(12, s), px(20, s)}, 0.75);
+        draw_text(image, text, {px(12, s), y + px(14, s)}, style);
+        y += px(24, s);
+    }
+}
+
+// The words of `said` spoken so far: a share of its letters, up to the last whole word.
+std::string spoken_part(const std::string& said, double spoken) {
+    if (spoken >= 1) return said;
+    const std::size_t letters = std::size_t(std::clamp(spoken, 0.0, 1.0) * double(said.size()));
+    const std::size_t end = said.rfind(' ', letters);
+    return end == std::string::npos ? std::string() : said.substr(0, end);
+}
+
+void draw_check(cv::Mat& image, SpeechCheck check, cv::Point at, double s) {
+    if (check == SpeechCheck::pending) return;
+    const int k = px(6, s), thick = std::max(2, px(2, s));
+    if (check == SpeechCheck::passed) {
+        const cv::Point mark[] = {at + cv::Point(0, -k / 2), at + cv::Point(k / 2, 0),
+                                  at + cv::Point(k * 3 / 2, -k * 3 / 2)};
+        cv::polylines(image, std::vector<cv::Point>(mark, mark + 3), false, {80, 220, 80}, thick,
+                      cv::LINE_AA);
+    } else {
+        cv::line(image, at + cv::Point(0, -k), at + cv::Point(k, 0), {60, 60, 240}, thick, cv::LINE_AA);
+        cv::line(image, at + cv::Point(0, 0), at + cv::Point(k, -k), {60, 60, 240}, thick, cv::LINE_AA);
     }
 }
 
 void draw_caption(cv::Mat& image, const Caption& caption, double s) {
+    if (caption.said.empty()) return;
     std::vector<std::pair<std::string, cv::Scalar>> lines;
-    if (!caption.said.empty()) lines.push_back({"said: \"" + caption.said + "\"", {255, 255, 255}});
+    lines.push_back({"said: \"" + spoken_part(caption.said, caption.spoken) + "\"", {255, 255, 255}});
     if (!caption.heard.empty()) lines.push_back({"heard: \"" + caption.heard + "\"", {170, 255, 200}});
-    if (lines.empty()) return;
     const TextStyle style{0.45 * s, {}, 1, false};
-    const int max_width = image.cols - px(40, s), line = px(19, s);
+    const int max_width = image.cols - px(60, s), line = px(19, s);
     const cv::Rect timeline = timeline_area(image.size());
-    int width = 0;
+    // As wide as the whole message from the start, so the box does not grow word by word.
+    int width = text_size(fit_text("said: \"" + caption.said + "\"", style, max_width), style).width;
     for (auto& [text, color] : lines) {
-        text = fit(text, style, max_width);
+        text = fit_text(text, style, max_width);
         width = std::max(width, text_size(text, style).width);
     }
     const int height = line * int(lines.size()) + px(8, s);
-    const cv::Rect box((image.cols - width) / 2 - px(8, s), timeline.y - height - px(6, s), width + px(16, s),
-                       height);
+    const cv::Rect box((image.cols - width) / 2 - px(8, s), timeline.y - height - px(6, s),
+                       width + px(16, s) + px(14, s), height);
     darken(image, box, 0.72);
     for (std::size_t i = 0; i < lines.size(); ++i) {
         TextStyle line_style = style;
         line_style.color = lines[i].second;
-        draw_text(image, lines[i].first, {box.x + px(8, s), box.y + line * int(i + 1)}, line_style);
+        const cv::Point origin{box.x + px(8, s), box.y + line * int(i + 1)};
+        draw_text(image, lines[i].first, origin, line_style);
+        if (i == 1)
+            draw_check(image, caption.check,
+                       origin + cv::Point(text_size(lines[i].first, line_style).width + px(6, s), -px(3, s)),
+                       s);
     }
 }
 
@@ -170,19 +223,29 @@ void draw_timeline(cv::Mat& image, double sim_time, const HudState& hud, double 
         const TimelineItem& item = hud.timeline[i];
         const int y = top + lanes[i] * (lane_height + gap);
         const cv::Rect bar(x_of(item.start), y, std::max(2, x_of(item.end) - x_of(item.start)), lane_height);
+        // Where the plan had it, when the run moved off it: a line along the bar's foot.
+        if (std::abs(item.planned_start - item.start) > kOffPlan ||
+            std::abs(item.planned_end - item.end) > kOffPlan)
+            cv::line(image, {x_of(item.planned_start), y + lane_height + 1},
+                     {x_of(item.planned_end), y + lane_height + 1}, {235, 235, 235}, 1);
         cv::rectangle(image, bar, timeline_color(item.state), cv::FILLED);
         cv::rectangle(image, bar, {30, 30, 30}, 1);
-        const std::string label = fit(item.label, bar_style, bar.width - px(6, s));
-        if (label.size() > 5)
-            draw_text(image, label, {bar.x + px(3, s), y + lane_height - px(4, s)}, bar_style);
+        const std::string label = fit_text(item.label, bar_style, bar.width - px(4, s));
+        if (label.size() > 3)
+            draw_text(image, label, {bar.x + px(2, s), y + lane_height - px(4, s)}, bar_style);
     }
-    for (double t : hud.replans) {
-        const int x = x_of(t);
+    const TextStyle cause_style{0.33 * s, kReplanColor, 1, false};
+    for (std::size_t i = 0; i < hud.replans.size(); ++i) {
+        const int x = x_of(hud.replans[i].time);
         cv::line(image, {x, area.y + px(14, s)}, {x, area.y + area.height - px(2, s)}, kReplanColor,
                  std::max(1, px(2, s)));
         const cv::Point mark[] = {
             {x - px(5, s), area.y + px(3, s)}, {x + px(5, s), area.y + px(3, s)}, {x, area.y + px(12, s)}};
         cv::fillConvexPoly(image, mark, 3, kReplanColor, cv::LINE_AA);
+        // Its cause beside the mark, up to the next mark or the axis label.
+        const int next = i + 1 < hud.replans.size() ? x_of(hud.replans[i + 1].time) : right - px(40, s);
+        const std::string cause = fit_text(hud.replans[i].cause, cause_style, next - x - px(10, s));
+        if (cause.size() > 3) draw_text(image, cause, {x + px(7, s), area.y + px(11, s)}, cause_style);
     }
     const int now = x_of(sim_time);
     cv::line(image, {now, area.y + px(14, s)}, {now, area.y + area.height - px(2, s)}, {255, 255, 255}, 1);
@@ -212,6 +275,7 @@ void draw_hud(cv::Mat& image, double sim_time, const HudState& hud) {
     const double s = scale_of(image);
     draw_top_bar(image, sim_time, hud, s);
     draw_kb_changes(image, hud, s);
+    draw_notices(image, hud, s);
     draw_timeline(image, sim_time, hud, s);
     draw_caption(image, hud.caption, s);
 }

@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include "render/camera.hpp"
+#include "render/end_card.hpp"
 #include "render/gl_context.hpp"
 #include "render/hud.hpp"
 #include "render/snapshot.hpp"
@@ -37,6 +39,7 @@ struct MissionRecorder::RenderJob {
     int video_frames = 0;  // the same image this many times: the state held over several frame times
     std::optional<SnapshotRecord> snapshot;
     std::shared_ptr<std::promise<void>> written;
+    std::optional<EndCard> end_card;  // drawn over the frame instead of the HUD
 };
 
 struct MissionRecorder::EncodeJob {
@@ -52,6 +55,7 @@ MissionRecorder::MissionRecorder(SceneDescription scene, RecorderOptions options
       encode_queue_(std::make_unique<BoundedQueue<EncodeJob>>(options_.queue_frames)) {
     validate(options_);
     const Camera camera_check(scene, options_.camera);  // names a bad camera here, not on the thread
+    if (!(options_.end_card_s >= 0)) throw std::invalid_argument("recorder end_card_s must not be negative");
     if (!options_.video.empty()) {
         VideoOptions video;
         video.width = options_.render.width;
@@ -130,11 +134,20 @@ SnapshotRecord MissionRecorder::snapshot(double sim_time, const FrameState& fram
     return record;
 }
 
-RecordingSummary MissionRecorder::finish() {
+double MissionRecorder::next_frame_time() const {
+    if (!video_) return std::numeric_limits<double>::infinity();
+    if (!last_) return -std::numeric_limits<double>::infinity();  // the first observation starts the video
+    return start_time_ + double(next_frame_) * options_.playback_speed / options_.fps;
+}
+
+RecordingSummary MissionRecorder::finish(const std::optional<EndCard>& end_card) {
     if (!finished_) {
         finished_ = true;
         if (video_ && last_ && !last_shown_)
             submit(last_->sim_time, last_->frame, last_->hud, 1, std::nullopt);
+        if (video_ && last_ && end_card)
+            submit(last_->sim_time, last_->frame, last_->hud,
+                   int(std::lround(options_.end_card_s * options_.fps)), std::nullopt, nullptr, end_card);
         render_queue_->close();
         render_thread_.join();
         encode_thread_.join();
@@ -152,8 +165,12 @@ RecordingSummary MissionRecorder::finish() {
 
 void MissionRecorder::submit(double sim_time, const FrameState& frame, const HudState& hud, int video_frames,
                              std::optional<SnapshotRecord> snapshot,
-                             std::shared_ptr<std::promise<void>> written) {
-    if (!render_queue_->push({{sim_time, frame, hud}, video_frames, std::move(snapshot), std::move(written)}))
+                             std::shared_ptr<std::promise<void>> written, std::optional<EndCard> end_card) {
+    if (!render_queue_->push({{sim_time, frame, hud},
+                              video_frames,
+                              std::move(snapshot),
+                              std::move(written),
+                              std::move(end_card)}))
         rethrow_failure();
 }
 
@@ -181,7 +198,10 @@ void MissionRecorder::render_loop(SceneDescription scene, std::promise<void> rea
     try {
         while (auto job = render_queue_->pop()) {
             cv::Mat image = renderer->render(job->state.frame, *camera);
-            if (options_.hud) draw_hud(image, job->state.sim_time, job->state.hud);
+            if (job->end_card)
+                draw_end_card(image, *job->end_card);
+            else if (options_.hud)
+                draw_hud(image, job->state.sim_time, job->state.hud);
             if (!encode_queue_->push(
                     {std::move(image), job->video_frames, std::move(job->snapshot), std::move(job->written)}))
                 break;

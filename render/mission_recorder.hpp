@@ -40,6 +40,7 @@ struct RecorderOptions {
     double snapshot_every_s =
         0;  // sim seconds between periodic snapshots (on disk once finish() returns); 0: on request only
     std::size_t queue_frames = 8;  // frames in flight between the threads
+    double end_card_s = 2.5;       // video seconds the end card is shown, when finish() is given one
 };
 
 struct SnapshotRecord {
@@ -70,9 +71,13 @@ public:
     void observe(double sim_time, const FrameState& frame, const HudState& hud);
     // A PNG of this state now (into snapshot_dir), written before it returns.
     SnapshotRecord snapshot(double sim_time, const FrameState& frame, const HudState& hud);
-    // Renders the last observed state if the video has not shown it, closes the
-    // video and stops the threads. Idempotent.
-    RecordingSummary finish();
+    // The sim time of the next video frame: observe() at any time before it
+    // adds no frame. Infinity when there is no video.
+    double next_frame_time() const;
+    // Renders the last observed state if the video has not shown it, then
+    // `end_card` over it for end_card_s, closes the video and stops the
+    // threads. Idempotent.
+    RecordingSummary finish(const std::optional<EndCard>& end_card = std::nullopt);
 
 private:
     struct RenderJob;
@@ -82,8 +87,8 @@ private:
     void render_loop(SceneDescription scene, std::promise<void> ready);
     void encode_loop();
     void submit(double sim_time, const FrameState& frame, const HudState& hud, int video_frames,
-                std::optional<SnapshotRecord> snapshot,
-                std::shared_ptr<std::promise<void>> written = nullptr);
+                std::optional<SnapshotRecord> snapshot, std::shared_ptr<std::promise<void>> written = nullptr,
+                std::optional<EndCard> end_card = std::nullopt);
     SnapshotRecord next_snapshot(double sim_time);
     void fail(std::exception_ptr error);
     void rethrow_failure();

@@ -66,6 +66,7 @@ const glm::vec3 robot_body(0.22f, 0.24f, 0.30f);
 const glm::vec3 robot_top(0.95f, 0.95f, 0.97f);
 const glm::vec3 robot_heading(1.00f, 0.20f, 0.15f);
 const glm::vec3 robot_halo(1.00f, 0.85f, 0.10f);
+const glm::vec3 speech(0.15f, 0.85f, 1.00f);
 const glm::vec3 wheel(0.06f, 0.06f, 0.07f);
 const glm::vec3 spoke(0.85f, 0.85f, 0.85f);
 const glm::vec3 barrier(0.85f, 0.08f, 0.08f);
@@ -80,6 +81,11 @@ constexpr float kBodyRadius = 0.28f;
 constexpr float kBodyHeight = 0.30f;
 constexpr float kWheelRadius = 0.12f;
 constexpr float kWheelWidth = 0.07f;
+// Trail points are a few centimetres apart while the robot drives; one more
+// than this from the last was a teleport (a kidnap), and the line breaks there
+// rather than cross walls.
+constexpr double kTrailBreak = 1.0;
+constexpr int kSpeechRings = 2;
 
 glm::vec2 to_glm(Vec2 v) { return {float(v.x), float(v.y)}; }
 
@@ -103,10 +109,34 @@ unsigned compile(GLenum kind, const char* source) {
     return shader;
 }
 
+// Sound rings moving out from the robot while it speaks, one every third of
+// its utterance, fading as they widen into the floor.
+void add_speech_rings(TriangleBatch& batch, glm::vec2 at, double progress) {
+    for (int k = 0; k < kSpeechRings; ++k) {
+        const float phase = float(std::fmod(progress * 3 + double(k) / kSpeechRings, 1.0));
+        const float inner = kBodyRadius + 0.35f + phase * 0.9f;
+        batch.add_ring(at, inner, inner + 0.09f, 0.03f,
+                       glm::mix(palette::speech, palette::floor, phase * 0.7f));
+    }
+}
+
+void add_trail(TriangleBatch& batch, const std::vector<Vec2>& trail) {
+    std::vector<glm::vec2> piece;
+    for (const Vec2& p : trail) {
+        if (!piece.empty() && glm::distance(piece.back(), to_glm(p)) > kTrailBreak) {
+            batch.add_ribbon(piece, 0.10f, 0.035f, palette::trail);
+            piece.clear();
+        }
+        piece.push_back(to_glm(p));
+    }
+    batch.add_ribbon(piece, 0.10f, 0.035f, palette::trail);
+}
+
 void add_robot(TriangleBatch& batch, const FrameState& frame) {
     const Pose2& pose = frame.robot;
     const glm::vec2 at(float(pose.x), float(pose.y));
     batch.add_ring(at, kBodyRadius + 0.12f, kBodyRadius + 0.26f, 0.02f, palette::robot_halo);
+    if (frame.speech_progress) add_speech_rings(batch, at, *frame.speech_progress);
     glm::mat4 base = glm::translate(glm::mat4(1), glm::vec3(at, 0));
     base = glm::rotate(base, float(pose.yaw), glm::vec3(0, 0, 1));
     batch.add_cylinder(
@@ -243,10 +273,8 @@ cv::Mat SceneRenderer::render(const FrameState& frame, const Camera& camera) {
 
     TriangleBatch& batch = g.dynamic_batch;
     batch.clear();
+    add_trail(batch, frame.trail);
     std::vector<glm::vec2> line;
-    for (const auto& p : frame.trail) line.push_back(to_glm(p));
-    batch.add_ribbon(line, 0.10f, 0.035f, palette::trail);
-    line.clear();
     for (const auto& p : frame.planned_path) line.push_back(to_glm(p));
     batch.add_ribbon(line, 0.16f, 0.045f, palette::path);
     if (!line.empty()) batch.add_ring(line.back(), 0.18f, 0.30f, 0.05f, palette::path);
@@ -351,8 +379,9 @@ void SceneRenderer::draw_labels(cv::Mat& image, const FrameState& frame,
     }
     const TextStyle robot_style{0.45 * scale, cv::Scalar(40, 220, 255), 1, true};
     cv::Point at;
+    const std::string robot = frame.speech_progress ? scene_.robot_name + " speaking" : scene_.robot_name;
     if (to_pixel(frame.robot.x, frame.robot.y, kBodyHeight + 0.1, at))
-        draw_text(image, scene_.robot_name, at + cv::Point(int(14 * scale), int(18 * scale)), robot_style);
+        draw_text(image, robot, at + cv::Point(int(14 * scale), int(18 * scale)), robot_style);
 }
 
 }  // namespace plansim::render

@@ -19,4 +19,10 @@ cv::Size text_size(const std::string& text, const TextStyle& style) {
     return cv::getTextSize(text, kFont, style.scale, style.thickness + (style.outline ? 2 : 0), &baseline);
 }
 
+std::string fit_text(std::string text, const TextStyle& style, int width) {
+    if (text_size(text, style).width <= width) return text;
+    while (!text.empty() && text_size(text + "...", style).width > width) text.pop_back();
+    return text.empty() ? text : text + "...";
+}
+
 }  // namespace plansim::render

@@ -18,5 +18,7 @@ struct TextStyle {
 // `origin` is the baseline's left end, as in cv::putText.
 void draw_text(cv::Mat& image, const std::string& text, cv::Point origin, const TextStyle& style);
 cv::Size text_size(const std::string& text, const TextStyle& style);
+// The text, shortened with "..." until it fits `width` pixels.
+std::string fit_text(std::string text, const TextStyle& style, int width);
 
 }  // namespace plansim::render

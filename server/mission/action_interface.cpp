@@ -104,11 +104,13 @@ ActionInterface::Outcome ActionInterface::finish(double now) {
     data["duration"] = now - start_time_;
     if (!details_.empty()) data["details"] = details_;
     log_.record(now, "action_achieved", data);
+    end_time_ = now;
     return outcome_ = Outcome::achieved;
 }
 
 ActionInterface::Outcome ActionInterface::fail(double now, std::string reason) {
     reason_ = std::move(reason);
+    end_time_ = now;
     nlohmann::json data = describe();
     data["reason"] = reason_;
     data["applied"] = to_json(applied_);
@@ -121,6 +123,7 @@ void ActionInterface::cancel(double now, const std::string& reason) {
     if (outcome_ != Outcome::running) return;
     if (execution_) execution_->cancel(now);
     reason_ = reason;
+    end_time_ = now;
     nlohmann::json data = describe();
     data["reason"] = reason;
     data["applied"] = to_json(applied_);

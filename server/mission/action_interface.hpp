@@ -38,6 +38,8 @@ public:
     const GroundAction& action() const { return action_; }
     std::size_t plan_step() const { return step_; }
     double start_time() const { return start_time_; }
+    // When it achieved, failed or was cancelled; none while it runs.
+    std::optional<double> end_time() const { return end_time_; }
 
 private:
     nlohmann::json describe() const;
@@ -57,6 +59,7 @@ private:
     state::Changes applied_;    // what this action has applied so far
     nlohmann::json details_ = nlohmann::json::object();  // the controller's last report
     double start_time_ = 0;
+    std::optional<double> end_time_;
     Outcome outcome_ = Outcome::running;
     std::string reason_;
 };

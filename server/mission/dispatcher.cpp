@@ -179,12 +179,13 @@ std::vector<Dispatcher::StepView> Dispatcher::steps() const {
     std::vector<StepView> out;
     for (std::size_t i = 0; i < slots_.size(); ++i) {
         const plan::PlanStep& s = plan_.steps[i];
-        StepView v{plan::to_text(s.action), planned_time(i), planned_time(i) + s.duration.value_or(0),
-                   std::nullopt};
+        const double planned_end = planned_time(i) + s.duration.value_or(0);
+        StepView v{plan::to_text(s.action), planned_time(i), planned_end,
+                   planned_time(i),         planned_end,     std::nullopt};
         if (const auto& a = slots_[i].action) {
             v.outcome = a->outcome();
             v.start = a->start_time();
-            v.end = std::max(v.end - planned_time(i) + v.start, v.start);
+            v.end = a->end_time().value_or(std::max(planned_end - planned_time(i) + v.start, v.start));
         }
         out.push_back(std::move(v));
     }

@@ -75,7 +75,8 @@ public:
     // Every step as the HUD shows it: planned times, and what became of it.
     struct StepView {
         std::string action;
-        double start = 0, end = 0;                        // absolute sim time
+        double start = 0, end = 0;  // absolute sim time: as it ran (the end planned while it runs)
+        double planned_start = 0, planned_end = 0;        // as the plan put it
         std::optional<ActionInterface::Outcome> outcome;  // none: not dispatched
     };
     std::vector<StepView> steps() const;

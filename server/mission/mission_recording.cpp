@@ -1,26 +1,29 @@
 #include "server/mission/mission_recording.hpp"
 
+#include <algorithm>
+
 namespace plansim::mission {
 namespace {
 
 constexpr std::size_t kShownChanges = 6;  // the HUD's knowledge-base panel
+// Sim seconds a subtitle stays after its notification ends, and a fault's
+// notice after it happened: long enough to read at x4, gone before the next.
+constexpr double kCaptionLinger = 4;
+constexpr double kNoticeLinger = 12;
 
 render::Vec2 to_render(const sim::Vec2& p) { return {p.x, p.y}; }
 
-render::FrameState frame_of(const sim::WorldSnapshot& w) {
-    render::FrameState f;
-    f.sim_time = w.time;
-    f.robot = {w.robot.x, w.robot.y, w.robot.yaw};
-    f.left_wheel_angle = w.left_wheel_angle;
-    f.right_wheel_angle = w.right_wheel_angle;
-    for (const auto& p : w.planned_path) f.planned_path.push_back(to_render(p));
-    for (const auto& p : w.trail) f.trail.push_back(to_render(p));
-    for (const sim::ObstacleBox& b : w.obstacles)
-        if (b.kind == "obstacle")
-            f.obstacles.push_back({{b.pose.x, b.pose.y}, {b.length, b.width, b.height}, b.pose.yaw});
-    f.closed_doors = w.closed_doors;
-    f.blocked_corridors = w.blocked_corridors;
-    return f;
+render::KbSource source_of(const std::string& source) {
+    if (source == "exogenous") return render::KbSource::exogenous;
+    if (source.starts_with("sensor")) return render::KbSource::sensed;
+    return render::KbSource::plan;
+}
+
+// "fault1 kidnap: robot moved from (1, 2) to (3, 4)" -> "kidnap: robot moved ...": the
+// fault's id means nothing to a viewer.
+std::string notice_of(const std::string& detail) {
+    const auto space = detail.find(' ');
+    return space == std::string::npos ? detail : detail.substr(space + 1);
 }
 
 }  // namespace
@@ -49,45 +52,104 @@ MissionRecording::MissionRecording(const RenderSpec& spec, const std::filesystem
 void MissionRecording::on_event(const MissionEvent& e) {
     std::lock_guard lock(mutex_);
     if (e.type == "status_changed") status_ = e.data.value("to", status_);
-    if (e.type == "replan") replans_.push_back(e.sim_time);
-    if (e.type == "fact_added" || e.type == "fact_removed") {
-        kb_changes_.push_back((e.type == "fact_added" ? "+ " : "- ") + e.data.value("fact", std::string()));
-        if (kb_changes_.size() > kShownChanges) kb_changes_.pop_front();
-    }
-    if (e.data.contains("details") && e.data["details"].contains("said"))
-        caption_ = {e.data["details"].value("said", ""), e.data["details"].value("heard", "")};
+    if (e.type == "replan") replans_.push_back({e.sim_time, e.data.value("cause", std::string())});
+    if (e.type == "fact_added" || e.type == "fact_removed") note_kb_change(e);
+    if (e.type == "sim_fault_applied")
+        notices_.push_back({e.sim_time, notice_of(e.data.value("detail", ""))});
 }
 
-void MissionRecording::set_timeline(std::vector<render::TimelineItem> timeline, std::string current_action,
-                                    double progress) {
+// The pose sensor rewrites robot_at at every waypoint it passes: only its
+// latest change is kept, so the panel shows what the plan and the world did.
+void MissionRecording::note_kb_change(const MissionEvent& e) {
+    const render::KbChange change{e.data.value("fact", std::string()), e.type == "fact_added",
+                                  source_of(e.data.value("source", std::string()))};
+    if (change.source == render::KbSource::sensed)
+        std::erase_if(kb_changes_,
+                      [](const render::KbChange& c) { return c.source == render::KbSource::sensed; });
+    kb_changes_.push_back(change);
+    if (kb_changes_.size() > kShownChanges) kb_changes_.pop_front();
+}
+
+void MissionRecording::on_spoken(const SpokenNotification& notification) {
+    std::lock_guard lock(mutex_);
+    notification_ = notification;
+}
+
+void MissionRecording::set_timeline(std::vector<render::TimelineItem> timeline,
+                                    std::optional<CurrentAction> action) {
     std::lock_guard lock(mutex_);
     timeline_ = std::move(timeline);
-    action_ = std::move(current_action);
-    progress_ = progress;
+    action_ = std::move(action);
 }
 
-render::HudState MissionRecording::hud() const {
+render::HudState MissionRecording::hud(double t) const {
     std::lock_guard lock(mutex_);
     render::HudState h;
     h.playback_speed = playback_speed_;
     h.status = status_;
-    h.action = action_;
-    h.action_progress = progress_;
+    if (action_) {
+        h.action = action_->label;
+        h.action_progress = action_->end > action_->start
+                                ? std::clamp((t - action_->start) / (action_->end - action_->start), 0.0, 1.0)
+                                : 1.0;
+    }
     h.timeline = timeline_;
     h.replans = replans_;
     h.kb_changes.assign(kb_changes_.begin(), kb_changes_.end());
-    h.caption = caption_;
+    if (const auto& n = notification_; n && t <= n->end + kCaptionLinger) {
+        const double heard_at = n->start + n->spoken_s;
+        h.caption.said = n->said;
+        h.caption.spoken = n->spoken_s > 0 ? std::clamp((t - n->start) / n->spoken_s, 0.0, 1.0) : 1.0;
+        if (t >= heard_at) {
+            h.caption.heard = n->heard;
+            h.caption.check = n->matched ? render::SpeechCheck::passed : render::SpeechCheck::failed;
+        }
+    }
+    for (const Notice& notice : notices_)
+        if (t >= notice.time && t <= notice.time + kNoticeLinger) h.notices.push_back(notice.text);
     return h;
 }
 
+render::FrameState MissionRecording::frame_at(const sim::WorldSnapshot& w, double t) const {
+    render::FrameState f;
+    f.sim_time = t;
+    f.robot = {w.robot.x, w.robot.y, w.robot.yaw};
+    f.left_wheel_angle = w.left_wheel_angle;
+    f.right_wheel_angle = w.right_wheel_angle;
+    for (const auto& p : w.planned_path) f.planned_path.push_back(to_render(p));
+    for (const auto& p : w.trail) f.trail.push_back(to_render(p));
+    for (const sim::ObstacleBox& b : w.obstacles)
+        if (b.kind == "obstacle")
+            f.obstacles.push_back({{b.pose.x, b.pose.y}, {b.length, b.width, b.height}, b.pose.yaw});
+    f.closed_doors = w.closed_doors;
+    f.blocked_corridors = w.blocked_corridors;
+    std::lock_guard lock(mutex_);
+    if (const auto& n = notification_; n && t >= n->start && t < n->start + n->spoken_s)
+        f.speech_progress = (t - n->start) / n->spoken_s;
+    return f;
+}
+
 void MissionRecording::observe(const sim::WorldSnapshot& world) {
-    recorder_->observe(world.time, frame_of(world), hud());
+    last_world_ = world;
+    recorder_->observe(world.time, frame_at(world, world.time), hud(world.time));
+}
+
+void MissionRecording::hold_until(double until) {
+    if (!last_world_) return;
+    for (double t = recorder_->next_frame_time(); t < until; t = recorder_->next_frame_time())
+        recorder_->observe(t, frame_at(*last_world_, t), hud(t));
 }
 
 render::SnapshotRecord MissionRecording::snapshot(const sim::WorldSnapshot& world) {
-    return recorder_->snapshot(world.time, frame_of(world), hud());
+    return recorder_->snapshot(world.time, frame_at(world, world.time), hud(world.time));
 }
 
-render::RecordingSummary MissionRecording::finish() { return recorder_->finish(); }
+render::RecordingSummary MissionRecording::finish(std::optional<render::EndCard> outcome) {
+    if (outcome) {
+        std::lock_guard lock(mutex_);
+        outcome->replans = replans_;
+    }
+    return recorder_->finish(outcome);
+}
 
 }  // namespace plansim::mission

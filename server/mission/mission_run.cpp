@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 
@@ -148,7 +149,11 @@ void MissionRun::bind_controllers() {
                         artifacts_.push_back({kind, path, clock_.now()});
                         return "artifacts/" + std::to_string(artifacts_.size() - 1);
                     },
-                    [this] { return artifacts_open(true); }, spec_.seed);
+                    [this] { return artifacts_open(true); },
+                    [this](const SpokenNotification& n) {
+                        if (recording_) recording_->on_spoken(n);
+                    },
+                    spec_.seed);
             else
                 controllers_[op] = std::make_unique<SymbolicController>(
                     parse_symbolic_options(config.options, field), spec_.seed);
@@ -166,7 +171,7 @@ void MissionRun::set_status(MissionStatus status) {
 
 MissionOutcome MissionRun::finish(MissionStatus status, std::string reason, int replans) {
     set_status(status);
-    finish_recording();
+    finish_recording(end_card(status, reason));
     std::size_t plan_count;
     {
         std::lock_guard lock(records_mutex_);
@@ -280,7 +285,7 @@ bool MissionRun::artifacts_open(bool now) {
     const std::uint64_t used = folder_bytes(artifact_dir_);
     if (used < artifact_quota_) return true;
     artifacts_closed_ = true;
-    finish_recording();  // the video ends where it is, and still plays
+    finish_recording(std::nullopt);  // the video ends where it is, and still plays
     log_.record(
         clock_.now(), "artifact_quota_reached",
         {{"quota_bytes", artifact_quota_},
@@ -528,6 +533,7 @@ MissionRun::Execution MissionRun::execute(const PlanAttempt& attempt, KnowledgeW
             return {Execution::End::failed, "the plan is stuck: nothing left can happen", std::nullopt};
         // A pause holds the clock where it is: the step in progress ends, no time passes.
         wait_while_paused(stop);
+        if (recording_ && artifacts_open()) recording_->hold_until(next);
         clock_.advance_to(std::max(next, now));
     }
 }
@@ -781,20 +787,32 @@ std::filesystem::path MissionRun::render_snapshot_now() {
     return done.get();
 }
 
+// A plan step's label for the timeline's bar, short enough to fit it: "-> wp2"
+// for a drive, "notify wp3" for a notification, else the operator and its
+// last argument.
+std::string MissionRun::timeline_label(const std::string& action) const {
+    std::istringstream words(action.substr(1, action.size() - 2));  // "(op a b)"
+    std::vector<std::string> parts{std::istream_iterator<std::string>(words), {}};
+    if (parts.empty()) return action;
+    const std::string type = world_.controller_for(parts.front()).type;
+    if (parts.size() == 1) return parts.front();
+    if (type == "navigate") return "-> " + parts.back();
+    if (type == "speak") return "notify " + parts.back();
+    return parts.front() + " " + parts.back();
+}
+
 // `dispatcher`: the plan running, for the HUD's timeline; none during a recovery drive.
 void MissionRun::record_frame(const Dispatcher* dispatcher) {
     if (!recording_ || !artifacts_open()) return;
     std::vector<render::TimelineItem> timeline;
-    std::string action;
-    double progress = 0;
-    const double now = clock_.now();
+    std::optional<CurrentAction> action;
     for (const Dispatcher::StepView& s :
          dispatcher ? dispatcher->steps() : std::vector<Dispatcher::StepView>{}) {
-        render::TimelineItem item{s.action, s.start, s.end, render::ActionState::pending};
+        render::TimelineItem item{timeline_label(s.action),     s.start,         s.end,
+                                  render::ActionState::pending, s.planned_start, s.planned_end};
         if (s.outcome == ActionInterface::Outcome::running) {
             item.state = render::ActionState::running;
-            action = s.action;
-            progress = s.end > s.start ? std::clamp((now - s.start) / (s.end - s.start), 0.0, 1.0) : 1.0;
+            action = CurrentAction{s.action, s.start, s.end};
         } else if (s.outcome == ActionInterface::Outcome::achieved) {
             item.state = render::ActionState::done;
         } else if (s.outcome) {
@@ -802,7 +820,7 @@ void MissionRun::record_frame(const Dispatcher* dispatcher) {
         }
         timeline.push_back(std::move(item));
     }
-    recording_->set_timeline(std::move(timeline), action, progress);
+    recording_->set_timeline(std::move(timeline), std::move(action));
     const sim::WorldSnapshot world = simulated_->simulation().snapshot();
     recording_->observe(world);
     std::vector<std::promise<std::filesystem::path>> requests;
@@ -820,8 +838,22 @@ void MissionRun::record_frame(const Dispatcher* dispatcher) {
     }
 }
 
-// At the mission's end, or once its artifacts reach the quota; once only.
-void MissionRun::finish_recording() {
+render::EndCard MissionRun::end_card(MissionStatus status, const std::string& reason) const {
+    render::EndCard card;
+    card.status = to_string(status);
+    card.reason = reason;
+    card.sim_duration = clock_.now();
+    for (const GoalRecord& g : ledger_.goals()) {
+        if (g.status == GoalStatus::achieved) card.achieved.push_back(g.text);
+        if (g.status == GoalStatus::dropped) card.dropped.push_back({g.text, g.reason});
+        if (g.status == GoalStatus::pending) card.open.push_back(g.text);
+    }
+    return card;
+}
+
+// At the mission's end (with its end card), or once its artifacts reach the
+// quota (none: the mission goes on); once only.
+void MissionRun::finish_recording(std::optional<render::EndCard> card) {
     if (!recording_ || recording_finished_) return;
     recording_finished_ = true;
     {
@@ -832,7 +864,7 @@ void MissionRun::finish_recording() {
             request.set_exception(std::make_exception_ptr(std::runtime_error(why)));
         snapshot_requests_.clear();
     }
-    const render::RecordingSummary summary = recording_->finish();
+    const render::RecordingSummary summary = recording_->finish(std::move(card));
     std::lock_guard lock(records_mutex_);
     for (const render::SnapshotRecord& s : summary.snapshots)
         if (std::none_of(artifacts_.begin(), artifacts_.end(),

@@ -30,6 +30,7 @@
 #include "planning/knowledge/knowledge_base.hpp"
 #include "planning/plan/plan.hpp"
 #include "planning/planner/planner.hpp"
+#include "render/frame_state.hpp"
 #include "server/mission/action_controller.hpp"
 #include "server/mission/events.hpp"
 #include "server/mission/goal_ledger.hpp"
@@ -164,8 +165,10 @@ private:
     void sync_world(KnowledgeWriter& writer);
     double next_world_change() const;
     void measure_distances(KnowledgeWriter& writer);
+    std::string timeline_label(const std::string& action) const;
     void record_frame(const Dispatcher* dispatcher);
-    void finish_recording();
+    render::EndCard end_card(MissionStatus status, const std::string& reason) const;
+    void finish_recording(std::optional<render::EndCard> card);
     double next_timed_literal() const;
     void wait_while_paused(std::stop_token stop);
     void set_status(MissionStatus status);

@@ -200,12 +200,13 @@ std::unique_ptr<ActionExecution> NavigateController::execute(const ActionRequest
 
 SpeakController::SpeakController(SimulatedWorld& world, SpeakOptions options,
                                  std::filesystem::path artifact_dir, ArtifactCallback add_artifact,
-                                 ArtifactGate may_write, std::uint64_t seed)
+                                 ArtifactGate may_write, NotificationObserver on_spoken, std::uint64_t seed)
     : world_(world),
       options_(std::move(options)),
       artifact_dir_(std::move(artifact_dir)),
       add_artifact_(std::move(add_artifact)),
       may_write_(std::move(may_write)),
+      on_spoken_(std::move(on_spoken)),
       seed_(seed) {}
 
 std::unique_ptr<ActionExecution> SpeakController::execute(const ActionRequest& request) {
@@ -231,6 +232,7 @@ std::unique_ptr<ActionExecution> SpeakController::execute(const ActionRequest& r
                               {"heard", u.transcript.text},
                               {"snr_db", world_.snr_db_at(waypoint)},
                               {"word_error_rate", u.check.word_error_rate}};
+    on_spoken_({u.text, u.transcript.text, u.check.matched, request.start_time, u.spoken.seconds(), end});
     // Past the mission's artifact quota the words are still in the event, the sound is not kept.
     if (may_write_()) {
         const std::string stem = "speech_" + std::to_string(request.id) + "_" + waypoint;

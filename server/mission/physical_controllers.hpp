@@ -57,10 +57,23 @@ using ArtifactCallback =
 // Whether the mission may still write artifact files (false once it reached its quota).
 using ArtifactGate = std::function<bool()>;
 
+// A notification as it will sound, told when the robot starts speaking, so
+// that the video can show the words as they are spoken; the event log has
+// them only once the action ends.
+struct SpokenNotification {
+    std::string said, heard;
+    bool matched = false;  // the words heard match the message
+    double start = 0;      // sim time the robot starts speaking
+    double spoken_s = 0;   // the synthesised audio's length
+    double end = 0;        // the action's planned end
+};
+using NotificationObserver = std::function<void(const SpokenNotification&)>;
+
 class SpeakController : public ActionController {
 public:
     SpeakController(SimulatedWorld& world, SpeakOptions options, std::filesystem::path artifact_dir,
-                    ArtifactCallback add_artifact, ArtifactGate may_write, std::uint64_t seed);
+                    ArtifactCallback add_artifact, ArtifactGate may_write, NotificationObserver on_spoken,
+                    std::uint64_t seed);
     std::unique_ptr<ActionExecution> execute(const ActionRequest& request) override;
 
 private:
@@ -69,6 +82,7 @@ private:
     std::filesystem::path artifact_dir_;
     ArtifactCallback add_artifact_;
     ArtifactGate may_write_;
+    NotificationObserver on_spoken_;
     std::uint64_t seed_;
 };
 

@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "render/demo_tour.hpp"
+#include "render/end_card.hpp"
 #include "render/gl_context.hpp"
 #include "render/hud.hpp"
 #include "render/mission_recorder.hpp"
@@ -87,6 +88,72 @@ TEST_F(GoldenImage, FaultsInTheOverview) {
     frame.blocked_corridors = {"east"};
     frame.obstacles = {{{6.0, 1.0}, {0.8, 0.8, 0.9}, 0.4}};
     expect_matches_golden(renderer.render(frame, Camera(scene_, "overview")), "faults_overview_t3.png");
+}
+
+// The robot halfway through its first notification (the tour speaks from
+// 10 s to 12.4 s at wp1): sound rings around it, half the words subtitled.
+TEST_F(GoldenImage, NotificationInProgress) {
+    SceneRenderer renderer(scene_, RecorderOptions().render);
+    const double t = 11.2;
+    const FrameState frame = tour_.frame(t);
+    ASSERT_TRUE(frame.speech_progress);
+    EXPECT_NEAR(*frame.speech_progress, 0.5, 1e-9);
+    cv::Mat image = renderer.render(frame, Camera(scene_, "overview", hud_insets()));
+    draw_hud(image, t, tour_.hud(t, 4));
+    expect_matches_golden(image, "notification_in_progress_t11.png");
+}
+
+TEST_F(GoldenImage, EndCardOfAPartiallySucceededMission) {
+    SceneRenderer renderer(scene_, RecorderOptions().render);
+    cv::Mat image = renderer.render(tour_.frame(tour_.duration()), Camera(scene_, "overview", hud_insets()));
+    EndCard card;
+    card.status = "partially_succeeded";
+    card.reason = "every goal still achievable holds; dropped (notified wp2)";
+    card.sim_duration = 131.4;
+    card.achieved = {"(visited wp1)", "(notified wp1)", "(visited wp2)"};
+    card.dropped = {
+        {"(notified wp2)", "the room did not hear the message (heard \"the exam\" at -5 dB SNR)"}};
+    card.replans = {{61.2, "the room did not hear the message"}};
+    draw_end_card(image, card);
+    expect_matches_golden(image, "end_card_partially_succeeded.png");
+}
+
+// Three actions that overlap in time take three lanes; the re-plan mark
+// carries its cause; a late action shows where the plan had it.
+TEST_F(GoldenImage, TimelineWithConcurrentActionsAndAReplan) {
+    SceneRenderer renderer(scene_, RecorderOptions().render);
+    const double t = 14;
+    cv::Mat image = renderer.render(tour_.frame(t), Camera(scene_, "overview", hud_insets()));
+    HudState hud = tour_.hud(t, 4);
+    hud.timeline = {{"-> wp1", 0, 10, ActionState::done, 0, 10},
+                    {"notify wp1", 10, 14, ActionState::failed, 10, 14},
+                    {"undock", 2, 9, ActionState::done, 2, 9},
+                    {"charge", 4, 18, ActionState::running, 4, 18},
+                    {"-> wp2", 16, 28, ActionState::pending, 14, 26}};
+    hud.replans = {{14, "the room did not hear the message"}};
+    draw_hud(image, t, hud);
+    expect_matches_golden(image, "timeline_concurrent_replan_t14.png");
+}
+
+// Kidnapped from the corridor into room 2: the trail stops where it was
+// taken and starts again where it was put, with no line through the walls.
+TEST_F(GoldenImage, KidnapBreaksTheTrail) {
+    SceneRenderer renderer(scene_, RecorderOptions().render);
+    const double t = 30;
+    FrameState frame;
+    for (double x = 0; x <= 4.0; x += 0.1) frame.trail.push_back({x, 0});
+    for (double y = 5.0; y <= 6.0; y += 0.1) frame.trail.push_back({20, y});
+    frame.robot = {20, 6, 1.57};
+    cv::Mat image = renderer.render(frame, Camera(scene_, "overview", hud_insets()));
+    HudState hud;
+    hud.playback_speed = 4;
+    hud.status = "replanning";
+    hud.notices = {"kidnap: robot moved from (4, 0) to wp2"};
+    hud.kb_changes = {{"(robot_at kenny wp2)", true, KbSource::sensed},
+                      {"(door_open door2)", true, KbSource::exogenous}};
+    hud.replans = {{30, "kenny was moved"}};
+    draw_hud(image, t, hud);
+    expect_matches_golden(image, "kidnap_t30.png");
 }
 
 // The comparison can fail: the robot 1.5 m away from where the reference has

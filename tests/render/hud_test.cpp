@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace plansim::render {
 namespace {
@@ -26,9 +27,10 @@ HudState mission_hud() {
                     {"notify wp1", 25, 50, ActionState::failed},
                     {"goto_waypoint kenny wp1 wp2", 50, 75, ActionState::running},
                     {"notify wp2", 75, 100, ActionState::pending}};
-    hud.replans = {50};
-    hud.kb_changes = {"+ (visited wp1)", "- (robot_at kenny wp1)"};
-    hud.caption = {"The exam ends in ten minutes", "the exam ends in ten minutes"};
+    hud.replans = {{50, "the way from wp1 to wp2 is blocked"}};
+    hud.kb_changes = {{"(visited wp1)", true, KbSource::plan},
+                      {"(robot_at kenny wp1)", false, KbSource::sensed}};
+    hud.caption = {"The exam ends in ten minutes", 1, "the exam ends in ten minutes", SpeechCheck::passed};
     return hud;
 }
 
@@ -78,6 +80,82 @@ TEST(Hud, DrawsTextPanelsOnlyForWhatItHas) {
     EXPECT_EQ(cv::norm(full(top), without(top), cv::NORM_L1), 0);
     // The status pill is drawn in the running colour in the top bar.
     EXPECT_GT(count_color(full, top, timeline_color(ActionState::running)), 200);
+}
+
+int bright_pixels(const cv::Mat& image, cv::Rect area) {
+    cv::Mat gray, mask;
+    cv::cvtColor(image(area), gray, cv::COLOR_BGR2GRAY);
+    return cv::countNonZero(gray > 200);
+}
+
+// The subtitle grows word by word with the audio played; what was heard and
+// its check appear once recognition ends.
+TEST(Hud, SubtitleShowsTheWordsSpokenSoFar) {
+    auto caption_pixels = [](Caption caption) {
+        HudState hud = mission_hud();
+        hud.caption = caption;
+        cv::Mat image(480, 640, CV_8UC3, cv::Scalar(60, 60, 60));
+        draw_hud(image, 60, hud);
+        return bright_pixels(image, {0, 300, 640, 100});
+    };
+    const std::string said = "The exam in room 3 ends in five minutes";
+    const int part = caption_pixels({said, 0.4, "", SpeechCheck::pending});
+    const int whole = caption_pixels({said, 1, "", SpeechCheck::pending});
+    EXPECT_GT(part, 50);
+    EXPECT_LT(part, whole * 0.7);
+    EXPECT_GT(caption_pixels({said, 1, "the exam in room three ends", SpeechCheck::pending}), whole);
+}
+
+TEST(Hud, CheckMarkSaysWhetherTheRoomHeardIt) {
+    auto draw = [](SpeechCheck check) {
+        HudState hud = mission_hud();
+        hud.caption = {"the exam ends", 1, "the exam ends", check};
+        cv::Mat image(480, 640, CV_8UC3, cv::Scalar(60, 60, 60));
+        draw_hud(image, 60, hud);
+        return image;
+    };
+    const cv::Rect caption(0, 300, 640, 100);
+    EXPECT_GT(count_color(draw(SpeechCheck::passed), caption, {80, 220, 80}), 5);
+    EXPECT_EQ(count_color(draw(SpeechCheck::passed), caption, {60, 60, 240}), 0);
+    EXPECT_GT(count_color(draw(SpeechCheck::failed), caption, {60, 60, 240}), 5);
+}
+
+// Three actions at once: three lanes, each bar in its own row.
+TEST(Hud, OverlappingActionsTakeTheirOwnLanes) {
+    HudState hud = mission_hud();
+    hud.timeline = {{"a", 0, 100, ActionState::done, 0, 100},
+                    {"b", 10, 100, ActionState::failed, 10, 100},
+                    {"c", 20, 100, ActionState::running, 20, 100}};
+    hud.replans.clear();
+    cv::Mat image(480, 640, CV_8UC3, cv::Scalar(60, 60, 60));
+    draw_hud(image, 60, hud);
+    const cv::Rect timeline = timeline_area(image.size());
+    std::vector<int> rows;
+    for (ActionState state : {ActionState::done, ActionState::failed, ActionState::running}) {
+        cv::Mat mask;
+        const cv::Scalar c = timeline_color(state), tolerance(12, 12, 12);
+        cv::inRange(image(timeline), c - tolerance, c + tolerance, mask);
+        cv::Mat any_in_row;
+        cv::reduce(mask, any_in_row, 1, cv::REDUCE_MAX);
+        int first = -1;
+        for (int y = 0; y < any_in_row.rows && first < 0; ++y)
+            if (any_in_row.at<uchar>(y) > 0) first = y;
+        rows.push_back(first);
+    }
+    EXPECT_GE(rows[0], 0);
+    EXPECT_GT(rows[1], rows[0] + 10);
+    EXPECT_GT(rows[2], rows[1] + 10);
+}
+
+// Exogenous changes are magenta, what was sensed pale blue, the plan's own green/red.
+TEST(Hud, KbChangesAreColouredByWhereTheyCameFrom) {
+    HudState hud = mission_hud();
+    hud.kb_changes = {{"(door_open door2)", true, KbSource::exogenous}};
+    cv::Mat image(480, 640, CV_8UC3, cv::Scalar(60, 60, 60));
+    draw_hud(image, 60, hud);
+    const cv::Rect kb(430, 36, 210, 40);
+    EXPECT_GT(count_color(image, kb, {255, 120, 255}), 10);
+    EXPECT_EQ(count_color(image, kb, {150, 255, 150}), 0);
 }
 
 TEST(Hud, ScalesWithTheFrame) {

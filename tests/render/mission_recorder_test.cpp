@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <iterator>
+#include <limits>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -68,6 +69,45 @@ TEST_F(MissionRecorderTest, CoarseStepsRepeatFramesAndTheLastStateIsShown) {
     const RecordingSummary summary = record(scene_, small_options(dir), 0.5, 10.0);
     EXPECT_EQ(summary.frames, 51);  // 0.2 s frames up to 10.0, the state at 10.0 among them
     EXPECT_EQ(testing::decoded_frames(summary.video), 51);
+}
+
+// The end card is end_card_s of video after the last state; without one
+// (the recording stopped early) the video ends on the last state.
+TEST_F(MissionRecorderTest, AnEndCardEndsTheVideo) {
+    const auto dir = testing::scratch_dir("recorder_end_card");
+    auto options = small_options(dir);
+    options.end_card_s = 2;
+    const DemoTour tour(scene_);
+    MissionRecorder recorder(scene_, options);
+    for (int i = 0; i <= 20; ++i) recorder.observe(i * 0.1, tour.frame(i * 0.1), tour.hud(i * 0.1, 2));
+    EndCard card;
+    card.status = "succeeded";
+    card.reason = "every goal holds";
+    const RecordingSummary summary = recorder.finish(card);
+    EXPECT_EQ(summary.frames, 11 + 20);  // 0, 0.2, ... 2.0, then 2 s at 10 fps
+    cv::VideoCapture capture(summary.video.string(), cv::CAP_FFMPEG);
+    std::vector<cv::Mat> frames;
+    for (cv::Mat f; capture.read(f);) frames.push_back(f.clone());
+    ASSERT_EQ(frames.size(), 31u);
+    // The card darkens the whole frame: far darker than the last HUD frame.
+    EXPECT_LT(cv::mean(frames[30])[1], cv::mean(frames[10])[1] * 0.6);
+    EXPECT_LT(cv::norm(frames[11], frames[30], cv::NORM_L1) / double(frames[30].total()), 1.0);
+}
+
+// The next frame's sim time: what a caller holding the world still must fill.
+TEST_F(MissionRecorderTest, TellsTheNextFrameTime) {
+    const auto dir = testing::scratch_dir("recorder_next_frame");
+    const DemoTour tour(scene_);
+    MissionRecorder recorder(scene_, small_options(dir));
+    recorder.observe(1.0, tour.frame(1), tour.hud(1, 2));
+    EXPECT_DOUBLE_EQ(recorder.next_frame_time(), 1.2);
+    recorder.observe(1.5, tour.frame(1.5), tour.hud(1.5, 2));
+    EXPECT_DOUBLE_EQ(recorder.next_frame_time(), 1.6);
+    auto no_video = small_options(dir);
+    no_video.video.clear();
+    MissionRecorder snapshots_only(scene_, no_video);
+    snapshots_only.observe(1.0, tour.frame(1), tour.hud(1, 2));
+    EXPECT_EQ(snapshots_only.next_frame_time(), std::numeric_limits<double>::infinity());
 }
 
 TEST_F(MissionRecorderTest, SnapshotsEveryKSimSecondsAndOnRequest) {
