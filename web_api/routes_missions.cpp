@@ -93,6 +93,19 @@ public:
         return out;
     }
 
+    // Why a mission has no video: the spec turned it off, it is still
+    // running (the video is closed when it ends), or its world has nothing to draw.
+    std::string why_no_video(const std::string& id) const {
+        const MissionRecord r = record(id);
+        const json render = r.spec.value("render", json::object());
+        if (render.contains("video") && render["video"] == false)
+            return "mission " + id + " has no video: its spec turned it off (\"render\": {\"video\": false})";
+        if (m_.live(id) || r.status == "queued")
+            return "mission " + id + " is " + r.status + ": its video is written when it ends";
+        return "mission " + id + " has no video: world " + r.world +
+               " has no geometry to draw, or the mission ended before its first frame";
+    }
+
     // The file of a stored artifact; 410 Gone, saying when and why, for one
     // removed to keep the server under its total artifact quota.
     std::filesystem::path artifact_file(const std::string& id, const server::ArtifactRecord& a) const {
@@ -423,7 +436,7 @@ void add_artifact_routes(Router& router, std::shared_ptr<Missions> ms) {
     router.get(base + "/video", [ms](const httplib::Request& req, httplib::Response& res) {
         std::string id = req.matches[1];
         auto videos = ms->artifacts(id, "video");
-        if (videos.empty()) throw ApiError::not_found("video of mission " + id);
+        if (videos.empty()) throw ApiError(404, "not_found", ms->why_no_video(id));
         serve_file(req, res, ms->artifact_file(id, videos.back()), "video/mp4");
     });
     router.get(base + "/artifacts", [ms](const httplib::Request& req, httplib::Response& res) {

@@ -37,7 +37,7 @@ MissionRecording::MissionRecording(const RenderSpec& spec, const std::filesystem
     options.camera = spec.camera;
     options.fps = spec.fps;
     options.playback_speed = spec.playback_speed;
-    if (spec.video) options.video = artifact_dir / "mission.mp4";
+    if (spec.video.value_or(true)) options.video = artifact_dir / "mission.mp4";
     options.snapshot_dir = artifact_dir / "snapshots";
     options.snapshot_every_s = spec.snapshot_every_s;
     std::filesystem::create_directories(options.snapshot_dir);

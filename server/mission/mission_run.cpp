@@ -111,12 +111,13 @@ MissionRun::MissionRun(MissionSpec spec, std::filesystem::path world_dir, std::f
         if (!world_.sensing.empty())
             sensing_ =
                 std::make_unique<PoseSensing>(world_.sensing, kb_->domain(), simulated_->spec().robot_name);
-        if (spec_.render.video || spec_.render.snapshot_every_s > 0) {
+        // Video on unless the spec turns it off: the mission's video is what a user watches first.
+        if (spec_.render.video.value_or(true) || spec_.render.snapshot_every_s > 0) {
             recording_ =
                 std::make_unique<MissionRecording>(spec_.render, world_dir / "world.json", artifact_dir_);
             log_.set_tap([recording = recording_.get()](const MissionEvent& e) { recording->on_event(e); });
         }
-    } else if (spec_.render.video || spec_.render.snapshot_every_s > 0) {
+    } else if (spec_.render.video.value_or(false) || spec_.render.snapshot_every_s > 0) {
         throw SpecError("render", "world " + world_.name + " has no physical geometry to render");
     } else if (!spec_.faults.empty()) {
         throw SpecError("faults[0].type", std::string(sim::to_string(spec_.faults[0].type)) +

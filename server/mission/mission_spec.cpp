@@ -92,7 +92,7 @@ void read_render(ObjectReader& r, MissionSpec& spec) {
     if (!v) return;
     ObjectReader render(*v, "render");
     RenderSpec& out = spec.render;
-    read(render.boolean("video"), out.video);
+    out.video = render.boolean("video");
     if (auto w = render.integer("width", 16, 4096)) out.width = static_cast<int>(*w);
     if (auto h = render.integer("height", 16, 4096)) out.height = static_cast<int>(*h);
     read(render.number("fps", 0.1, 120), out.fps);
@@ -152,8 +152,7 @@ nlohmann::json to_json(const MissionSpec& spec) {
         {"dispatch", {{"overrun_fraction", spec.overrun_fraction}, {"stall_s", spec.stall_s}}},
         {"faults", faults},
         {"render",
-         {{"video", spec.render.video},
-          {"width", spec.render.width},
+         {{"width", spec.render.width},
           {"height", spec.render.height},
           {"fps", spec.render.fps},
           {"playback_speed", spec.render.playback_speed},
@@ -161,6 +160,7 @@ nlohmann::json to_json(const MissionSpec& spec) {
           {"snapshot_every_s", spec.render.snapshot_every_s}}},
         {"seed", spec.seed},
     };
+    if (spec.render.video) out["render"]["video"] = *spec.render.video;  // unset stays unset
     if (spec.planner_command) out["planner"]["command"] = *spec.planner_command;
     if (spec.domain) out["domain"] = *spec.domain;
     if (spec.problem) out["problem"] = *spec.problem;

@@ -45,7 +45,9 @@ enum class ReplanStrategy { none, on_failure, validate };
 std::string_view to_string(ReplanStrategy strategy);
 
 struct RenderSpec {
-    bool video = false;
+    // Unset: a video wherever the world can be drawn (a simulated world), none
+    // on a symbolic one; false turns it off, true on a symbolic world is an error.
+    std::optional<bool> video;
     int width = 640, height = 480;
     double fps = 10, playback_speed = 4;
     std::string camera = "overview";
@@ -81,7 +83,8 @@ struct MissionSpec {
 
 // Throws SpecError naming the field at fault.
 MissionSpec parse_mission_spec(const nlohmann::json& body);
-// The spec in the form parse_mission_spec reads, every field written.
+// The spec in the form parse_mission_spec reads, every field written (render.video
+// only when the spec set it: unset means "where the world can be drawn").
 nlohmann::json to_json(const MissionSpec& spec);
 
 }  // namespace plansim::mission

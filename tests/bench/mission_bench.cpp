@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
     for (int i = 0; i < runs; ++i) {
         CountingSink sink;
         plansim::mission::MissionSpec spec;
+        spec.render.video = false;  // the simulation's speed, not the renderer's
         const auto start = std::chrono::steady_clock::now();
         plansim::mission::MissionRun run(spec, world, artifacts, sink);
         const plansim::mission::MissionOutcome outcome = run.run({});

@@ -141,7 +141,8 @@ struct Run {
 
 Run run_mission(const std::string& world, const json& faults, int seed, const std::string& strategy,
                 Hook hook) {
-    json body = {{"seed", seed}, {"replan", {{"strategy", strategy}}}};
+    // No video: the bench measures how missions recover, not how they are drawn.
+    json body = {{"seed", seed}, {"replan", {{"strategy", strategy}}}, {"render", {{"video", false}}}};
     if (!faults.empty()) body["faults"] = faults;
     KeepingSink sink;
     const auto artifacts = std::filesystem::temp_directory_path() / "plansim-bench-resilience";

@@ -7,6 +7,8 @@
 // test says so and skips.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tests/http/server_process.hpp"
 
 namespace plansim::http_test {
@@ -38,9 +40,11 @@ TEST(HttpEndToEnd, TheExamReminderOnTheCampusGivesAVideoAndSnapshots) {
     ASSERT_EQ(video.status, 200);
     fs::path file = s.dir() / "video.mp4";
     std::ofstream(file, std::ios::binary) << video.body;
-    double expected = mission["sim_duration"].get<double>() / speed;
-    // To the frame: the video runs to the mission's last instant.
-    EXPECT_NEAR(ffprobe_duration(file), expected, 1.0 / fps);
+    // The video runs to the mission's last instant (one frame more when that
+    // instant falls between two frame times: the final state is shown), then
+    // shows its end card for 2.5 s, in whole frames.
+    double expected = mission["sim_duration"].get<double>() / speed + std::lround(2.5 * fps) / fps;
+    EXPECT_NEAR(ffprobe_duration(file), expected, 2.0 / fps);
 
     Response part = s.get("/missions/" + id + "/video", {"-r", "100-199"});
     EXPECT_EQ(part.status, 206);
@@ -61,7 +65,8 @@ TEST(HttpEndToEnd, TheExamReminderOnTheCampusGivesAVideoAndSnapshots) {
 TEST(HttpEndToEnd, AClosedDoorGivesAPartiallySucceededMissionWithItsGoals) {
     ServerProcess s("partially_succeeded");
     Response created = s.post(
-        "/missions", {{"faults", json::array({{{"at", 100}, {"type", "close_door"}, {"door", "door3"}}})}});
+        "/missions", {{"faults", json::array({{{"at", 100}, {"type", "close_door"}, {"door", "door3"}}})},
+                      {"render", {{"video", false}}}});
     ASSERT_EQ(created.status, 202) << created.body;
     std::string id = created.json()["id"];
     Response stream =
@@ -82,6 +87,10 @@ TEST(HttpEndToEnd, AClosedDoorGivesAPartiallySucceededMissionWithItsGoals) {
         }
     }
     EXPECT_EQ(achieved, 4);
+    // Its spec turned the video off, and the 404 says so.
+    const Response video = s.get("/missions/" + id + "/video");
+    EXPECT_EQ(video.status, 404);
+    EXPECT_NE(video.body.find("its spec turned it off"), std::string::npos) << video.body;
     // Issue 14, row 7: events name artifacts by reference, never by a path on the server.
     const json events = s.get("/missions/" + id + "/events?limit=10000").json()["events"];
     std::string transcript;

@@ -75,7 +75,7 @@ TEST(HttpWorlds, AnUploadedMapIsAWorldMissionsRunInUntilItIsDeleted) {
     s.stop(SIGTERM);
     s.start();
     EXPECT_EQ(s.get("/worlds/lab").status, 200);
-    const Response mission = s.post("/missions", {{"world", "lab"}});
+    const Response mission = s.post("/missions", {{"world", "lab"}, {"render", {{"video", false}}}});
     ASSERT_EQ(mission.status, 202) << mission.body;
     const std::string id = mission.json()["id"];
     const Response busy = s.send("DELETE", "/worlds/lab", json::object());

@@ -33,6 +33,10 @@ inline std::string source_text(const std::string& relative) {
 struct CampusRun {
     // The domain the mission's plans are validated against.
     std::string domain_file = "pddl/exam_reminder/domain_distance.pddl";
+    // Whether the mission renders its video as a spec without "render" does.
+    // Off unless a test is about the video: rendering is most of a campus
+    // mission's time, and what these tests check is what the mission did.
+    bool video = false;
     RecordingSink sink;
     MissionOutcome outcome;
     std::vector<nlohmann::json> plans;
@@ -56,8 +60,9 @@ struct CampusRun {
     }
 };
 
-inline void run_campus(const nlohmann::json& body, const std::string& name, CampusRun& out,
+inline void run_campus(nlohmann::json body, const std::string& name, CampusRun& out,
                        std::function<void(MissionRun&, const MissionEvent&)> hook = {}) {
+    if (!out.video && !body.contains("render")) body["render"] = {{"video", false}};
     MissionRun run(parse_mission_spec(body), kCampus, testing::artifact_dir(name), out.sink);
     if (hook) out.sink.on_each = [&](const MissionEvent& e) { hook(run, e); };
     out.outcome = run.run({});

@@ -25,7 +25,7 @@ TEST(MissionSpec, EmptyBodyIsTheWorldsDefaultMission) {
     EXPECT_EQ(spec.replan_strategy, ReplanStrategy::on_failure);
     EXPECT_EQ(spec.max_replans, 5);
     EXPECT_EQ(spec.seed, 1u);
-    EXPECT_FALSE(spec.render.video);
+    EXPECT_FALSE(spec.render.video.has_value());  // unset: a video where the world can be drawn
 }
 
 TEST(MissionSpec, ReadsEveryField) {
@@ -56,7 +56,7 @@ TEST(MissionSpec, ReadsEveryField) {
     EXPECT_EQ(spec.faults[1].type, sim::FaultType::noise);
     EXPECT_EQ(spec.faults[1].waypoint, "wp3");
     EXPECT_DOUBLE_EQ(spec.faults[1].snr_db, -5);
-    EXPECT_TRUE(spec.render.video);
+    EXPECT_EQ(spec.render.video, true);
     EXPECT_EQ(spec.render.camera, "lobby");
     EXPECT_EQ(spec.seed, 7u);
     // to_json writes what parse reads.
