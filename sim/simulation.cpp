@@ -181,7 +181,9 @@ void Simulation::apply(const FaultSpec& fault, const std::string& id) {
         case FaultType::clear: return clear(fault.target);
         case FaultType::kidnap: {
             const Pose2 to = fault.waypoint.empty() ? fault.pose : spec.waypoint(fault.waypoint).pose;
-            detail = "robot moved from " + where(physics_.pose()) + " to " + where(to);
+            // The waypoint by name when the fault gave one: what the video's notice says.
+            detail = "robot moved from " + where(physics_.pose()) + " to " +
+                     (fault.waypoint.empty() ? "" : fault.waypoint + " ") + where(to);
             physics_.teleport(to);
             break;
         }

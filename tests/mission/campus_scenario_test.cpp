@@ -14,6 +14,7 @@
 #include "planning/validation/validator.hpp"
 #include "server/mission/mission_run.hpp"
 #include "tests/mission/campus_run.hpp"
+#include "tests/mission/mission_video.hpp"
 
 namespace plansim::mission {
 namespace {
@@ -25,10 +26,13 @@ using testing::run_campus;
 using testing::source_text;
 
 // a. The paper's mission: kenny visits the five exam rooms and notifies each.
+// It is POST /missions {}, the demo: its video is rendered and checked too.
 TEST(CampusScenario, FiveRoomsVisitedAndEveryNotificationRecognised) {
     CampusRun r;
+    r.video = true;
     run_campus(nlohmann::json::object(), "campus_default", r);
     ASSERT_EQ(r.outcome.status, MissionStatus::succeeded) << r.outcome.reason << "\n" << r.trouble();
+    testing::expect_video_moves_and_ends_with_its_card(r);
     EXPECT_EQ(r.outcome.replans, 0) << r.trouble();
     EXPECT_EQ(r.count("action_achieved", "(notify_waypoint"), 5u);
     EXPECT_EQ(r.count("action_failed", ""), 0u);
