@@ -18,6 +18,18 @@ struct Obstacle {
     double yaw = 0;
 };
 
+// A wheel whose motor a fault weakened: drawn red.
+struct WeakWheel {
+    bool left = true;
+    double factor = 1;  // share of its speed and torque left
+};
+
+// A room a noise fault made loud: outlined, its SNR written in it.
+struct NoisyRoom {
+    std::string room;  // Room::name, or its Room::waypoint
+    double snr_db = 0;
+};
+
 struct FrameState {
     double sim_time = 0;  // for the caller's records; MissionRecorder::observe takes the time it uses
     Pose2 robot;
@@ -28,6 +40,8 @@ struct FrameState {
     std::vector<Obstacle> obstacles;
     std::vector<std::string> closed_doors;       // Door::name
     std::vector<std::string> blocked_corridors;  // Corridor::name
+    std::vector<WeakWheel> weak_wheels;
+    std::vector<NoisyRoom> noisy_rooms;
     // While the robot speaks: the share of its utterance played so far, which
     // animates the sound rings drawn around it. None: it is silent.
     std::optional<double> speech_progress;
@@ -41,7 +55,7 @@ struct TimelineItem {
     double end = 0;
     ActionState state = ActionState::pending;
     // Where the plan put it, drawn as a thin line when the run moved off it;
-    // equal to start/end when it ran as planned or has not run.
+    // equal to start/end when it ran as planned or has not run (or both 0: none).
     double planned_start = 0, planned_end = 0;
 };
 

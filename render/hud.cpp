@@ -181,6 +181,13 @@ void draw_caption(cv::Mat& image, const Caption& caption, double s) {
     }
 }
 
+// An item that ran (or is running) away from where its plan had it; one
+// without a planned extent (planned_end not after planned_start) has none to show.
+bool off_plan(const TimelineItem& item) {
+    return item.planned_end > item.planned_start && (std::abs(item.planned_start - item.start) > kOffPlan ||
+                                                     std::abs(item.planned_end - item.end) > kOffPlan);
+}
+
 // Greedy lanes: each bar goes into the first lane whose last bar ended
 // before it starts; overlapping actions (a concurrent plan) stack.
 std::vector<int> assign_lanes(const std::vector<TimelineItem>& items) {
@@ -224,8 +231,7 @@ void draw_timeline(cv::Mat& image, double sim_time, const HudState& hud, double 
         const int y = top + lanes[i] * (lane_height + gap);
         const cv::Rect bar(x_of(item.start), y, std::max(2, x_of(item.end) - x_of(item.start)), lane_height);
         // Where the plan had it, when the run moved off it: a line along the bar's foot.
-        if (std::abs(item.planned_start - item.start) > kOffPlan ||
-            std::abs(item.planned_end - item.end) > kOffPlan)
+        if (off_plan(item))
             cv::line(image, {x_of(item.planned_start), y + lane_height + 1},
                      {x_of(item.planned_end), y + lane_height + 1}, {235, 235, 235}, 1);
         cv::rectangle(image, bar, timeline_color(item.state), cv::FILLED);

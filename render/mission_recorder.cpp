@@ -22,6 +22,7 @@ void validate(const RecorderOptions& o) {
     if (!(o.fps > 0) || o.fps > 240) throw std::invalid_argument("recorder fps must be in (0, 240]");
     if (!(o.playback_speed > 0)) throw std::invalid_argument("recorder playback_speed must be positive");
     if (o.snapshot_every_s < 0) throw std::invalid_argument("recorder snapshot_every_s must not be negative");
+    if (!(o.end_card_s >= 0)) throw std::invalid_argument("recorder end_card_s must not be negative");
     if (o.snapshot_every_s > 0 && o.snapshot_dir.empty())
         throw std::invalid_argument("recorder snapshot_every_s needs a snapshot_dir");
 }
@@ -55,7 +56,6 @@ MissionRecorder::MissionRecorder(SceneDescription scene, RecorderOptions options
       encode_queue_(std::make_unique<BoundedQueue<EncodeJob>>(options_.queue_frames)) {
     validate(options_);
     const Camera camera_check(scene, options_.camera);  // names a bad camera here, not on the thread
-    if (!(options_.end_card_s >= 0)) throw std::invalid_argument("recorder end_card_s must not be negative");
     if (!options_.video.empty()) {
         VideoOptions video;
         video.width = options_.render.width;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -67,6 +68,8 @@ const glm::vec3 robot_top(0.95f, 0.95f, 0.97f);
 const glm::vec3 robot_heading(1.00f, 0.20f, 0.15f);
 const glm::vec3 robot_halo(1.00f, 0.85f, 0.10f);
 const glm::vec3 speech(0.15f, 0.85f, 1.00f);
+const glm::vec3 weak_wheel(0.90f, 0.10f, 0.10f);
+const glm::vec3 noise(0.85f, 0.15f, 0.55f);
 const glm::vec3 wheel(0.06f, 0.06f, 0.07f);
 const glm::vec3 spoke(0.85f, 0.85f, 0.85f);
 const glm::vec3 barrier(0.85f, 0.08f, 0.08f);
@@ -132,6 +135,23 @@ void add_trail(TriangleBatch& batch, const std::vector<Vec2>& trail) {
     batch.add_ribbon(piece, 0.10f, 0.035f, palette::trail);
 }
 
+// A noisy room's outline: four low bars along its walls' feet.
+void add_room_outline(TriangleBatch& batch, const Room& room) {
+    const double w = room.max.x - room.min.x, h = room.max.y - room.min.y, cx = (room.min.x + room.max.x) / 2,
+                 cy = (room.min.y + room.max.y) / 2;
+    const float t = 0.25f, z = 0.06f;
+    batch.add_box(placed({cx, room.min.y + t / 2}, 0, {float(w), t, z}, 0), palette::noise);
+    batch.add_box(placed({cx, room.max.y - t / 2}, 0, {float(w), t, z}, 0), palette::noise);
+    batch.add_box(placed({room.min.x + t / 2, cy}, 0, {t, float(h), z}, 0), palette::noise);
+    batch.add_box(placed({room.max.x - t / 2, cy}, 0, {t, float(h), z}, 0), palette::noise);
+}
+
+const Room* noisy_room(const std::vector<Room>& rooms, const NoisyRoom& noisy) {
+    for (const Room& r : rooms)
+        if (r.name == noisy.room || r.waypoint == noisy.room) return &r;
+    return nullptr;
+}
+
 void add_robot(TriangleBatch& batch, const FrameState& frame) {
     const Pose2& pose = frame.robot;
     const glm::vec2 at(float(pose.x), float(pose.y));
@@ -154,9 +174,11 @@ void add_robot(TriangleBatch& batch, const FrameState& frame) {
         glm::mat4 hub =
             glm::translate(base, {0, side * (kBodyRadius + kWheelWidth / 2 + 0.01f), kWheelRadius});
         hub = glm::rotate(hub, float(M_PI / 2), glm::vec3(1, 0, 0));  // the cylinder's axis along the axle
+        const bool weak = std::any_of(frame.weak_wheels.begin(), frame.weak_wheels.end(),
+                                      [&](const WeakWheel& w) { return w.left == (side > 0); });
         batch.add_cylinder(glm::scale(glm::translate(hub, {0, 0, -kWheelWidth / 2}),
                                       {kWheelRadius, kWheelRadius, kWheelWidth}),
-                           palette::wheel, 20);
+                           weak ? palette::weak_wheel : palette::wheel, 20);
         // A spoke on the outer face shows the wheel turning.
         glm::mat4 spoke = glm::rotate(hub, float(angle), glm::vec3(0, 0, 1));
         batch.add_box(glm::scale(glm::translate(spoke, {0, 0, side * (kWheelWidth / 2 + 0.005f)}),
@@ -292,6 +314,8 @@ cv::Mat SceneRenderer::render(const FrameState& frame, const Camera& camera) {
                 batch.add_box(
                     placed(corridor.center, corridor.yaw + M_PI / 2, {float(corridor.width), 0.3f, 1.2f}, 0),
                     palette::barrier);
+    for (const NoisyRoom& noisy : frame.noisy_rooms)
+        if (const Room* room = noisy_room(scene_.rooms, noisy)) add_room_outline(batch, *room);
     add_robot(batch, frame);
     g.dynamics.upload(batch.vertices());
 
@@ -377,6 +401,15 @@ void SceneRenderer::draw_labels(cv::Mat& image, const FrameState& frame,
         if (to_pixel((room.min.x + room.max.x) / 2, room.min.y + 0.5, 0.02, at))
             place(room.label, at, room_style, 0, int(-14 * scale));
     }
+    const TextStyle noise_style{0.42 * scale, cv::Scalar(140, 40, 220), 1, true};
+    for (const NoisyRoom& noisy : frame.noisy_rooms)
+        if (const Room* room = noisy_room(scene_.rooms, noisy)) {
+            char text[48];
+            std::snprintf(text, sizeof text, "noise %.0f dB SNR", noisy.snr_db);
+            cv::Point at;
+            if (to_pixel((room->min.x + room->max.x) / 2, room->max.y - 1.0, 0.05, at))
+                place(text, at, noise_style, 0, int(14 * scale));
+        }
     const TextStyle robot_style{0.45 * scale, cv::Scalar(40, 220, 255), 1, true};
     cv::Point at;
     const std::string robot = frame.speech_progress ? scene_.robot_name + " speaking" : scene_.robot_name;

@@ -110,7 +110,8 @@ render::HudState MissionRecording::hud(double t) const {
     return h;
 }
 
-render::FrameState MissionRecording::frame_at(const sim::WorldSnapshot& w, double t) const {
+render::FrameState MissionRecording::frame_at(const sim::WorldSnapshot& w,
+                                              const std::vector<sim::ActiveFault>& faults, double t) const {
     render::FrameState f;
     f.sim_time = t;
     f.robot = {w.robot.x, w.robot.y, w.robot.yaw};
@@ -123,25 +124,34 @@ render::FrameState MissionRecording::frame_at(const sim::WorldSnapshot& w, doubl
             f.obstacles.push_back({{b.pose.x, b.pose.y}, {b.length, b.width, b.height}, b.pose.yaw});
     f.closed_doors = w.closed_doors;
     f.blocked_corridors = w.blocked_corridors;
+    for (const sim::ActiveFault& fault : faults) {
+        if (fault.spec.type == sim::FaultType::motor)
+            f.weak_wheels.push_back({fault.spec.wheel == "left", fault.spec.factor});
+        if (fault.spec.type == sim::FaultType::noise)
+            f.noisy_rooms.push_back(
+                {fault.spec.room.empty() ? fault.spec.waypoint : fault.spec.room, fault.spec.snr_db});
+    }
     std::lock_guard lock(mutex_);
     if (const auto& n = notification_; n && t >= n->start && t < n->start + n->spoken_s)
         f.speech_progress = (t - n->start) / n->spoken_s;
     return f;
 }
 
-void MissionRecording::observe(const sim::WorldSnapshot& world) {
+void MissionRecording::observe(const sim::WorldSnapshot& world, const std::vector<sim::ActiveFault>& faults) {
     last_world_ = world;
-    recorder_->observe(world.time, frame_at(world, world.time), hud(world.time));
+    last_faults_ = faults;
+    recorder_->observe(world.time, frame_at(world, faults, world.time), hud(world.time));
 }
 
 void MissionRecording::hold_until(double until) {
     if (!last_world_) return;
     for (double t = recorder_->next_frame_time(); t < until; t = recorder_->next_frame_time())
-        recorder_->observe(t, frame_at(*last_world_, t), hud(t));
+        recorder_->observe(t, frame_at(*last_world_, last_faults_, t), hud(t));
 }
 
-render::SnapshotRecord MissionRecording::snapshot(const sim::WorldSnapshot& world) {
-    return recorder_->snapshot(world.time, frame_at(world, world.time), hud(world.time));
+render::SnapshotRecord MissionRecording::snapshot(const sim::WorldSnapshot& world,
+                                                  const std::vector<sim::ActiveFault>& faults) {
+    return recorder_->snapshot(world.time, frame_at(world, faults, world.time), hud(world.time));
 }
 
 render::RecordingSummary MissionRecording::finish(std::optional<render::EndCard> outcome) {

@@ -38,13 +38,15 @@ public:
     void on_spoken(const SpokenNotification& notification);
     void set_timeline(std::vector<render::TimelineItem> timeline, std::optional<CurrentAction> action);
 
-    void observe(const sim::WorldSnapshot& world);
+    // `faults`: the simulation's active faults (a weak wheel, a noisy room are drawn).
+    void observe(const sim::WorldSnapshot& world, const std::vector<sim::ActiveFault>& faults);
     // The loop is about to move the clock to `until` in one step (nothing
     // moves meanwhile: the robot is speaking): the frames due before it show
     // the world as last observed, with the clock, the action's progress and
     // the subtitle moving on, so the video does not freeze.
     void hold_until(double until);
-    render::SnapshotRecord snapshot(const sim::WorldSnapshot& world);
+    render::SnapshotRecord snapshot(const sim::WorldSnapshot& world,
+                                    const std::vector<sim::ActiveFault>& faults);
     // `outcome`: the end card's status, reason, goals and duration (the
     // recording adds the re-plans it saw); none when the video stops early (the
     // artifact quota) and the mission goes on.
@@ -56,12 +58,14 @@ private:
         double time = 0;
         std::string text;
     };
-    render::FrameState frame_at(const sim::WorldSnapshot& world, double sim_time) const;
+    render::FrameState frame_at(const sim::WorldSnapshot& world, const std::vector<sim::ActiveFault>& faults,
+                                double sim_time) const;
     void note_kb_change(const MissionEvent& event);
 
     double playback_speed_;
     std::unique_ptr<render::MissionRecorder> recorder_;
     std::optional<sim::WorldSnapshot> last_world_;
+    std::vector<sim::ActiveFault> last_faults_;
     // Guards the HUD's state: events also come from HTTP threads (exogenous updates).
     mutable std::mutex mutex_;
     std::string status_ = "queued";

@@ -823,14 +823,15 @@ void MissionRun::record_frame(const Dispatcher* dispatcher) {
     }
     recording_->set_timeline(std::move(timeline), std::move(action));
     const sim::WorldSnapshot world = simulated_->simulation().snapshot();
-    recording_->observe(world);
+    const std::vector<sim::ActiveFault>& faults = simulated_->simulation().active_faults();
+    recording_->observe(world, faults);
     std::vector<std::promise<std::filesystem::path>> requests;
     {
         std::lock_guard lock(snapshot_mutex_);
         requests.swap(snapshot_requests_);
     }
     for (auto& request : requests) {
-        const render::SnapshotRecord shot = recording_->snapshot(world);
+        const render::SnapshotRecord shot = recording_->snapshot(world, faults);
         {
             std::lock_guard lock(records_mutex_);
             artifacts_.push_back({"snapshot", shot.path, shot.sim_time});

@@ -87,6 +87,8 @@ TEST_F(GoldenImage, FaultsInTheOverview) {
     frame.closed_doors = {"door1"};
     frame.blocked_corridors = {"east"};
     frame.obstacles = {{{6.0, 1.0}, {0.8, 0.8, 0.9}, 0.4}};
+    frame.weak_wheels = {{true, 0.3}};    // the left motor at 30 %: that wheel red
+    frame.noisy_rooms = {{"room2", -5}};  // outlined, "noise -5 dB SNR" in it
     expect_matches_golden(renderer.render(frame, Camera(scene_, "overview")), "faults_overview_t3.png");
 }
 
