@@ -1,6 +1,6 @@
 // The mission's knowledge base (propositions, fluents, goals), read from the
-// KB endpoints while the mission runs. They close with the mission, so after
-// its end the page keeps the last state it read and says so.
+// KB endpoints while the mission runs; after its end they serve its last
+// state, which the page reads once more.
 import { api } from './api.js';
 import { clear, el } from './dom.js';
 
@@ -37,10 +37,10 @@ export function kbBrowser(id) {
       clearTimeout(timer);
       timer = setTimeout(refresh, 300);
     },
-    finished() {
+    async finished() {
       clearTimeout(timer);
-      note.textContent = `${note.textContent ? `${note.textContent}: ` : ''}the mission has ended, so its knowledge base is closed; `
-        + 'this is the last state the page read (the problem of each plan is under Plan).';
+      await refresh();
+      note.textContent = `the mission has ended: its knowledge base as it was at the end (${note.textContent})`;
     },
   };
 }

@@ -1,7 +1,9 @@
 #include <charconv>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "planning/pddl/model.hpp"
 #include "server/mission/mission_text.hpp"
 #include "server/mission_manager.hpp"
 #include "web_api/error.hpp"
@@ -126,6 +128,23 @@ public:
         if (r.status == "queued") throw ApiError::conflict("mission " + id + " has not started yet");
         throw ApiError::conflict("mission " + id + " is " + r.status +
                                  ": its knowledge base and simulation are gone");
+    }
+
+    // Reads the mission's knowledge base: the live one while it runs, its
+    // last state (kept as PDDL at the end) afterwards; 409 before it starts
+    // and for a mission that ended without one (interrupted).
+    template <class F>
+    json read_knowledge(const std::string& id, F&& read) const {
+        if (auto run = m_.live(id)) return run->with_knowledge_base(read);
+        const auto dir = m_.store().artifact_dir(id);
+        const auto domain = dir / mission::MissionRun::kFinalDomain,
+                   problem = dir / mission::MissionRun::kFinalProblem;
+        if (record(id).status == "queued" || !std::filesystem::exists(domain) ||
+            !std::filesystem::exists(problem))
+            live(id);  // throws the 409 that says why
+        pddl::Model model = pddl::load_model_files(domain.string(), problem.string());
+        const knowledge::KnowledgeBase kb(std::move(model.domain), model.problem);
+        return read(kb);
     }
 
     // The mission's artifacts of `kind` ("" for all), in the order they were made.
@@ -431,26 +450,23 @@ void add_kb_routes(Router& router, std::shared_ptr<Missions> ms) {
     router.get(
         base + "(domain|types|predicates|functions|operators|instances|propositions|fluents|goals|metric)",
         [ms](const httplib::Request& req, httplib::Response& res) {
-            auto run = ms->live(req.matches[1]);
             std::string resource = req.matches[2];
             std::string filter;
             for (const char* p : {"type", "predicate", "function"})
                 if (req.has_param(p)) filter = req.get_param_value(p);
-            send_json(res, 200, run->with_knowledge_base([&](const knowledge::KnowledgeBase& kb) {
+            send_json(res, 200, ms->read_knowledge(req.matches[1], [&](const knowledge::KnowledgeBase& kb) {
                 return kb_read(kb, resource, filter);
             }));
         });
     router.get(base + "operators/([^/]+)", [ms](const httplib::Request& req, httplib::Response& res) {
-        auto run = ms->live(req.matches[1]);
         std::string name = req.matches[2];
-        send_json(res, 200, run->with_knowledge_base([&](const knowledge::KnowledgeBase& kb) {
+        send_json(res, 200, ms->read_knowledge(req.matches[1], [&](const knowledge::KnowledgeBase& kb) {
             return kb_operator(kb, name);
         }));
     });
     router.post(base + "query", [ms](const httplib::Request& req, httplib::Response& res) {
         json body = json_body(req);
-        auto run = ms->live(req.matches[1]);
-        send_json(res, 200, run->with_knowledge_base([&](const knowledge::KnowledgeBase& kb) {
+        send_json(res, 200, ms->read_knowledge(req.matches[1], [&](const knowledge::KnowledgeBase& kb) {
             return kb_query(kb, body);
         }));
     });

@@ -193,6 +193,7 @@ void MissionRun::set_status(MissionStatus status) {
 MissionOutcome MissionRun::finish(MissionStatus status, std::string reason, int replans) {
     set_status(status);
     finish_recording(end_card(status, reason));
+    keep_final_knowledge();
     std::size_t plan_count;
     {
         std::lock_guard lock(records_mutex_);
@@ -920,6 +921,13 @@ void MissionRun::finish_recording(std::optional<render::EndCard> card) {
                          [&](const Artifact& a) { return a.path == s.path; }))
             artifacts_.push_back({"snapshot", s.path, s.sim_time});
     if (!summary.video.empty()) artifacts_.push_back({"video", summary.video, clock_.now()});
+}
+
+// The knowledge base dies with the run; its last state, as PDDL (every goal
+// of the mission as the problem's goal), stays readable after the end.
+void MissionRun::keep_final_knowledge() {
+    add_artifact("knowledge", kFinalDomain, pddl::to_pddl(kb_->domain()));
+    add_artifact("knowledge", kFinalProblem, pddl::to_pddl(problem_for(kb_->goals())));
 }
 
 void MissionRun::add_artifact(std::string kind, const std::string& name, const std::string& content) {

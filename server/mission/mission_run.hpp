@@ -114,6 +114,10 @@ public:
     decltype(auto) with_knowledge_base(F&& f) {
         return f(*kb_);
     }
+    // The knowledge base's last state, written among the artifacts when the
+    // mission ends (kind "knowledge"), so that it can be read afterwards.
+    static constexpr const char* kFinalDomain = "final_domain.pddl";
+    static constexpr const char* kFinalProblem = "final_problem.pddl";
     std::vector<Artifact> artifacts() const;
     // Every plan made: {index, cause, sim_time, problem_pddl, status, message,
     // plan_text, makespan, statistics, graph}.
@@ -136,6 +140,7 @@ private:
     };
 
     void bind_controllers();
+    void keep_final_knowledge();
     std::vector<std::pair<std::string, std::string>> ordered_goals(
         const std::vector<pddl::Condition>& goals) const;
     SpeakOptions speak_options(const nlohmann::json& options, const std::string& field) const;

@@ -35,6 +35,9 @@ browserTest('mission_live', async ({ page, url }) => {
   check(await page.$$eval('.gantt rect.actual', (r) => r.length) > 0, 'the Gantt chart shows what ran');
   check(await page.$('.plan-graph .node'), 'the plan graph is drawn');
   check(await page.$('.events tr[data-type=mission_finished]'), 'the log ends with mission_finished');
+  await page.waitForFunction(() => document.querySelector('.kb-note')?.textContent.includes('as it was at the end'));
+  check(await page.$$eval('.kb-propositions li', (items) => items.some((i) => i.textContent === '(notified wp1)')),
+    'after the end the knowledge base still shows its last state');
 
   const paint = await page.evaluate(() => ({
     fcp: performance.getEntriesByName('first-contentful-paint')[0]?.startTime,

@@ -210,7 +210,13 @@ TEST(HttpMissions, ASymbolicMissionRunsToSuccessAndIsRecorded) {
     EXPECT_GE(list.json()["total"].get<int>(), 1);
 
     EXPECT_EQ(post("/missions/" + id + "/cancel", json::object()).status, 409);
-    EXPECT_EQ(get("/missions/" + id + "/kb/domain").status, 409);
+    // The knowledge base's last state stays readable; it no longer changes.
+    const Response kb_after = get("/missions/" + id + "/kb/goals");
+    expect_conforms("GET", "/missions/" + id + "/kb/goals", kb_after);
+    ASSERT_EQ(kb_after.status, 200) << kb_after.body;
+    EXPECT_FALSE(kb_after.json()["goals"].empty());
+    EXPECT_EQ(get("/missions/" + id + "/kb/domain").status, 200);
+    EXPECT_EQ(post("/missions/" + id + "/kb/facts", {{"fact", "(visited wp1)"}}).status, 409);
     EXPECT_EQ(get("/missions/" + id + "/snapshots").json()["snapshots"].size(), 0u);
     EXPECT_EQ(get("/missions/" + id + "/video").status, 404);
     EXPECT_EQ(get("/missions/" + id + "/snapshots/0").status, 404);

@@ -563,7 +563,8 @@ TEST(MissionRun, PlansAndProblemsAreArtifacts) {
         kinds.push_back(a.kind);
         EXPECT_TRUE(std::filesystem::is_regular_file(a.path)) << a.path;
     }
-    EXPECT_EQ(kinds, (std::vector<std::string>{"problem", "plan", "plan_graph"}));
+    // ... and the knowledge base as it ended, domain and problem.
+    EXPECT_EQ(kinds, (std::vector<std::string>{"problem", "plan", "plan_graph", "knowledge", "knowledge"}));
     const nlohmann::json plan = run.plans()[0];
     EXPECT_EQ(plan["cause"], "initial");
     EXPECT_TRUE(plan["graph"]["edges"].is_array());
