@@ -117,7 +117,9 @@ TEST(HttpRunningMission, KnowledgeBaseServicesFaultsQueueAndCancel) {
 
     EXPECT_EQ(s.curl("/missions/" + a + "/cancel", {"-X", "POST"}).status, 202);  // curl -X POST, no body
     ASSERT_TRUE(wait_status(s, a, "cancelled"));
-    EXPECT_EQ(kb(s, a, "domain").status, 409);
+    // Its knowledge base as it ended can still be read, no longer changed.
+    EXPECT_EQ(kb(s, a, "domain").status, 200);
+    EXPECT_EQ(s.post("/missions/" + a + "/kb/facts", {{"fact", "(visited wp2)"}}).status, 409);
 
     // The worker is free again, and the cancelled one never ran: its log is
     // the one mission_finished every final mission ends with.
