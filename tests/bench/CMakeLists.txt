@@ -48,3 +48,17 @@ if(NOT PLANSIM_PLANNING_ONLY)
     plansim::httplib nlohmann_json::nlohmann_json Threads::Threads)
   add_dependencies(plansim-bench-http plansim-server)
 endif()
+
+# The web viewer's numbers (issue 18) come from two browser tests, which print
+# them against their targets: this target runs them for their figures alone.
+find_program(PLANSIM_NODE node)
+if(NOT PLANSIM_PLANNING_ONLY AND PLANSIM_NODE)
+  set(web_env PLANSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR} PLANSIM_BINARY_DIR=${PROJECT_BINARY_DIR})
+  add_custom_target(bench-web
+    COMMAND ${CMAKE_COMMAND} -E env ${web_env} ${PLANSIM_NODE} tests/browser/mission_live.test.mjs
+    COMMAND ${CMAKE_COMMAND} -E env ${web_env} ${PLANSIM_NODE} tests/browser/list.test.mjs
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} USES_TERMINAL
+    COMMENT "Running the web viewer's browser measurements (first paint, live events, 1,000-mission list)")
+  add_dependencies(bench-web plansim-server)
+  add_dependencies(bench bench-web)
+endif()

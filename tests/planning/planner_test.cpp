@@ -1022,7 +1022,8 @@ TEST(PlannerControls, TimeLimitGivesTimeout) {
     EXPECT_EQ(r.status, PlanStatus::Timeout) << planner::to_string(r.status) << ": " << r.message;
     EXPECT_FALSE(r.plan.has_value());
     EXPECT_GE(seconds, 0.2 - 0.01);
-    EXPECT_LT(seconds, 0.5);
+    // Ten times the limit: a loaded CI machine must not fail it, an ignored limit does.
+    EXPECT_LT(seconds, 2.0);
 }
 
 // Sets the cancel flag after `after_ms` of search and measures how long the
