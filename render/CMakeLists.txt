@@ -8,6 +8,7 @@ add_library(plansim_render STATIC
   end_card.cpp
   gl_context.cpp
   hud.cpp
+  line_of_sight.cpp
   mesh_file.cpp
   mission_recorder.cpp
   scene_description.cpp

@@ -13,10 +13,13 @@ namespace {
 constexpr double kOverviewFovDeg = 40;
 // Seen a little from the south, so walls show their height and read as walls.
 constexpr double kOverviewTiltDeg = 12;
-// High enough to look over the campus's walls into the next corridor.
-constexpr double kFollowBack = 3.5;
-constexpr double kFollowUp = 4.5;
-constexpr double kFollowFovDeg = 60;
+// A chase camera nearly straight above the robot, its heading up the frame:
+// from this steep a view (about 75 degrees down) a wall hides at most the
+// half metre of floor behind it, never the robot, and the next corridor shows.
+constexpr double kFollowBack = 2.0;
+constexpr double kFollowUp = 8.0;
+constexpr double kFollowAhead = 1.0;
+constexpr double kFollowFovDeg = 55;
 
 glm::vec3 to_glm(const Vec3& v) { return {float(v.x), float(v.y), float(v.z)}; }
 
@@ -75,9 +78,9 @@ View Camera::overview(double aspect) const {
 View Camera::follow(const Pose2& robot, double aspect) const {
     const double c = std::cos(robot.yaw), s = std::sin(robot.yaw);
     const glm::vec3 eye(float(robot.x - kFollowBack * c), float(robot.y - kFollowBack * s), float(kFollowUp));
-    const glm::vec3 target(float(robot.x + 2.0 * c), float(robot.y + 2.0 * s), 0.0f);
+    const glm::vec3 target(float(robot.x + kFollowAhead * c), float(robot.y + kFollowAhead * s), 0.0f);
     View v;
-    v.view = glm::lookAt(eye, target, glm::vec3(0, 0, 1));
+    v.view = glm::lookAt(eye, target, glm::vec3(float(c), float(s), 0));
     v.projection = glm::perspective(glm::radians(float(kFollowFovDeg)), float(aspect), 0.1f, 200.0f);
     return v;
 }

@@ -1,6 +1,6 @@
 #pragma once
 // Where the scene is seen from: "overview" (the whole campus from above, the
-// default), "follow" (behind and above the robot), or a named fixed camera
+// default), "follow" (a chase camera high above the robot, its heading up), or a named fixed camera
 // from the world file.
 
 #include <optional>

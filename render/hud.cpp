@@ -14,8 +14,9 @@ namespace plansim::render {
 namespace {
 
 constexpr int kMaxLanes = 3;
-constexpr double kOffPlan = 0.5;  // sim seconds a run may differ from its plan before the plan is drawn
-constexpr int kTopBar = 30;       // rows at 480
+constexpr int kMaxLaneHeight = 34;  // rows at 480
+constexpr double kOffPlan = 0.5;    // sim seconds a run may differ from its plan before the plan is drawn
+constexpr int kTopBar = 30;         // rows at 480
 constexpr int kTimeline = 72;
 constexpr std::size_t kKbLines = 5;
 const cv::Scalar kPanel(25, 22, 20);
@@ -208,6 +209,26 @@ std::vector<int> assign_lanes(const std::vector<TimelineItem>& items) {
     return lanes;
 }
 
+// One line when it fits or the bar is low; else the verb above its
+// arguments ("notify" over "wp3"), each cut to the bar's width.
+void draw_bar_label(cv::Mat& image, const std::string& label, const cv::Rect& bar, const TextStyle& style,
+                    double s) {
+    const int width = bar.width - px(4, s), line = text_size("Ag", style).height + px(3, s);
+    const std::size_t space = label.find(' ');
+    const bool two_lines = text_size(label, style).width > width && bar.height >= 2 * line + px(2, s) &&
+                           space != std::string::npos;
+    const std::vector<std::string> lines =
+        two_lines ? std::vector<std::string>{label.substr(0, space), label.substr(space + 1)}
+                  : std::vector<std::string>{label};
+    int baseline = bar.y + (bar.height - int(lines.size()) * line) / 2 + line - px(3, s);
+    for (const std::string& text : lines) {
+        const std::string fitted = fit_text(text, style, width);
+        if (fitted.size() > 3 || fitted == text)
+            draw_text(image, fitted, {bar.x + px(2, s), baseline}, style);
+        baseline += line;
+    }
+}
+
 void draw_timeline(cv::Mat& image, double sim_time, const HudState& hud, double s) {
     const cv::Rect area = timeline_area(image.size());
     darken(image, area, 0.7);
@@ -217,14 +238,19 @@ void draw_timeline(cv::Mat& image, double sim_time, const HudState& hud, double 
     auto x_of = [&](double t) {
         return left + int(std::lround((right - left) * std::clamp(t / horizon, 0.0, 1.0)));
     };
-    const int top = area.y + px(16, s), lane_height = px(15, s), gap = px(3, s);
+    const auto lanes = assign_lanes(hud.timeline);
+    // The lanes share the band's height: one lane gets bars tall enough for
+    // a label in two lines, three get the single-line bars they need.
+    const int used = hud.timeline.empty() ? 1 : *std::max_element(lanes.begin(), lanes.end()) + 1;
+    const int top = area.y + px(16, s), gap = px(3, s);
+    const int lane_height =
+        std::min(px(kMaxLaneHeight, s), (area.y + area.height - px(4, s) - top - (used - 1) * gap) / used);
 
     const TextStyle axis_style{0.35 * s, {200, 200, 200}, 1, false};
     draw_text(image, "plan", {left, area.y + px(12, s)}, axis_style);
     const std::string end = format("%.0f s", horizon);
     draw_text(image, end, {right - text_size(end, axis_style).width, area.y + px(12, s)}, axis_style);
 
-    const auto lanes = assign_lanes(hud.timeline);
     const TextStyle bar_style{0.33 * s, {255, 255, 255}, 1, false};
     for (std::size_t i = 0; i < hud.timeline.size(); ++i) {
         const TimelineItem& item = hud.timeline[i];
@@ -236,9 +262,7 @@ void draw_timeline(cv::Mat& image, double sim_time, const HudState& hud, double 
                      {x_of(item.planned_end), y + lane_height + 1}, {235, 235, 235}, 1);
         cv::rectangle(image, bar, timeline_color(item.state), cv::FILLED);
         cv::rectangle(image, bar, {30, 30, 30}, 1);
-        const std::string label = fit_text(item.label, bar_style, bar.width - px(4, s));
-        if (label.size() > 3)
-            draw_text(image, label, {bar.x + px(2, s), y + lane_height - px(4, s)}, bar_style);
+        draw_bar_label(image, item.label, bar, bar_style, s);
     }
     const TextStyle cause_style{0.33 * s, kReplanColor, 1, false};
     for (std::size_t i = 0; i < hud.replans.size(); ++i) {

@@ -8,9 +8,11 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <glm/matrix.hpp>
 #include <opencv2/core.hpp>
 
 #include "render/gl.hpp"
+#include "render/line_of_sight.hpp"
 #include "render/mesh_file.hpp"
 #include "render/text.hpp"
 #include "render/triangle_batch.hpp"
@@ -152,10 +154,22 @@ const Room* noisy_room(const std::vector<Room>& rooms, const NoisyRoom& noisy) {
     return nullptr;
 }
 
-void add_robot(TriangleBatch& batch, const FrameState& frame) {
+// How many metres one pixel spans on the floor at `at`, across the frame.
+float metres_per_pixel(const glm::mat4& view_projection, glm::vec2 at, int cols) {
+    auto screen_x = [&](glm::vec3 p) {
+        const glm::vec4 clip = view_projection * glm::vec4(p, 1);
+        return clip.w > 0.01f ? clip.x / clip.w * 0.5f * float(cols) : 0.0f;
+    };
+    const float pixels = std::abs(screen_x({at, 0}) - screen_x({at.x + 1, at.y, 0}));
+    return pixels > 1e-3f ? 1 / pixels : 0;
+}
+
+// `halo` is the halo's outer radius: at least the robot's, more where the
+// robot is small in the frame (the whole campus in view), so it stays found.
+void add_robot(TriangleBatch& batch, const FrameState& frame, float halo) {
     const Pose2& pose = frame.robot;
     const glm::vec2 at(float(pose.x), float(pose.y));
-    batch.add_ring(at, kBodyRadius + 0.12f, kBodyRadius + 0.26f, 0.02f, palette::robot_halo);
+    batch.add_ring(at, halo - std::max(0.14f, halo * 0.35f), halo, 0.02f, palette::robot_halo);
     if (frame.speech_progress) add_speech_rings(batch, at, *frame.speech_progress);
     glm::mat4 base = glm::translate(glm::mat4(1), glm::vec3(at, 0));
     base = glm::rotate(base, float(pose.yaw), glm::vec3(0, 0, 1));
@@ -278,6 +292,7 @@ SceneRenderer::SceneRenderer(const SceneDescription& scene, const RenderOptions&
             palette::waypoint);
     }
     g.statics.upload(batch.vertices());
+    sight_ = std::make_unique<LineOfSight>(batch.vertices());
 
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_MULTISAMPLE);
@@ -316,7 +331,10 @@ cv::Mat SceneRenderer::render(const FrameState& frame, const Camera& camera) {
                     palette::barrier);
     for (const NoisyRoom& noisy : frame.noisy_rooms)
         if (const Room* room = noisy_room(scene_.rooms, noisy)) add_room_outline(batch, *room);
-    add_robot(batch, frame);
+    // The halo at least 14 pixels across at 480 rows, wherever the camera is.
+    const float min_halo = 7.0f * float(h) / 480 *
+                           metres_per_pixel(view_projection, {float(frame.robot.x), float(frame.robot.y)}, w);
+    add_robot(batch, frame, std::max(kBodyRadius + 0.26f, min_halo));
     g.dynamics.upload(batch.vertices());
 
     glBindFramebuffer(GL_FRAMEBUFFER, g.draw_fbo);
@@ -348,40 +366,62 @@ cv::Mat SceneRenderer::render(const FrameState& frame, const Camera& camera) {
     if (const GLenum error = glGetError(); error != GL_NO_ERROR)
         throw std::runtime_error("OpenGL error " + std::to_string(error) + " while rendering a frame");
 
-    draw_labels(image, frame, view_projection);
+    draw_labels(image, frame, view);
     return image;
 }
 
-void SceneRenderer::draw_labels(cv::Mat& image, const FrameState& frame,
-                                const glm::mat4& view_projection) const {
+namespace {
+
+// Labels are placed in order, each at the first of its candidate offsets
+// where it covers none placed before (the dock beside the lobby's waypoint,
+// the robot beside a room's name); when none is free, at the last.
+class LabelPlacer {
+public:
+    LabelPlacer(cv::Mat& image, int margin) : image_(image), margin_(margin) {}
+
+    void place(const std::string& text, cv::Point anchor, const TextStyle& style,
+               std::initializer_list<cv::Point> offsets) {
+        const cv::Size size = text_size(text, style);
+        for (auto it = offsets.begin(); it != offsets.end(); ++it) {
+            const cv::Point origin = anchor + *it - cv::Point(size.width / 2, 0);
+            // With a margin: outlined text reaches past its size, and touching labels read as one.
+            const cv::Rect box(origin.x - margin_, origin.y - size.height - margin_, size.width + 2 * margin_,
+                               size.height + 2 + 2 * margin_);
+            const bool free = std::none_of(placed_.begin(), placed_.end(),
+                                           [&](const cv::Rect& other) { return (box & other).area() > 0; });
+            if (free || std::next(it) == offsets.end()) {
+                draw_text(image_, text, origin, style);
+                placed_.push_back(box);
+                return;
+            }
+        }
+    }
+
+private:
+    cv::Mat& image_;
+    int margin_;
+    std::vector<cv::Rect> placed_;
+};
+
+}  // namespace
+
+void SceneRenderer::draw_labels(cv::Mat& image, const FrameState& frame, const View& view) const {
     const double scale = image.rows / 480.0;
+    const glm::mat4 view_projection = view.projection * view.view;
+    const glm::vec3 eye(glm::inverse(view.view)[3]);
+    // The pixel of a world point, when it is in the frame and no wall hides it.
     auto to_pixel = [&](double x, double y, double z, cv::Point& pixel) {
         const glm::vec4 clip = view_projection * glm::vec4(float(x), float(y), float(z), 1);
         if (clip.w <= 0.01f) return false;
         const glm::vec3 ndc = glm::vec3(clip) / clip.w;
         if (std::abs(ndc.x) > 1.2f || std::abs(ndc.y) > 1.2f || ndc.z > 1) return false;
+        if (!sight_->clear(eye, {float(x), float(y), float(z)})) return false;
         pixel = {int(std::lround((ndc.x * 0.5 + 0.5) * image.cols)),
                  int(std::lround((0.5 - ndc.y * 0.5) * image.rows))};
         return true;
     };
-    // Labels are placed in order, each moved below its anchor when it would
-    // cover one already placed (the dock beside the lobby's waypoint).
-    std::vector<cv::Rect> placed_labels;
-    auto place = [&](const std::string& text, cv::Point anchor, const TextStyle& style, int above,
-                     int below) {
-        const cv::Size size = text_size(text, style);
-        for (int offset : {above, below}) {
-            const cv::Point origin = anchor + cv::Point(-size.width / 2, offset);
-            const cv::Rect box(origin.x, origin.y - size.height, size.width, size.height + 2);
-            const bool free = std::none_of(placed_labels.begin(), placed_labels.end(),
-                                           [&](const cv::Rect& other) { return (box & other).area() > 0; });
-            if (free || offset == below) {
-                draw_text(image, text, origin, style);
-                placed_labels.push_back(box);
-                return;
-            }
-        }
-    };
+    auto rows = [&](double at_480) { return int(std::lround(at_480 * scale)); };
+    LabelPlacer labels(image, rows(3));
     const TextStyle waypoint_style{0.42 * scale, cv::Scalar(255, 255, 255), 1, true};
     for (const auto& wp : scene_.waypoints) {
         cv::Point at;
@@ -392,14 +432,14 @@ void SceneRenderer::draw_labels(cv::Mat& image, const FrameState& frame,
         const bool same = std::equal(wp.label.begin(), wp.label.end(), wp.name.begin(), wp.name.end(),
                                      [](char a, char b) { return std::tolower(a) == std::tolower(b); });
         const std::string text = in_room || same ? (same ? wp.label : wp.name) : wp.name + " " + wp.label;
-        place(text, at, waypoint_style, int(-12 * scale), int(26 * scale));
+        labels.place(text, at, waypoint_style, {{0, rows(-12)}, {0, rows(26)}});
     }
     const TextStyle room_style{0.40 * scale, cv::Scalar(70, 60, 50), 1, false};
     for (const auto& room : scene_.rooms) {
         cv::Point at;
         // Along the room's south wall, clear of the waypoint near its middle.
         if (to_pixel((room.min.x + room.max.x) / 2, room.min.y + 0.5, 0.02, at))
-            place(room.label, at, room_style, 0, int(-14 * scale));
+            labels.place(room.label, at, room_style, {{0, 0}, {0, rows(-14)}});
     }
     const TextStyle noise_style{0.42 * scale, cv::Scalar(140, 40, 220), 1, true};
     for (const NoisyRoom& noisy : frame.noisy_rooms)
@@ -408,13 +448,23 @@ void SceneRenderer::draw_labels(cv::Mat& image, const FrameState& frame,
             std::snprintf(text, sizeof text, "noise %.0f dB SNR", noisy.snr_db);
             cv::Point at;
             if (to_pixel((room->min.x + room->max.x) / 2, room->max.y - 1.0, 0.05, at))
-                place(text, at, noise_style, 0, int(14 * scale));
+                labels.place(text, at, noise_style, {{0, 0}, {0, rows(14)}});
         }
     const TextStyle robot_style{0.45 * scale, cv::Scalar(40, 220, 255), 1, true};
     cv::Point at;
     const std::string robot = frame.speech_progress ? scene_.robot_name + " speaking" : scene_.robot_name;
+    const int half = text_size(robot, robot_style).width / 2 + rows(14);
+    // Beside the robot, on whichever side covers no other label.
     if (to_pixel(frame.robot.x, frame.robot.y, kBodyHeight + 0.1, at))
-        draw_text(image, robot, at + cv::Point(int(14 * scale), int(18 * scale)), robot_style);
+        labels.place(robot, at, robot_style,
+                     {{half, rows(18)},
+                      {half, rows(-8)},
+                      {-half, rows(18)},
+                      {-half, rows(-8)},
+                      {half, rows(34)},
+                      {-half, rows(34)},
+                      {0, rows(-24)},
+                      {half, rows(18)}});
 }
 
 }  // namespace plansim::render

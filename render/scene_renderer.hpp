@@ -16,6 +16,8 @@
 
 namespace plansim::render {
 
+class LineOfSight;
+
 struct RenderOptions {
     int width = 640;
     int height = 480;
@@ -36,11 +38,12 @@ public:
 
 private:
     struct Gpu;
-    void draw_labels(cv::Mat& image, const FrameState& frame, const glm::mat4& view_projection) const;
+    void draw_labels(cv::Mat& image, const FrameState& frame, const View& view) const;
 
     SceneDescription scene_;
     RenderOptions options_;
     std::unique_ptr<Gpu> gpu_;
+    std::unique_ptr<LineOfSight> sight_;  // the static scene, for labels hidden behind walls
 };
 
 }  // namespace plansim::render
