@@ -8,6 +8,7 @@ add_library(plansim_mission STATIC
   dispatcher.cpp
   events.cpp
   goal_ledger.cpp
+  goal_order.cpp
   ground_action.cpp
   knowledge_writer.cpp
   mission_recording.cpp

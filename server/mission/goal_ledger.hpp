@@ -28,6 +28,7 @@
 
 #include "planning/pddl/ast.hpp"
 #include "server/mission/events.hpp"
+#include "server/mission/goal_order.hpp"
 #include "server/mission/plan_graph.hpp"
 
 namespace plansim::mission {
@@ -56,7 +57,7 @@ public:
                 double now);
 
     // (before, after) pairs of goal texts as to_pddl writes them.
-    void set_order(std::vector<std::pair<std::string, std::string>> order) { order_ = std::move(order); }
+    void set_order(GoalOrder order) { order_ = std::move(order); }
 
     // The goals to plan for: those achieved (a plan must keep them) and the
     // pending ones, less those held by the order, and less the deferred ones
@@ -93,7 +94,7 @@ private:
     bool settled(const std::string& text) const;
 
     int max_attempts_;
-    std::vector<std::pair<std::string, std::string>> order_;
+    GoalOrder order_;
     EventLog& log_;
     std::vector<GoalRecord> goals_;
     std::vector<std::size_t> deferred_now_;  // deferred by the plan that is running

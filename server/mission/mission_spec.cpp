@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <functional>
+
+#include "server/mission/goal_order.hpp"
 
 namespace plansim::mission {
 namespace {
@@ -54,18 +55,8 @@ void check_goal_order(const MissionSpec& spec) {
             if (!spec.goals.empty() && std::find(spec.goals.begin(), spec.goals.end(), g) == spec.goals.end())
                 throw SpecError("goal_order[" + std::to_string(i) + "]",
                                 g + " is not one of the spec's goals");
-    std::map<std::string, int> state;  // 0 new, 1 on the path, 2 done
-    std::function<void(const std::string&)> visit = [&](const std::string& g) {
-        state[g] = 1;
-        for (const auto& [before, after] : spec.goal_order) {
-            if (before != g) continue;
-            if (state[after] == 1) throw SpecError("goal_order", "the order has a cycle through " + after);
-            if (state[after] == 0) visit(after);
-        }
-        state[g] = 2;
-    };
-    for (const auto& [before, after] : spec.goal_order)
-        if (state[before] == 0) visit(before);
+    if (const auto cycle = order_cycle(spec.goal_order))
+        throw SpecError("goal_order", "the order has a cycle through " + cycle->second);
 }
 
 void read_goal_order(ObjectReader& r, MissionSpec& spec) {

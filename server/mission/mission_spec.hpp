@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planning/pddl/model.hpp"
+#include "server/mission/goal_order.hpp"
 #include "sim/faults/fault.hpp"
 
 namespace plansim::mission {
@@ -61,7 +62,7 @@ struct MissionSpec {
     std::vector<std::string> goals;  // PDDL literals; replace the world problem's goals
     // (before, after) pairs of goals: the later one is planned for only once
     // the earlier is achieved or dropped ("visit room 1, then room 2").
-    std::vector<std::pair<std::string, std::string>> goal_order;
+    GoalOrder goal_order;
     // The minutes the robot's message says, by waypoint ("*": every other);
     // none: the world's speak controller's own.
     std::map<std::string, int> message_minutes;

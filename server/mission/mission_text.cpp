@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
-#include <functional>
 #include <optional>
 #include <set>
 
+#include "server/mission/goal_order.hpp"
 #include "sim/speech/spoken_number.hpp"
 
 namespace plansim::mission {
@@ -780,20 +780,9 @@ void Reader::add_edges(const std::vector<std::string>& before, const std::vector
 }
 
 void Reader::check_acyclic(const UnderstoodMission& out) const {
-    std::map<std::string, int> state;  // 0 new, 1 on the path, 2 done
-    std::function<void(const std::string&)> visit = [&](const std::string& g) {
-        state[g] = 1;
-        for (const auto& [a, b] : out.order) {
-            if (a != g) continue;
-            if (state[b] == 1)
-                throw TextError(phrase(0, t_.size()), "the order contradicts itself: " + b +
-                                                          " must come both before and after " + g);
-            if (state[b] == 0) visit(b);
-        }
-        state[g] = 2;
-    };
-    for (const auto& g : out.goals)
-        if (state[g] == 0) visit(g);
+    if (const auto cycle = order_cycle(out.order))
+        throw TextError(phrase(0, t_.size()), "the order contradicts itself: " + cycle->second +
+                                                  " must come both before and after " + cycle->first);
 }
 
 }  // namespace

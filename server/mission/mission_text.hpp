@@ -15,14 +15,15 @@
 #include <vector>
 
 #include "server/mission/command_vocabulary.hpp"
+#include "server/mission/goal_order.hpp"
 
 namespace plansim::mission {
 
 struct UnderstoodMission {
-    std::vector<std::string> goals;                          // PDDL literals, in the order said
-    std::vector<std::pair<std::string, std::string>> order;  // (before, after) pairs of goals
-    std::map<std::string, int> minutes;                      // waypoint -> minutes its message says
-    std::vector<std::string> summary;  // each goal in words: "notify Room 1 (15 minutes)"
+    std::vector<std::string> goals;      // PDDL literals, in the order said
+    GoalOrder order;                     // (before, after) pairs of goals
+    std::map<std::string, int> minutes;  // waypoint -> minutes its message says
+    std::vector<std::string> summary;    // each goal in words: "notify Room 1 (15 minutes)"
 };
 
 class TextError : public std::runtime_error {

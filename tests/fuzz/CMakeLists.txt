@@ -8,6 +8,7 @@
 # fuzzes them all.
 set(fuzz_sources_mission_spec
   ${PROJECT_SOURCE_DIR}/server/mission/mission_spec.cpp
+  ${PROJECT_SOURCE_DIR}/server/mission/goal_order.cpp
   ${PROJECT_SOURCE_DIR}/sim/faults/fault.cpp
   ${PROJECT_SOURCE_DIR}/sim/world/world_spec.cpp
   ${PROJECT_SOURCE_DIR}/sim/json/object_reader.cpp)
@@ -21,6 +22,7 @@ set(fuzz_sources_http_request
 set(fuzz_libraries_http_request plansim::httplib spdlog::spdlog)
 set(fuzz_sources_mission_text
   ${PROJECT_SOURCE_DIR}/server/mission/mission_text.cpp
+  ${PROJECT_SOURCE_DIR}/server/mission/goal_order.cpp
   ${PROJECT_SOURCE_DIR}/server/mission/command_vocabulary.cpp
   ${PROJECT_SOURCE_DIR}/sim/speech/spoken_number.cpp)
 set(fuzz_sources_http_body

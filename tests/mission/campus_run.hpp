@@ -81,6 +81,18 @@ inline void run_campus(nlohmann::json body, const std::string& name, CampusRun& 
     }
 }
 
+// The mission's events as JSON lines without their wall-clock times: what
+// the same seed must give again.
+inline std::vector<std::string> event_log(const CampusRun& r) {
+    std::vector<std::string> out;
+    for (const MissionEvent& e : r.sink.events()) {
+        nlohmann::json j = to_json(e);
+        j.erase("wall_time");
+        out.push_back(j.dump());
+    }
+    return out;
+}
+
 // The goal record of `goal` ("(notified wp3)") in the outcome, or null.
 inline nlohmann::json goal_record(const MissionOutcome& outcome, const std::string& goal) {
     for (const nlohmann::json& g : outcome.goals)

@@ -20,6 +20,7 @@ namespace plansim::mission {
 namespace {
 
 using testing::CampusRun;
+using testing::event_log;
 using testing::kCampus;
 using testing::RecordingSink;
 using testing::run_campus;
@@ -94,13 +95,7 @@ TEST(CampusScenario, SameSeedSameEventLog) {
     auto log_of = [](const nlohmann::json& body) {
         CampusRun r;
         run_campus(body, "campus_seeded", r);
-        std::vector<std::string> out;
-        for (const MissionEvent& e : r.sink.events()) {
-            nlohmann::json j = to_json(e);
-            j.erase("wall_time");
-            out.push_back(j.dump());
-        }
-        return out;
+        return event_log(r);
     };
     const nlohmann::json body = nlohmann::json::parse(
         R"json({"seed": 4, "goals": ["(notified wp2)", "(notified wp3)"],

@@ -56,16 +56,6 @@ inline std::filesystem::path video_of(const CampusRun& r) {
     return {};
 }
 
-inline std::vector<std::string> event_log(const CampusRun& r) {
-    std::vector<std::string> out;
-    for (const MissionEvent& e : r.sink.events()) {
-        nlohmann::json j = to_json(e);
-        j.erase("wall_time");
-        out.push_back(j.dump());
-    }
-    return out;
-}
-
 // No run of identical frames longer than 0.5 s of video while the mission
 // executes; the last 2 s are the end card. For a mission rendered at the
 // spec's defaults (10 fps, x4).
