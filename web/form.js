@@ -41,7 +41,9 @@ function specOf(form, faults) {
   if (v('text').trim()) spec.text = v('text');
   else if (goals.length + typed.length) spec.goals = [...goals, ...typed];
   if (faults.children.length) spec.faults = [...faults.children].map((f) => f.querySelector('.fault').fault());
-  spec.render = { video: form.elements.video.checked, snapshot_every_s: Number(v('snapshot_every_s')) };
+  const [width, height] = v('size').split('x').map(Number);
+  spec.render = { video: form.elements.video.checked, snapshot_every_s: Number(v('snapshot_every_s')),
+    width, height, antialiasing: form.elements.antialiasing.checked };
   if (v('seed')) spec.seed = Number(v('seed'));
   if (v('problem').trim()) spec.problem = v('problem');
   if (v('domain').trim()) spec.domain = v('domain');
@@ -106,6 +108,9 @@ async function fillForWorld(form, body, worldName) {
     el('fieldset', { 'data-field': 'faults' }, el('legend', {}, 'Faults'), faults.list, faults.add),
     el('fieldset', { 'data-field': 'render' }, el('legend', {}, 'Render'),
       field('video', 'render.video', el('input', { name: 'video', type: 'checkbox' })),
+      field('size', 'render.width', el('select', { name: 'size' },
+        ['640x480', '1280x720'].map((size) => el('option', { value: size }, size.replace('x', ' × '))))),
+      field('antialiasing (slower)', 'render.antialiasing', el('input', { name: 'antialiasing', type: 'checkbox' })),
       field('snapshot every (s, 0 none)', 'render.snapshot_every_s',
         el('input', { name: 'snapshot_every_s', type: 'number', step: 'any', value: 0 }))),
     field('seed', 'seed', el('input', { name: 'seed', type: 'number', placeholder: '1' })),

@@ -34,6 +34,7 @@ MissionRecording::MissionRecording(const RenderSpec& spec, const std::filesystem
     render::RecorderOptions options;
     options.render.width = spec.width;
     options.render.height = spec.height;
+    options.render.msaa_samples = spec.antialiasing ? 4 : 0;
     options.camera = spec.camera;
     options.fps = spec.fps;
     options.playback_speed = spec.playback_speed;

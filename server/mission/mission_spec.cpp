@@ -161,6 +161,7 @@ void read_render(ObjectReader& r, MissionSpec& spec) {
     out.video = render.boolean("video");
     if (auto w = render.integer("width", 16, 4096)) out.width = static_cast<int>(*w);
     if (auto h = render.integer("height", 16, 4096)) out.height = static_cast<int>(*h);
+    read(render.boolean("antialiasing"), out.antialiasing);
     read(render.number("fps", 0.1, 120), out.fps);
     read(render.number("playback_speed", 0.01, 1000), out.playback_speed);
     read(render.string("camera"), out.camera);
@@ -223,6 +224,7 @@ nlohmann::json to_json(const MissionSpec& spec) {
         {"render",
          {{"width", spec.render.width},
           {"height", spec.render.height},
+          {"antialiasing", spec.render.antialiasing},
           {"fps", spec.render.fps},
           {"playback_speed", spec.render.playback_speed},
           {"camera", spec.render.camera},
