@@ -135,6 +135,7 @@ SceneDescription load_scene_description(const std::filesystem::path& world_file)
             room.waypoint = r.string(*waypoint, at + ".waypoint");
         room.min = r.vec2(r.field(j, at, "min"), at + ".min");
         room.max = r.vec2(r.field(j, at, "max"), at + ".max");
+        if (const json* snr = r.optional(j, "snr_db")) room.snr_db = r.number(*snr, at + ".snr_db");
         return room;
     });
     scene.doors = read_list<Door>(r, root, "doors", false, [&](const json& j, const std::string& at) {

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,7 @@ struct Room {
     std::string waypoint;  // the waypoint inside it, if any
     Vec2 min;
     Vec2 max;
+    std::optional<double> snr_db;  // the room's own loudness to a speaker there; none: quiet
 };
 
 // A doorway: a gap of `width` metres in a wall, centred at `center`, the wall

@@ -154,6 +154,18 @@ const Room* noisy_room(const std::vector<Room>& rooms, const NoisyRoom& noisy) {
     return nullptr;
 }
 
+// The rooms drawn as noisy: those a noise fault names, and those loud by the
+// world's own account (room.snr_db) that no fault overrides.
+std::vector<NoisyRoom> noisy_rooms(const std::vector<Room>& rooms, const FrameState& frame) {
+    std::vector<NoisyRoom> out = frame.noisy_rooms;
+    for (const Room& room : rooms) {
+        const bool faulted = std::any_of(out.begin(), out.end(),
+                                         [&](const NoisyRoom& n) { return noisy_room(rooms, n) == &room; });
+        if (room.snr_db && !faulted) out.push_back({room.name, *room.snr_db});
+    }
+    return out;
+}
+
 // How many metres one pixel spans on the floor at `at`, across the frame.
 float metres_per_pixel(const glm::mat4& view_projection, glm::vec2 at, int cols) {
     auto screen_x = [&](glm::vec3 p) {
@@ -329,7 +341,7 @@ cv::Mat SceneRenderer::render(const FrameState& frame, const Camera& camera) {
                 batch.add_box(
                     placed(corridor.center, corridor.yaw + M_PI / 2, {float(corridor.width), 0.3f, 1.2f}, 0),
                     palette::barrier);
-    for (const NoisyRoom& noisy : frame.noisy_rooms)
+    for (const NoisyRoom& noisy : noisy_rooms(scene_.rooms, frame))
         if (const Room* room = noisy_room(scene_.rooms, noisy)) add_room_outline(batch, *room);
     // The halo at least 14 pixels across at 480 rows, wherever the camera is.
     const float min_halo = 7.0f * float(h) / 480 *
@@ -442,7 +454,7 @@ void SceneRenderer::draw_labels(cv::Mat& image, const FrameState& frame, const V
             labels.place(room.label, at, room_style, {{0, 0}, {0, rows(-14)}});
     }
     const TextStyle noise_style{0.42 * scale, cv::Scalar(140, 40, 220), 1, true};
-    for (const NoisyRoom& noisy : frame.noisy_rooms)
+    for (const NoisyRoom& noisy : noisy_rooms(scene_.rooms, frame))
         if (const Room* room = noisy_room(scene_.rooms, noisy)) {
             char text[48];
             std::snprintf(text, sizeof text, "noise %.0f dB SNR", noisy.snr_db);

@@ -73,5 +73,28 @@ TEST_F(CampusTest, EveryNamedCameraRenders) {
     }
 }
 
+// A room loud by the world's own account (rooms[].snr_db) is drawn as a
+// noise fault of the same SNR would draw it; a fault on it takes over.
+TEST_F(CampusTest, ARoomsOwnNoiseIsDrawnLikeANoiseFault) {
+    FrameState frame;
+    frame.robot = scene_.waypoints.front().pose;
+    const Camera camera(scene_, "overview", hud_insets());
+    SceneRenderer quiet(scene_, {640, 480, 0});
+    FrameState faulted = frame;
+    faulted.noisy_rooms.push_back({scene_.rooms[2].name, 5});
+    const cv::Mat with_fault = quiet.render(faulted, camera);
+    const cv::Mat plain = quiet.render(frame, camera);
+
+    SceneDescription loud = scene_;
+    loud.rooms[2].snr_db = 5;
+    SceneRenderer renderer(loud, {640, 480, 0});
+    const cv::Mat own = renderer.render(frame, camera);
+    EXPECT_GT(cv::norm(own, plain, cv::NORM_L1), 0) << "the loud room is marked";
+    EXPECT_EQ(cv::norm(own, with_fault, cv::NORM_L1), 0) << "as a noise fault of 5 dB marks it";
+    faulted.noisy_rooms.back().snr_db = -3;
+    EXPECT_EQ(cv::norm(renderer.render(faulted, camera), quiet.render(faulted, camera), cv::NORM_L1), 0)
+        << "a fault on the room replaces its own SNR";
+}
+
 }  // namespace
 }  // namespace plansim::render
