@@ -17,6 +17,29 @@ using pddl::Effect;
 using pddl::Name;
 using pddl::NumericExpr;
 
+std::string pddl_feature(const Condition& c) {
+    const std::string what = pddl::first_pddl3_construct(c);
+    return what.empty() ? "a PDDL 3 condition" : what;
+}
+
+// What the parser reads but this planner cannot plan for is refused by name
+// before any work: planning around it would give plans that are wrong.
+void reject_unplannable(const pddl::Domain& d, const pddl::Problem& p) {
+    if (!d.derived.empty())
+        throw UnsupportedFeature("derived predicates (:derived (" + d.derived[0].predicate +
+                                 " ...)): this planner does not plan with axioms");
+    auto refuse = [](const Condition& c, const std::string& where) {
+        const std::string what = pddl::first_pddl3_construct(c);
+        if (!what.empty()) throw UnsupportedFeature("PDDL 3 " + what + " in " + where);
+    };
+    refuse(d.constraints, "the domain's :constraints");
+    for (const pddl::Action& a : d.actions) refuse(a.precondition, "the precondition of " + a.name);
+    for (const pddl::DurativeAction& a : d.durative_actions)
+        refuse(a.condition, "the condition of " + a.name);
+    refuse(p.goal, "the goal");
+    refuse(p.constraints, "the problem's :constraints");
+}
+
 // A ground atom as [predicate or function index, object indices...].
 using Tuple = std::vector<int>;
 
@@ -446,6 +469,7 @@ private:
             case K::Number: return Expr{Expr::Kind::Number, e.value, -1, {}};
             case K::Duration: return Expr{Expr::Kind::Duration, 0.0, -1, {}};
             case K::Fluent: return ground_fluent(e.head, scope);
+            case K::IsViolated: throw UnsupportedFeature("preferences (is-violated " + e.head.name + ")");
             default: break;
         }
         Expr out;
@@ -511,8 +535,9 @@ private:
             }
             case K::Compare: return ground_comparison(c, scope, negated, time);
             case K::Timed: return ground_condition(c.children[0], scope, negated, to_time(c.time));
+            default: break;  // PDDL 3: refused before grounding (reject_unplannable)
         }
-        return Dnf{};
+        throw UnsupportedFeature(pddl_feature(c));
     }
 
     Dnf ground_quantified(const Condition& c, Scope& scope, bool negated, int time) {
@@ -786,6 +811,7 @@ private:
 }  // namespace
 
 Task ground(const pddl::Domain& domain, const pddl::Problem& problem, GroundingStats* stats) {
+    reject_unplannable(domain, problem);
     return Grounder(domain, problem).run(stats);
 }
 

@@ -11,7 +11,33 @@ const T* find_named(const std::vector<T>& items, const Name& n) {
     return it == items.end() ? nullptr : &*it;
 }
 
+const char* modal_name(Condition::Kind k) {
+    switch (k) {
+        case Condition::Kind::Always: return "always";
+        case Condition::Kind::Sometime: return "sometime";
+        case Condition::Kind::Within: return "within";
+        case Condition::Kind::AtMostOnce: return "at-most-once";
+        case Condition::Kind::SometimeAfter: return "sometime-after";
+        case Condition::Kind::SometimeBefore: return "sometime-before";
+        case Condition::Kind::AlwaysWithin: return "always-within";
+        case Condition::Kind::HoldDuring: return "hold-during";
+        case Condition::Kind::HoldAfter: return "hold-after";
+        default: return nullptr;
+    }
+}
+
 }  // namespace
+
+std::string first_pddl3_construct(const Condition& c) {
+    if (c.kind == Condition::Kind::Preference)
+        return c.preference.empty() ? "preference (unnamed)" : "preference " + c.preference;
+    if (const char* m = modal_name(c.kind)) return std::string("constraint (") + m + " ...)";
+    for (const Condition& child : c.children) {
+        std::string found = first_pddl3_construct(child);
+        if (!found.empty()) return found;
+    }
+    return "";
+}
 
 const TypeDecl* Domain::find_type(const Name& n) const { return find_named(types, n); }
 const PredicateDecl* Domain::find_predicate(const Name& n) const { return find_named(predicates, n); }
@@ -25,6 +51,11 @@ const TypedName* Problem::find_object(const Name& n) const { return find_named(o
 
 bool Domain::has_requirement(const Name& r) const {
     return std::find(requirements.begin(), requirements.end(), r) != requirements.end();
+}
+
+bool Domain::is_derived(const Name& predicate) const {
+    return std::any_of(derived.begin(), derived.end(),
+                       [&](const DerivedPredicate& d) { return d.predicate == predicate; });
 }
 
 bool Domain::is_subtype(const Name& type, const Name& ancestor) const {

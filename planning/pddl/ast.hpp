@@ -1,5 +1,6 @@
-// The typed PDDL 2.1 model: what the parser produces, the printer writes, and
-// the knowledge base, validator and planner read.
+// The typed PDDL model (2.1, with PDDL 2.2 derived predicates and PDDL 3
+// preferences and constraints): what the parser produces, the printer writes,
+// and the knowledge base, validator and planner read.
 //
 // Value types throughout (trees hold their children in std::vector), so a
 // model can be copied, compared with == (the round-trip tests rely on it) and
@@ -56,8 +57,9 @@ struct NumericExpr {
         Add,
         Subtract,
         Multiply,
-        Divide,  // children: two operands
-        Negate,  // children: one operand
+        Divide,      // children: two operands
+        Negate,      // children: one operand
+        IsViolated,  // head.name: a preference; how often it is violated (PDDL 3 metrics)
     };
     Kind kind = Kind::Number;
     double value = 0.0;
@@ -87,10 +89,28 @@ struct Condition {
         Atom,      // atom
         Equality,  // atom.args: the two terms of (= t1 t2)
         Compare,   // comparison over the two expressions
-        Timed,     // time, children: one body
+        Timed,     // time, children: one body; in constraints only `at end`
+        // PDDL 3. A preference is soft: the plan may violate it at a cost
+        // (is-violated in the metric). `preference` is its name, empty when
+        // unnamed; children: one body.
+        Preference,
+        // PDDL 3 state-trajectory constraints (:constraints), over the states
+        // a plan passes through; children: one body, two for SometimeAfter,
+        // SometimeBefore and AlwaysWithin; `bounds` the times they take.
+        Always,
+        Sometime,
+        Within,  // bounds: deadline
+        AtMostOnce,
+        SometimeAfter,
+        SometimeBefore,
+        AlwaysWithin,  // bounds: delay
+        HoldDuring,    // bounds: from, to
+        HoldAfter,     // bounds: from
     };
     Kind kind = Kind::And;  // an empty And is the trivially true condition
     pddl::Atom atom;
+    Name preference;
+    std::vector<double> bounds;
     Comparison comparison = Comparison::Equal;
     std::vector<NumericExpr> operands;  // Compare: lhs, rhs
     std::vector<TypedName> variables;
@@ -147,6 +167,24 @@ struct FunctionDecl {
     bool operator==(const FunctionDecl&) const = default;
 };
 
+// The first PDDL 3 construct in `c`, as a message names it ("preference
+// p1", "constraint (always ...)"), or "" when there is none: what a component
+// that does not handle them refuses by name.
+std::string first_pddl3_construct(const Condition& c);
+
+// (:derived (reachable ?a ?b) body), PDDL 2.2: the predicate holds exactly
+// when some rule's body does (least fixpoint, by strata of negation). The
+// predicate is declared in :predicates; no action may change it.
+struct DerivedPredicate {
+    Name predicate;
+    std::vector<TypedName> parameters;
+    Condition body;
+    SourceLocation location;
+    bool operator==(const DerivedPredicate& o) const {
+        return predicate == o.predicate && parameters == o.parameters && body == o.body;
+    }
+};
+
 struct Action {
     Name name;
     std::vector<TypedName> parameters;
@@ -187,6 +225,8 @@ struct Domain {
     std::vector<FunctionDecl> functions;
     std::vector<Action> actions;
     std::vector<DurativeAction> durative_actions;
+    std::vector<DerivedPredicate> derived;
+    Condition constraints;  // PDDL 3 :constraints; true when absent
     std::string file;
 
     const TypeDecl* find_type(const Name& n) const;
@@ -196,6 +236,7 @@ struct Domain {
     const DurativeAction* find_durative_action(const Name& n) const;
     const TypedName* find_constant(const Name& n) const;
     bool has_requirement(const Name& r) const;
+    bool is_derived(const Name& predicate) const;
 
     // True when `type` is `ancestor` or one of its (transitive) subtypes.
     bool is_subtype(const Name& type, const Name& ancestor) const;
@@ -207,7 +248,8 @@ struct Domain {
     bool operator==(const Domain& o) const {
         return name == o.name && requirements == o.requirements && types == o.types &&
                constants == o.constants && predicates == o.predicates && functions == o.functions &&
-               actions == o.actions && durative_actions == o.durative_actions;
+               actions == o.actions && durative_actions == o.durative_actions && derived == o.derived &&
+               constraints == o.constraints;
     }
 };
 
@@ -241,6 +283,7 @@ struct Problem {
     std::vector<FluentValue> init_fluents;
     std::vector<TimedLiteral> timed_literals;
     Condition goal;
+    Condition constraints;  // PDDL 3 :constraints; true when absent
     std::optional<Metric> metric;
     std::string file;
 
@@ -249,7 +292,8 @@ struct Problem {
     bool operator==(const Problem& o) const {
         return name == o.name && domain_name == o.domain_name && requirements == o.requirements &&
                objects == o.objects && init == o.init && init_fluents == o.init_fluents &&
-               timed_literals == o.timed_literals && goal == o.goal && metric == o.metric;
+               timed_literals == o.timed_literals && goal == o.goal && constraints == o.constraints &&
+               metric == o.metric;
     }
 };
 

@@ -65,10 +65,23 @@ const SExpr& expect_list(const SExpr& e, const std::string& expected) {
     return e;
 }
 
+// The BNF's <name>: a letter, then letters, digits, '-' and '_'. VAL reads
+// no other; "(domain 42)" or an object "<script>x</script>" is refused here,
+// not later where it would be shown or stored.
+bool is_bnf_name(std::string_view s) {
+    if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
+    return std::all_of(s.begin(), s.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+    });
+}
+
 // A name of a type, constant, object, predicate, function or action.
 const Name& expect_name(const SExpr& e, const std::string& expected) {
     if (e.is_list || e.atom.empty() || e.atom[0] == '?' || e.atom[0] == ':' || e.atom == "-")
         fail(e, "expected " + expected + " but found " + describe(e));
+    if (!is_bnf_name(e.atom))
+        fail(e, "expected " + expected + " but found " + describe(e) +
+                    " (a name starts with a letter and has only letters, digits, '-' and '_')");
     return e.atom;
 }
 
@@ -115,6 +128,23 @@ std::optional<Comparison> comparison_of(std::string_view op) {
     return std::nullopt;
 }
 
+std::optional<Condition::Kind> modal_kind(std::string_view op) {
+    using K = Condition::Kind;
+    static const std::map<std::string_view, K> kinds = {
+        {"always", K::Always},
+        {"sometime", K::Sometime},
+        {"within", K::Within},
+        {"at-most-once", K::AtMostOnce},
+        {"sometime-after", K::SometimeAfter},
+        {"sometime-before", K::SometimeBefore},
+        {"always-within", K::AlwaysWithin},
+        {"hold-during", K::HoldDuring},
+        {"hold-after", K::HoldAfter},
+    };
+    auto it = kinds.find(op);
+    return it == kinds.end() ? std::nullopt : std::optional<K>(it->second);
+}
+
 std::optional<AssignOp> assign_op_of(std::string_view op) {
     if (op == "assign") return AssignOp::Assign;
     if (op == "increase") return AssignOp::Increase;
@@ -159,6 +189,10 @@ void check_name_kind(const SExpr& e, NameKind kind) {
     if (kind == NameKind::Variable) {
         if (e.is_list || e.atom.size() < 2 || e.atom[0] != '?')
             fail(e, "expected a variable such as ?x but found " + describe(e));
+        if (!is_bnf_name(std::string_view(e.atom).substr(1)))
+            fail(e,
+                 "expected a variable such as ?x but found " + describe(e) +
+                     " (after '?', a name starts with a letter and has only letters, digits, '-' and '_')");
         return;
     }
     expect_name(e, kind == NameKind::Type ? "a type name" : "an object name");
@@ -204,14 +238,19 @@ void check_declared_types(const Domain& domain, const Declared& d) {
             fail(locate_type(*d.type, t), "undeclared type " + in_quotes(t));
 }
 
-// Variables of a parameter list or quantifier: types declared, no name twice.
-std::vector<TypedName> read_variables(const Domain& domain, const SExpr& list, size_t from) {
+// Variables of a parameter list or quantifier: types declared, no name twice
+// where the name binds something. A predicate's or function's parameters are
+// placeholders, and VAL reads "(in ?obj ?obj)" (IPC 2000 logistics).
+enum class Binding { Binds, Placeholder };
+
+std::vector<TypedName> read_variables(const Domain& domain, const SExpr& list, size_t from,
+                                      Binding binding = Binding::Binds) {
     std::vector<TypedName> vars;
     std::unordered_map<Name, const SExpr*> seen;
     for (const Declared& d : read_typed_list(list, from, NameKind::Variable)) {
         check_declared_types(domain, d);
         auto [it, fresh] = seen.emplace(d.typed.name, d.name);
-        if (!fresh)
+        if (!fresh && binding == Binding::Binds)
             fail(*d.name, "variable " + shortened(d.typed.name) + " declared twice in this list (first at " +
                               at_line(*it->second) + ")");
         vars.push_back(d.typed);
@@ -247,7 +286,10 @@ bool supported_requirement(std::string_view r) {
         "strips", "typing", "negative-preconditions", "disjunctive-preconditions", "equality",
         "existential-preconditions", "universal-preconditions", "quantified-preconditions",
         "conditional-effects", "fluents", "numeric-fluents", "adl", "durative-actions",
-        "duration-inequalities", "timed-initial-literals", "action-costs",
+        "duration-inequalities", "timed-initial-literals", "action-costs", "derived-predicates",
+        "preferences", "constraints", "goal-utilities",
+        // PDDL 1.2's axioms, declared by IPC 1998 logistics, which writes none.
+        "domain-axioms",
         // Declared by some temporal domains that never write #t; a #t itself is rejected.
         "continuous-effects"};
     return known.count(r) > 0;
@@ -255,9 +297,6 @@ bool supported_requirement(std::string_view r) {
 
 const char* unsupported_requirement(std::string_view r) {
     static const std::map<std::string_view, const char*> unsupported = {
-        {"derived-predicates", "derived predicates"},
-        {"preferences", "preferences"},
-        {"constraints", "state-trajectory constraints"},
         {"time", "PDDL+ processes and events"},
         {"object-fluents", "object fluents"},
     };
@@ -288,12 +327,15 @@ struct Vocabulary {
     std::unordered_map<Name, const PredicateDecl*> predicates;
     std::unordered_map<Name, const FunctionDecl*> functions;
     std::unordered_map<Name, const std::vector<Name>*> objects;  // name -> its types
+    std::unordered_set<Name> derived;                            // predicates of :derived rules
+    std::unordered_set<Name> preferences;                        // names is-violated may take
     const char* object_word = "constant";                        // "object" in a problem
 
     explicit Vocabulary(const Domain& d) : domain(d) {
         for (const PredicateDecl& p : d.predicates) predicates.emplace(p.name, &p);
         for (const FunctionDecl& f : d.functions) functions.emplace(f.name, &f);
         for (const TypedName& c : d.constants) objects.emplace(c.name, &c.types);
+        for (const DerivedPredicate& r : d.derived) derived.insert(r.predicate);
     }
 };
 
@@ -315,8 +357,9 @@ class BodyReader {
 public:
     // Where a condition or effect stands: an ordinary action or goal; the top of
     // a durative action's condition/effect (where each part needs a time); or
-    // inside (at start ...) and the like.
-    enum class Ctx { Plain, DurativeTop, DurativeInner };
+    // inside (at start ...) and the like; or PDDL 3 :constraints, where the
+    // modal operators (always ...) stand over plain goal descriptions.
+    enum class Ctx { Plain, DurativeTop, DurativeInner, Constraint };
 
     BodyReader(const Vocabulary& vocab, std::vector<TypedName> scope)
         : vocab_(vocab), scope_(std::move(scope)) {}
@@ -324,6 +367,7 @@ public:
     void allow_duration(bool on) { allow_duration_ = on; }
     void allow_total_time(bool on) { allow_total_time_ = on; }
     void ground_only(bool on) { ground_only_ = on; }
+    void allow_preferences(bool on) { allow_preferences_ = on; }
 
     Condition condition(const SExpr& e, Ctx ctx);
     Effect effect(const SExpr& e, Ctx ctx);
@@ -333,6 +377,7 @@ public:
     }
     void duration(const SExpr& e, std::optional<TimeSpec> time, std::vector<DurationConstraint>& out);
     Atom predicate_atom(const SExpr& e);
+    Atom changeable_atom(const SExpr& e);
     Atom fluent_head(const SExpr& e);
 
 private:
@@ -341,6 +386,8 @@ private:
     Condition implication(const SExpr& e, Ctx ctx);
     Condition quantified(const SExpr& e, Condition::Kind kind, Ctx ctx);
     Condition timed_condition(const SExpr& e, Ctx ctx);
+    Condition preference(const SExpr& e, Ctx ctx);
+    Condition modal(const SExpr& e, Condition::Kind kind);
     Condition comparison(const SExpr& e, Comparison c);
     bool is_term(const SExpr& e) const;
 
@@ -354,6 +401,7 @@ private:
     NumericExpr numeric(const SExpr& e, int& depth);
     NumericExpr numeric_symbol(const SExpr& e);
     NumericExpr arithmetic(const SExpr& e, int& depth);
+    NumericExpr is_violated(const SExpr& e);
 
     Term term(const SExpr& e, const Slot* slot);
     Term variable_term(const SExpr& e, const Slot* slot);
@@ -367,6 +415,8 @@ private:
     bool allow_duration_ = false;
     bool allow_total_time_ = false;
     bool ground_only_ = false;
+    bool allow_preferences_ = false;
+    bool in_preference_ = false;
 };
 
 // ---- conditions ----
@@ -380,6 +430,13 @@ Condition BodyReader::condition(const SExpr& e, Ctx ctx) {
     if (h == "and") return conjunction(e, Condition::Kind::And, ctx);
     if (is_timed_form(e)) return timed_condition(e, ctx);
     if (h == "forall") return quantified(e, Condition::Kind::Forall, ctx);
+    if (h == "preference") return preference(e, ctx);
+    if (ctx == Ctx::Constraint) {
+        if (auto kind = modal_kind(h)) return modal(e, *kind);
+        fail(e,
+             "expected a constraint such as (always ...), (sometime ...) or (at-most-once ...) but found " +
+                 describe(e));
+    }
     if (ctx == Ctx::DurativeTop)
         fail(e,
              "expected (at start ...), (over all ...) or (at end ...) around each condition of a "
@@ -440,6 +497,17 @@ Condition BodyReader::quantified(const SExpr& e, Condition::Kind kind, Ctx ctx) 
 }
 
 Condition BodyReader::timed_condition(const SExpr& e, Ctx ctx) {
+    if (ctx == Ctx::Constraint) {
+        if (time_of(e) != TimeSpec::AtEnd)
+            fail(e, in_quotes(e.items[0].atom + " " + e.items[1].atom) +
+                        " is not a constraint; (at end ...) is the only time one takes");
+        Condition c;
+        c.kind = Condition::Kind::Timed;
+        c.time = TimeSpec::AtEnd;
+        c.children.push_back(condition(item_at(e, 2, "a condition"), Ctx::Plain));
+        expect_end(e, 3, timed_text(e));
+        return c;
+    }
     if (ctx == Ctx::Plain)
         fail(e, in_quotes(e.items[0].atom + " " + e.items[1].atom) +
                     " is only allowed in the condition of a durative action");
@@ -451,6 +519,54 @@ Condition BodyReader::timed_condition(const SExpr& e, Ctx ctx) {
     c.time = time_of(e);
     c.children.push_back(condition(item_at(e, 2, "a condition"), Ctx::DurativeInner));
     expect_end(e, 3, timed_text(e));
+    return c;
+}
+
+// (preference NAME body) or (preference body): soft, counted by (is-violated
+// NAME) in the metric. Its body stands where the preference does.
+Condition BodyReader::preference(const SExpr& e, Ctx ctx) {
+    if (!allow_preferences_)
+        fail(e, "preferences are allowed in goals, preconditions and constraints, not here" +
+                    std::string(in_preference_ ? " (one inside another)" : ""));
+    Condition c;
+    c.kind = Condition::Kind::Preference;
+    size_t body = 1;
+    if (e.items.size() == 3) {
+        c.preference = expect_name(e.items[1], "a preference name");
+        body = 2;
+    }
+    allow_preferences_ = false;
+    in_preference_ = true;
+    c.children.push_back(condition(item_at(e, body, "a condition in (preference ...)"), ctx));
+    allow_preferences_ = true;
+    in_preference_ = false;
+    expect_end(e, body + 1, "(preference ...)");
+    return c;
+}
+
+// (always φ), (within 10 φ), (sometime-before φ ψ), (hold-during 2 5 φ)...:
+// the times first, then one or two goal descriptions.
+Condition BodyReader::modal(const SExpr& e, Condition::Kind kind) {
+    const std::string what = "(" + e.items[0].atom + " ...)";
+    size_t times = 0, bodies = 1;
+    switch (kind) {
+        case Condition::Kind::Within:
+        case Condition::Kind::HoldAfter: times = 1; break;
+        case Condition::Kind::HoldDuring: times = 2; break;
+        case Condition::Kind::AlwaysWithin:
+            times = 1;
+            bodies = 2;
+            break;
+        case Condition::Kind::SometimeAfter:
+        case Condition::Kind::SometimeBefore: bodies = 2; break;
+        default: break;
+    }
+    Condition c;
+    c.kind = kind;
+    for (size_t i = 1; i <= times; ++i) c.bounds.push_back(read_number(item_at(e, i, "a time"), "a time"));
+    for (size_t i = times + 1; i <= times + bodies; ++i)
+        c.children.push_back(condition(item_at(e, i, "a condition in " + what), Ctx::Plain));
+    expect_end(e, times + bodies + 1, what);
     return c;
 }
 
@@ -501,7 +617,7 @@ Effect BodyReader::effect(const SExpr& e, Ctx ctx) {
         fail(head, "expected an effect but found the condition " + in_quotes(h));
     Effect add;
     add.kind = Effect::Kind::Add;
-    add.atom = predicate_atom(e);
+    add.atom = changeable_atom(e);
     return add;
 }
 
@@ -556,7 +672,7 @@ Effect BodyReader::delete_effect(const SExpr& e) {
     del.kind = Effect::Kind::Delete;
     if (atom.items.empty() || !atom.items[0].is_symbol())
         fail(atom, "expected an atom such as (p ?x) but found " + describe(atom));
-    del.atom = predicate_atom(atom);
+    del.atom = changeable_atom(atom);
     return del;
 }
 
@@ -613,7 +729,20 @@ NumericExpr BodyReader::numeric(const SExpr& e, int& depth) {
     const std::string& h = head.atom;
     if (h == "+" || h == "-" || h == "*" || h == "/") return arithmetic(e, depth);
     if (h == "#t") fail(head, "continuous effects (#t) are not supported");
+    if (h == "is-violated" && allow_total_time_) return is_violated(e);
     return NumericExpr::fluent(fluent_head(e));
+}
+
+// (is-violated NAME) in a metric: NAME is a preference of the domain or problem.
+NumericExpr BodyReader::is_violated(const SExpr& e) {
+    const SExpr& name = item_at(e, 1, "a preference name");
+    expect_name(name, "a preference name");
+    expect_end(e, 2, "(is-violated NAME)");
+    if (!vocab_.preferences.count(name.atom)) fail(name, "no preference named " + in_quotes(name.atom));
+    NumericExpr v;
+    v.kind = NumericExpr::Kind::IsViolated;
+    v.head.name = name.atom;
+    return v;
 }
 
 NumericExpr BodyReader::numeric_symbol(const SExpr& e) {
@@ -700,6 +829,16 @@ Atom BodyReader::predicate_atom(const SExpr& e) {
     auto it = vocab_.predicates.find(name);
     if (it == vocab_.predicates.end()) fail(head, "undeclared predicate " + in_quotes(name));
     return Atom{name, arguments(e, it->second->parameters, name, "predicate")};
+}
+
+// An atom an effect writes: not one of a derived predicate, which follows from
+// its rules alone (PDDL 2.2).
+Atom BodyReader::changeable_atom(const SExpr& e) {
+    Atom a = predicate_atom(e);
+    if (vocab_.derived.count(a.name))
+        fail(e, "derived predicate " + in_quotes(a.name) +
+                    " cannot be changed by an effect: it follows from its :derived rules");
+    return a;
 }
 
 Atom BodyReader::fluent_head(const SExpr& e) {
@@ -808,10 +947,8 @@ private:
     }
     static void reject_unsupported(const SExpr& key) {
         static const std::map<std::string_view, const char*> unsupported = {
-            {":derived", "derived predicates (:derived)"},
             {":process", "PDDL+ processes (:process)"},
             {":event", "PDDL+ events (:event)"},
-            {":constraints", "state-trajectory constraints (:constraints)"},
         };
         auto it = unsupported.find(key.atom);
         if (it != unsupported.end()) fail(key, std::string(it->second) + " are not supported");
@@ -850,6 +987,8 @@ const SExpr* field(const std::map<std::string, const SExpr*>& fields, const std:
 // ---------------------------------------------------------------------------
 // Domains
 
+Condition read_constraints(const SExpr& section, const Vocabulary& vocab);
+
 class DomainParser {
 public:
     explicit DomainParser(const std::string& file) { domain_.file = file; }
@@ -857,23 +996,33 @@ public:
     Domain run(const std::vector<SExpr>& top) {
         const SExpr& def = single_definition(top, domain_.file, "domain");
         domain_.name = def.items[1].items[1].atom;
-        const Sections s(def, {":requirements", ":types", ":constants", ":predicates", ":functions"},
-                         {":action", ":durative-action"},
-                         ":requirements, :types, :constants, :predicates, :functions, :action or "
-                         ":durative-action");
+        const Sections s(
+            def, {":requirements", ":types", ":constants", ":predicates", ":functions", ":constraints"},
+            {":action", ":durative-action", ":derived"},
+            ":requirements, :types, :constants, :predicates, :functions, :constraints, :action, "
+            ":durative-action or :derived");
         // Declarations first, whatever their order in the text: bodies need them all.
         if (const SExpr* r = s.find(":requirements")) domain_.requirements = read_requirements(*r);
         if (const SExpr* t = s.find(":types")) read_types(*t);
         if (const SExpr* c = s.find(":constants")) read_constants(*c);
         if (const SExpr* p = s.find(":predicates")) read_predicates(*p);
         if (const SExpr* f = s.find(":functions")) read_functions(*f);
+        // Rule heads before any body: effects must not write derived predicates.
+        std::vector<const SExpr*> rules;
+        for (const SExpr* a : s.repeated())
+            if (a->items[0].is_symbol(":derived")) rules.push_back(a);
+        for (const SExpr* r : rules) read_derived_head(*r);
         const Vocabulary vocab(domain_);
-        for (const SExpr* a : s.repeated()) read_action(*a, vocab);
+        for (const SExpr* a : s.repeated())
+            if (!a->items[0].is_symbol(":derived")) read_action(*a, vocab);
+        for (size_t i = 0; i < rules.size(); ++i) read_derived_body(*rules[i], domain_.derived[i], vocab);
+        if (const SExpr* c = s.find(":constraints")) domain_.constraints = read_constraints(*c, vocab);
         return std::move(domain_);
     }
 
 private:
     void read_types(const SExpr& section);
+    bool add_parents(const Declared& d);
     void check_type_cycles() const;
     void read_constants(const SExpr& section);
     void read_predicates(const SExpr& section);
@@ -881,6 +1030,8 @@ private:
     void read_action(const SExpr& section, const Vocabulary& vocab);
     void read_instant_action(const SExpr& section, const Vocabulary& vocab);
     void read_durative_action(const SExpr& section, const Vocabulary& vocab);
+    void read_derived_head(const SExpr& section);
+    void read_derived_body(const SExpr& section, DerivedPredicate& rule, const Vocabulary& vocab);
     void claim(std::unordered_map<Name, const SExpr*>& seen, const SExpr& name, const char* what);
 
     Domain domain_;
@@ -902,8 +1053,12 @@ void DomainParser::read_types(const SExpr& section) {
                 fail(*d.name, "type 'object' is the root of the hierarchy and cannot have a supertype");
             continue;
         }
-        claim(types_, *d.name, "type");
-        domain_.types.push_back({d.typed.name, d.typed.types});
+        if (d.typed.name == "number")
+            fail(*d.name, "'number' is the type of numeric fluents and cannot name a type");
+        if (!types_.count(d.typed.name) || !add_parents(d)) {
+            claim(types_, *d.name, "type");
+            domain_.types.push_back({d.typed.name, d.typed.types});
+        }
     }
     // A type named only as a supertype is declared by that use, as most PDDL
     // readers accept; it goes after the listed ones so printing keeps the order.
@@ -912,6 +1067,21 @@ void DomainParser::read_types(const SExpr& section) {
             if (super != "object" && types_.emplace(super, &locate_type(*d.type, super)).second)
                 domain_.types.push_back({super, {"object"}});
     check_type_cycles();
+}
+
+// A type declared again under other parents has them all, as VAL reads it
+// ("area - object" ... "area crate - surface", IPC 2006 storage). Returns
+// false when the declaration adds no parent: then it is a plain duplicate.
+bool DomainParser::add_parents(const Declared& d) {
+    auto decl = std::find_if(domain_.types.begin(), domain_.types.end(),
+                             [&](const TypeDecl& t) { return t.name == d.typed.name; });
+    bool added = false;
+    for (const Name& t : d.typed.types)
+        if (std::find(decl->supertypes.begin(), decl->supertypes.end(), t) == decl->supertypes.end()) {
+            decl->supertypes.push_back(t);
+            added = true;
+        }
+    return added;
 }
 
 void DomainParser::check_type_cycles() const {
@@ -963,7 +1133,7 @@ void DomainParser::read_predicates(const SExpr& section) {
         const SExpr& name = item_at(p, 0, "a predicate name");
         expect_name(name, "a predicate name");
         claim(predicates_, name, "predicate");
-        domain_.predicates.push_back({name.atom, read_variables(domain_, p, 1)});
+        domain_.predicates.push_back({name.atom, read_variables(domain_, p, 1, Binding::Placeholder)});
     }
 }
 
@@ -985,7 +1155,8 @@ void DomainParser::read_functions(const SExpr& section) {
         const SExpr& name = item_at(f, 0, "a function name");
         expect_name(name, "a function name");
         claim(functions_, name, "function");
-        domain_.functions.push_back({name.atom, read_variables(domain_, f, 1), "number"});
+        domain_.functions.push_back(
+            {name.atom, read_variables(domain_, f, 1, Binding::Placeholder), "number"});
     }
 }
 
@@ -997,6 +1168,43 @@ void DomainParser::read_action(const SExpr& section, const Vocabulary& vocab) {
         read_instant_action(section, vocab);
     else
         read_durative_action(section, vocab);
+}
+
+// (:derived (p ?x - t) body): p is declared in :predicates, with as many
+// parameters; a predicate may have several rules.
+void DomainParser::read_derived_head(const SExpr& section) {
+    const SExpr& head = expect_list(item_at(section, 1, "a derived predicate such as (reachable ?a ?b)"),
+                                    "a derived predicate such as (reachable ?a ?b)");
+    const SExpr& name = item_at(head, 0, "a predicate name");
+    expect_name(name, "a predicate name");
+    const PredicateDecl* decl = domain_.find_predicate(name.atom);
+    if (!decl) fail(name, "derived predicate " + in_quotes(name.atom) + " is not declared in :predicates");
+    DerivedPredicate rule;
+    rule.predicate = name.atom;
+    rule.parameters = read_variables(domain_, head, 1);
+    rule.location = section.where;
+    if (rule.parameters.size() != decl->parameters.size())
+        fail(head, "derived predicate " + in_quotes(name.atom) + " takes " +
+                       std::to_string(decl->parameters.size()) + " arguments, its rule has " +
+                       std::to_string(rule.parameters.size()));
+    domain_.derived.push_back(std::move(rule));
+}
+
+void DomainParser::read_derived_body(const SExpr& section, DerivedPredicate& rule, const Vocabulary& vocab) {
+    BodyReader body(vocab, rule.parameters);
+    rule.body = body.condition(item_at(section, 2, "the rule's condition"), BodyReader::Ctx::Plain);
+    expect_end(section, 3, "(:derived ...)");
+}
+
+// (:constraints ...) of a domain or problem: PDDL 3 modal operators, under
+// and, forall and preference.
+Condition read_constraints(const SExpr& section, const Vocabulary& vocab) {
+    BodyReader body(vocab, {});
+    body.allow_preferences(true);
+    Condition c =
+        body.condition(item_at(section, 1, "a constraint such as (always ...)"), BodyReader::Ctx::Constraint);
+    expect_end(section, 2, "(:constraints ...)");
+    return c;
 }
 
 std::vector<TypedName> read_parameters(const Domain& domain, const SExpr* params) {
@@ -1012,8 +1220,10 @@ void DomainParser::read_instant_action(const SExpr& section, const Vocabulary& v
     a.location = section.where;
     a.parameters = read_parameters(domain_, field(fields, ":parameters"));
     BodyReader body(vocab, a.parameters);
+    body.allow_preferences(true);
     if (const SExpr* pre = field(fields, ":precondition"))
         a.precondition = body.condition(*pre, BodyReader::Ctx::Plain);
+    body.allow_preferences(false);
     if (const SExpr* eff = field(fields, ":effect")) a.effect = body.effect(*eff, BodyReader::Ctx::Plain);
     domain_.actions.push_back(std::move(a));
 }
@@ -1028,8 +1238,10 @@ void DomainParser::read_durative_action(const SExpr& section, const Vocabulary& 
     BodyReader body(vocab, a.parameters);
     if (const SExpr* d = field(fields, ":duration")) body.duration(*d, std::nullopt, a.duration);
     body.allow_duration(true);
+    body.allow_preferences(true);
     if (const SExpr* c = field(fields, ":condition"))
         a.condition = body.condition(*c, BodyReader::Ctx::DurativeTop);
+    body.allow_preferences(false);
     if (const SExpr* e = field(fields, ":effect")) a.effect = body.effect(*e, BodyReader::Ctx::DurativeTop);
     domain_.durative_actions.push_back(std::move(a));
 }
@@ -1045,6 +1257,22 @@ Vocabulary problem_vocabulary(const Domain& domain, const Problem& problem) {
     return v;
 }
 
+void collect_preferences(const Condition& c, std::unordered_set<Name>& out) {
+    if (c.kind == Condition::Kind::Preference && !c.preference.empty()) out.insert(c.preference);
+    for (const Condition& child : c.children) collect_preferences(child, out);
+}
+
+// The names (is-violated NAME) may take: of the domain's and problem's preferences.
+std::unordered_set<Name> preference_names(const Domain& domain, const Problem& problem) {
+    std::unordered_set<Name> names;
+    for (const Action& a : domain.actions) collect_preferences(a.precondition, names);
+    for (const DurativeAction& a : domain.durative_actions) collect_preferences(a.condition, names);
+    collect_preferences(domain.constraints, names);
+    collect_preferences(problem.goal, names);
+    collect_preferences(problem.constraints, names);
+    return names;
+}
+
 class ProblemParser {
 public:
     ProblemParser(const Domain& domain, const std::string& file) : domain_(domain) { problem_.file = file; }
@@ -1052,19 +1280,22 @@ public:
     Problem run(const std::vector<SExpr>& top) {
         const SExpr& def = single_definition(top, problem_.file, "problem");
         problem_.name = def.items[1].items[1].atom;
-        const Sections s(def, {":domain", ":requirements", ":objects", ":init", ":goal", ":metric"}, {},
-                         ":domain, :requirements, :objects, :init, :goal or :metric");
+        const Sections s(
+            def, {":domain", ":requirements", ":objects", ":init", ":goal", ":constraints", ":metric"}, {},
+            ":domain, :requirements, :objects, :init, :goal, :constraints or :metric");
         const SExpr* domain = s.find(":domain");
         if (!domain) fail(def.items[1], "expected (:domain NAME) in problem " + in_quotes(problem_.name));
         read_domain_name(*domain);
         if (const SExpr* r = s.find(":requirements")) problem_.requirements = read_requirements(*r);
         if (const SExpr* o = s.find(":objects")) read_objects(*o);
-        const Vocabulary vocab = problem_vocabulary(domain_, problem_);
+        Vocabulary vocab = problem_vocabulary(domain_, problem_);
         if (const SExpr* i = s.find(":init")) read_init(*i, vocab);
         const SExpr* goal = s.find(":goal");
         if (!goal)
             fail(def.end, "expected (:goal ...) in problem " + in_quotes(problem_.name) + " but found ')'");
         read_goal(*goal, vocab);
+        if (const SExpr* c = s.find(":constraints")) problem_.constraints = read_constraints(*c, vocab);
+        vocab.preferences = preference_names(domain_, problem_);
         if (const SExpr* m = s.find(":metric")) read_metric(*m, vocab);
         return std::move(problem_);
     }
@@ -1154,6 +1385,7 @@ void ProblemParser::read_timed_literal(const SExpr& e, BodyReader& body) {
 
 void ProblemParser::read_goal(const SExpr& section, const Vocabulary& vocab) {
     BodyReader body(vocab, {});
+    body.allow_preferences(true);
     problem_.goal = body.condition(item_at(section, 1, "a goal condition"), BodyReader::Ctx::Plain);
     expect_end(section, 2, "(:goal ...)");
 }

@@ -33,6 +33,21 @@ const char* time_text(TimeSpec t) {
     return "at start";
 }
 
+const char* modal_text(Condition::Kind k) {
+    switch (k) {
+        case Condition::Kind::Always: return "always";
+        case Condition::Kind::Sometime: return "sometime";
+        case Condition::Kind::Within: return "within";
+        case Condition::Kind::AtMostOnce: return "at-most-once";
+        case Condition::Kind::SometimeAfter: return "sometime-after";
+        case Condition::Kind::SometimeBefore: return "sometime-before";
+        case Condition::Kind::AlwaysWithin: return "always-within";
+        case Condition::Kind::HoldDuring: return "hold-during";
+        case Condition::Kind::HoldAfter: return "hold-after";
+        default: return "always";
+    }
+}
+
 const char* assign_text(AssignOp op) {
     switch (op) {
         case AssignOp::Assign: return "assign";
@@ -134,6 +149,18 @@ public:
                        " " + to_pddl(c.operands.at(1)) + ")";
             case Condition::Kind::Timed:
                 return std::string("(") + time_text(c.time) + " " + condition(c.children.at(0), indent) + ")";
+            case Condition::Kind::Preference:
+                return "(preference " + (c.preference.empty() ? "" : c.preference + " ") +
+                       condition(c.children.at(0), indent) + ")";
+            case Condition::Kind::Always:
+            case Condition::Kind::Sometime:
+            case Condition::Kind::Within:
+            case Condition::Kind::AtMostOnce:
+            case Condition::Kind::SometimeAfter:
+            case Condition::Kind::SometimeBefore:
+            case Condition::Kind::AlwaysWithin:
+            case Condition::Kind::HoldDuring:
+            case Condition::Kind::HoldAfter: return modal(c, indent);
         }
         return "()";
     }
@@ -159,6 +186,13 @@ public:
     }
 
 private:
+    std::string modal(const Condition& c, int indent) {
+        std::string out = std::string("(") + modal_text(c.kind);
+        for (double b : c.bounds) out += " " + format_number(b);
+        for (const Condition& child : c.children) out += " " + condition(child, indent);
+        return out + ")";
+    }
+
     std::string next(int indent) const {
         return multiline_ ? "\n" + std::string(static_cast<size_t>(indent), ' ') : " ";
     }
@@ -214,16 +248,23 @@ std::string durative_action_text(const DurativeAction& a) {
            w.condition(a.condition, 4) + "\n    :effect " + w.effect(a.effect, 4) + ")\n";
 }
 
+// A type of several parents is declared under its first in the grouped
+// lines and once more under each other one, as IPC domains write it (the
+// parser merges the declarations).
 std::vector<std::string> type_lines(const std::vector<TypeDecl>& types) {
-    std::vector<std::string> lines;
+    std::vector<std::string> lines, more;
     for (size_t i = 0; i < types.size();) {
         std::string line;
         size_t j = i;
-        for (; j < types.size() && types[j].supertypes == types[i].supertypes; ++j)
+        for (; j < types.size() && types[j].supertypes.at(0) == types[i].supertypes.at(0); ++j) {
             line += (line.empty() ? "" : " ") + types[j].name;
-        lines.push_back(line + " - " + type_text(types[i].supertypes));
+            for (size_t k = 1; k < types[j].supertypes.size(); ++k)
+                more.push_back(types[j].name + " - " + types[j].supertypes[k]);
+        }
+        lines.push_back(line + " - " + types[i].supertypes[0]);
         i = j;
     }
+    lines.insert(lines.end(), more.begin(), more.end());
     return lines;
 }
 
@@ -253,6 +294,7 @@ std::string to_pddl(const NumericExpr& e) {
         case NumericExpr::Kind::Fluent: return to_pddl(e.head);
         case NumericExpr::Kind::Duration: return "?duration";
         case NumericExpr::Kind::Negate: return "(- " + to_pddl(e.children.at(0)) + ")";
+        case NumericExpr::Kind::IsViolated: return "(is-violated " + e.head.name + ")";
         case NumericExpr::Kind::Add:
         case NumericExpr::Kind::Multiply: return flat_operation(e);
         default:
@@ -286,8 +328,13 @@ std::string to_pddl(const Domain& d) {
     lines.clear();
     for (const FunctionDecl& f : d.functions) lines.push_back(declaration(f.name, f.parameters));
     if (!lines.empty()) out += section(":functions", lines);
+    if (!d.constraints.is_true())
+        out += "  (:constraints " + Writer(true).condition(d.constraints, 2) + ")\n";
     for (const Action& a : d.actions) out += action_text(a);
     for (const DurativeAction& a : d.durative_actions) out += durative_action_text(a);
+    for (const DerivedPredicate& r : d.derived)
+        out += "  (:derived " + declaration(r.predicate, r.parameters) + "\n    " +
+               Writer(true).condition(r.body, 4) + ")\n";
     return out + ")\n";
 }
 
@@ -302,6 +349,8 @@ std::string to_pddl(const Problem& p) {
     for (const TimedLiteral& t : p.timed_literals) init.push_back(to_pddl(t));
     out += section(":init", init);
     out += "  (:goal " + Writer(true).condition(p.goal, 2) + ")\n";
+    if (!p.constraints.is_true())
+        out += "  (:constraints " + Writer(true).condition(p.constraints, 2) + ")\n";
     if (p.metric)
         out += std::string("  (:metric ") + (p.metric->minimize ? "minimize " : "maximize ") +
                to_pddl(p.metric->expression) + ")\n";

@@ -36,7 +36,7 @@ public:
             } else {
                 SExpr sym = read_symbol();
                 if (open.empty()) throw PddlError(sym.where, "expected '(' but found '" + sym.atom + "'");
-                open.back().items.push_back(std::move(sym));
+                split_type_marker(sym, open.back().items);
             }
         }
         if (!open.empty())
@@ -46,6 +46,23 @@ public:
 
 private:
     SourceLocation here() const { return {file_, line_, column_}; }
+
+    // "?g -goods" is "?g - goods" to VAL, whose names start with a letter: a
+    // '-' before a letter is the type marker, so the reader splits it off.
+    static void split_type_marker(SExpr sym, std::vector<SExpr>& into) {
+        if (sym.atom.size() < 2 || sym.atom[0] != '-' ||
+            !std::isalpha(static_cast<unsigned char>(sym.atom[1]))) {
+            into.push_back(std::move(sym));
+            return;
+        }
+        SExpr marker;
+        marker.where = sym.where;
+        marker.atom = "-";
+        into.push_back(std::move(marker));
+        sym.atom.erase(0, 1);
+        ++sym.where.column;
+        into.push_back(std::move(sym));
+    }
 
     void advance() {
         if (text_[pos_] == '\n') {

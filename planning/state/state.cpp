@@ -129,6 +129,9 @@ double Evaluator::value(const NumericExpr& e, const State& s, const Bindings& b,
             throw EvalError("undefined fluent " + pddl::to_pddl(head));
         }
         case K::Negate: return -value(e.children.at(0), s, b, phase);
+        case K::IsViolated:
+            throw EvalError("(is-violated " + e.head.name +
+                            ") counts a plan's violations, not a state's value");
         default: break;
     }
     const double l = value(e.children.at(0), s, b, phase);
@@ -186,8 +189,12 @@ bool Evaluator::holds(const Condition& c, const State& s, const Bindings& b, con
                 (c.time == pddl::TimeSpec::AtStart && phase.start_state) ? *phase.start_state : s;
             return holds(c.children.at(0), at, b, inner, mode);
         }
+        // Soft: a violated preference costs in the metric (the validator
+        // counts it) but never makes an action inapplicable or a goal unmet.
+        case K::Preference: return true;
+        default: break;
     }
-    return false;
+    throw EvalError(pddl::first_pddl3_construct(c) + " is judged over a plan's states, not in one state");
 }
 
 bool Evaluator::holds_quantified(const Condition& c, const State& s, const Bindings& b, const Phase& phase,

@@ -164,15 +164,13 @@ TEST(Malformed, UnknownRequirementAndSection) {
                         {2, 26, "unknown requirement ':teleportation'"});
     expect_domain_error("(define (domain d)\n  (:predicates (p))\n  (:axioms (p)))",
                         {3, 4, "unknown section ':axioms'; expected :requirements, :types"});
-    expect_domain_error("(define (domain d) (:requirements :derived-predicates))",
-                        {1, 35, "':derived-predicates' (derived predicates) is not supported"});
+    expect_domain_error("(define (domain d) (:requirements :time))",
+                        {1, 35, "':time' (PDDL+ processes and events) is not supported"});
     expect_domain_error("(define (domain d)\n  (:predicates (p))\n  (:predicates (q)))",
                         {3, 4, "duplicate section ':predicates' (first at line 2, column 3)"});
 }
 
 TEST(Malformed, UnsupportedFeaturesAreNamed) {
-    expect_domain_error("(define (domain d) (:predicates (p) (q))\n  (:derived (p) (q)))",
-                        {2, 4, "derived predicates (:derived) are not supported"});
     expect_domain_error("(define (domain d) (:predicates (p))\n  (:process heat :parameters ()))",
                         {2, 4, "PDDL+ processes (:process) are not supported"});
     expect_domain_error(
@@ -180,6 +178,51 @@ TEST(Malformed, UnsupportedFeaturesAreNamed) {
         "  (:durative-action a :duration (= ?duration 1)\n"
         "    :effect (at end (increase (f) (* #t 2)))))",
         {3, 38, "continuous effects (#t) are not supported"});
+}
+
+// The BNF's names start with a letter and hold letters, digits, '-' and '_':
+// VAL reads no others, and markup in a name must not reach a viewer.
+TEST(Malformed, NamesFollowTheBnf) {
+    expect_domain_error("(define (domain 42) (:predicates (p)))",
+                        {1, 17, "expected a domain name but found '42'"});
+    expect_domain_error("(define (domain d) (:predicates (p ?1)))",
+                        {1, 36, "expected a variable such as ?x"});
+    expect_domain_error("(define (domain d) (:types _t))", {1, 28, "a name starts with a letter"});
+    expect_problem_error(
+        "(define (problem p) (:domain turtlebot)\n  (:objects <script>x</script> - robot) (:goal ()))",
+        {2, 13, "expected an object name but found '<script>x</script>'"});
+}
+
+TEST(Malformed, NumberIsNotATypeName) {
+    // VAL refuses it (IPC 2004 promela): number is the type of fluents.
+    expect_domain_error("(define (domain d)\n  (:types process number))",
+                        {2, 19, "'number' is the type of numeric fluents and cannot name a type"});
+}
+
+TEST(Malformed, DerivedPredicates) {
+    expect_domain_error("(define (domain d) (:predicates (p))\n  (:derived (q) (p)))",
+                        {2, 14, "derived predicate 'q' is not declared in :predicates"});
+    expect_domain_error("(define (domain d) (:predicates (p ?x) (q))\n  (:derived (p) (q)))",
+                        {2, 13, "derived predicate 'p' takes 1 arguments, its rule has 0"});
+    expect_domain_error(
+        "(define (domain d) (:predicates (p) (q))\n  (:derived (p) (q))\n  (:action a :effect (p)))",
+        {3, 22, "derived predicate 'p' cannot be changed by an effect"});
+}
+
+TEST(Malformed, PreferencesAndConstraints) {
+    expect_domain_error(
+        "(define (domain d) (:predicates (p) (q))\n  (:action a :effect (when (preference (p)) (q))))",
+        {2, 28, "preferences are allowed in goals, preconditions and constraints"});
+    expect_domain_error("(define (domain d) (:predicates (p))\n  (:constraints (p)))",
+                        {2, 17, "expected a constraint such as (always ...)"});
+    expect_domain_error("(define (domain d) (:predicates (p))\n  (:constraints (within (p) (p))))",
+                        {2, 25, "expected a time but found '(p ...)'"});
+    expect_domain_error("(define (domain d) (:predicates (p))\n  (:constraints (at start (p))))",
+                        {2, 17, "(at end ...) is the only time one takes"});
+    expect_problem_error(
+        "(define (problem p) (:domain turtlebot)\n  (:objects wp1 - waypoint)\n"
+        "  (:goal (preference v (visited wp1))) (:metric minimize (is-violated w)))",
+        {3, 71, "no preference named 'w'"});
 }
 
 TEST(Malformed, UndeclaredType) {
@@ -203,8 +246,10 @@ TEST(Malformed, DuplicateDeclarations) {
     expect_domain_error("(define (domain d) (:predicates (p)\n  (p ?x)))",
                         {2, 4, "predicate 'p' declared twice"});
     expect_domain_error("(define (domain d) (:functions (f)\n  (f)))", {2, 4, "function 'f' declared twice"});
-    expect_domain_error("(define (domain d) (:predicates (p ?x ?x)))",
-                        {1, 39, "variable ?x declared twice in this list"});
+    expect_domain_error(
+        "(define (domain d) (:predicates (p ?x ?y)) (:action a :parameters (?x ?x) :effect (p ?x "
+        "?x)))",
+        {1, 71, "variable ?x declared twice in this list"});
     expect_domain_error(
         "(define (domain d) (:predicates (p)) (:action a :effect (p))\n  (:action a :effect (p)))",
         {2, 12, "action 'a' declared twice"});

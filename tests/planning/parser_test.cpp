@@ -416,5 +416,86 @@ TEST(Parser, AMissingFileIsAnErrorAtLineZero) {
     EXPECT_THROW(read_domain_file(PLANSIM_SOURCE_DIR), PddlError);  // a directory
 }
 
+TEST(Parser, ATypeDeclaredUnderTwoParentsHasBoth) {
+    // IPC 2006 storage writes "area - object" and later "area crate - surface".
+    const Domain d = domain(R"(
+(define (domain t) (:types area - object surface - object area crate - surface))
+)");
+    ASSERT_EQ(d.types.size(), 3u);
+    EXPECT_EQ(d.types[0], (TypeDecl{"area", {"object", "surface"}}));
+    EXPECT_TRUE(d.is_subtype("area", "surface"));
+    EXPECT_EQ(parse_domain(to_pddl(d), "again"), d);
+}
+
+TEST(Parser, ATypeMarkerMayTouchItsType) {
+    // "?g -goods" is "?g - goods" to VAL (temporal IPC domains write it).
+    const Domain d = domain(R"(
+(define (domain t) (:types goods)
+  (:predicates (loaded ?g -goods) (count ?n - goods)))
+)");
+    EXPECT_EQ(d.predicates.at(0).parameters.at(0), (TypedName{"?g", {"goods"}}));
+}
+
+TEST(Parser, PredicateParametersMayRepeatAName) {
+    // IPC 2000 logistics (untyped) declares (in ?obj ?obj); VAL reads it.
+    const Domain d = domain("(define (domain t) (:predicates (in ?obj ?obj)))");
+    EXPECT_EQ(d.predicates.at(0).parameters.size(), 2u);
+}
+
+TEST(Parser, DerivedPredicates) {
+    const Domain d = domain(R"(
+(define (domain t) (:requirements :derived-predicates)
+  (:predicates (edge ?a ?b) (reachable ?a ?b))
+  (:derived (reachable ?a ?b) (edge ?a ?b))
+  (:derived (reachable ?a ?b) (exists (?c) (and (edge ?a ?c) (reachable ?c ?b))))
+  (:action a :parameters (?x ?y) :precondition (reachable ?x ?y) :effect (edge ?y ?x)))
+)");
+    ASSERT_EQ(d.derived.size(), 2u);
+    EXPECT_EQ(d.derived[0].predicate, "reachable");
+    EXPECT_EQ(d.derived[1].body.kind, Condition::Kind::Exists);
+    EXPECT_TRUE(d.is_derived("reachable"));
+    EXPECT_FALSE(d.is_derived("edge"));
+    EXPECT_EQ(parse_domain(to_pddl(d), "again"), d);
+}
+
+TEST(Parser, PreferencesConstraintsAndIsViolated) {
+    const Domain d = domain(R"(
+(define (domain t) (:requirements :preferences :constraints)
+  (:constants dock)
+  (:predicates (at ?x) (notified ?x))
+  (:constraints (and (always (not (at dock))) (preference safe (at-most-once (at dock)))))
+  (:action go :parameters (?x) :precondition (and (preference near (notified ?x)) (at ?x))
+    :effect (notified ?x)))
+)");
+    EXPECT_EQ(d.constraints.children.at(0).kind, Condition::Kind::Always);
+    const Condition& safe = d.constraints.children.at(1);
+    EXPECT_EQ(safe.kind, Condition::Kind::Preference);
+    EXPECT_EQ(safe.preference, "safe");
+    EXPECT_EQ(safe.children.at(0).kind, Condition::Kind::AtMostOnce);
+    EXPECT_EQ(d.actions.at(0).precondition.children.at(0).preference, "near");
+    const Problem p = parse_problem(R"(
+(define (problem q) (:domain t) (:objects r1 r2)
+  (:init (at r1))
+  (:goal (and (at r1) (preference n2 (notified r2)) (preference (notified r1))))
+  (:constraints (and (within 10 (notified r1)) (sometime-before (notified r2) (notified r1))
+                     (always-within 5 (at r1) (notified r1)) (hold-during 2 4 (at r1))
+                     (hold-after 3 (at r1)) (sometime (at r2)) (sometime-after (at r1) (at r2))
+                     (at end (notified r1))))
+  (:metric minimize (+ (* 5 (is-violated n2)) (is-violated safe) (is-violated near))))
+)",
+                                    "p.pddl", d);
+    EXPECT_EQ(p.goal.children.at(2).preference, "");
+    const Condition& hold = p.constraints.children.at(3);
+    EXPECT_EQ(hold.kind, Condition::Kind::HoldDuring);
+    EXPECT_EQ(hold.bounds, (std::vector<double>{2, 4}));
+    EXPECT_EQ(p.constraints.children.at(2).children.size(), 2u);
+    EXPECT_EQ(p.constraints.children.at(7).kind, Condition::Kind::Timed);
+    const Domain d2 = parse_domain(to_pddl(d), "again");
+    EXPECT_EQ(d2, d);
+    EXPECT_EQ(parse_problem(to_pddl(p), "again", d2), p);
+    EXPECT_EQ(first_pddl3_construct(p.goal), "preference n2");
+    EXPECT_EQ(first_pddl3_construct(p.constraints), "constraint (within ...)");
+}
+
 }  // namespace
 }  // namespace plansim::pddl
