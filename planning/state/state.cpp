@@ -90,6 +90,11 @@ bool Evaluator::for_each_binding(const std::vector<pddl::TypedName>& vars, const
     }
 }
 
+void Evaluator::each_binding(const std::vector<pddl::TypedName>& vars, const Bindings& b,
+                             const std::function<bool(const Bindings&)>& visit) const {
+    for_each_binding(vars, b, visit);
+}
+
 namespace {
 
 bool compare(pddl::Comparison op, double l, double r, double tolerance) {

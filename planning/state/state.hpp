@@ -5,6 +5,7 @@
 // cannot disagree about what PDDL means.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -105,6 +106,10 @@ public:
 
     pddl::Atom ground(const pddl::Atom& a, const Bindings& b) const;
     std::vector<pddl::Name> objects_of_type(const std::vector<pddl::Name>& types) const;
+    // Calls `visit` with `b` extended by each binding of `vars` to objects of
+    // their types, until it returns false.
+    void each_binding(const std::vector<pddl::TypedName>& vars, const Bindings& b,
+                      const std::function<bool(const Bindings&)>& visit) const;
 
 private:
     enum class Mode { OwnPhase, EachAtItsTime };

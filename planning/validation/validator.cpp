@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "planning/pddl/printer.hpp"
+#include "planning/state/axioms.hpp"
+#include "planning/validation/trajectory.hpp"
 
 namespace plansim::validation {
 namespace {
@@ -453,11 +455,17 @@ class Execution {
 public:
     Execution(const pddl::Domain& d, const pddl::Problem& p, const ValidationOptions& o,
               const std::vector<pddl::TypedName>& objects)
-        : problem_(p),
+        : domain_(d),
+          problem_(p),
           options_(o),
           ev_(d, objects, kComparisonTolerance),
           reads_(ev_),
-          state_(state::initial_state(p)) {}
+          axioms_(d, ev_),
+          state_(state::initial_state(p)),
+          record_(!d.constraints.is_true() || !p.constraints.is_true()) {
+        axioms_.close(state_);
+        if (record_) trajectory_.push_back({0.0, state_});
+    }
 
     const State& state() const { return state_; }
 
@@ -470,6 +478,7 @@ public:
         State at_plan_end = state_;
         for (std::size_t i = 0; i < hs.size(); ++i) {
             happen(hs[i]);
+            if (record_) trajectory_.push_back({hs[i].time, state_});
             if (i + 1 < hs.size()) check_invariants(hs[i]);
             if (i == last) at_plan_end = state_;
         }
@@ -477,18 +486,29 @@ public:
     }
 
     // As VAL, in the state after every happening, timed literals after the
-    // plan's end included.
-    void check_goal(double end) const {
-        if (ev_.holds(problem_.goal, state_, {})) return;
-        const std::string goal = ev_.first_failure(problem_.goal, state_, {});
-        throw Invalid{"goal not satisfied at the end of the plan: " + goal, std::nullopt, end, {}, goal};
+    // plan's end included; then the PDDL 3 constraints on the states passed.
+    void check_goal(double end) {
+        if (!ev_.holds(problem_.goal, state_, {})) {
+            const std::string goal = ev_.first_failure(problem_.goal, state_, {});
+            throw Invalid{"goal not satisfied at the end of the plan: " + goal, std::nullopt, end, {}, goal};
+        }
+        validation::count_preferences(ev_, problem_.goal, state_, {}, {}, violations_);
+        for (const Condition* c : {&domain_.constraints, &problem_.constraints}) {
+            const std::string broken = judge_constraints(ev_, *c, trajectory_, violations_);
+            if (!broken.empty())
+                throw Invalid{"constraint " + broken + " is violated by the plan's states",
+                              std::nullopt,
+                              end,
+                              {},
+                              broken};
+        }
     }
 
     std::optional<double> metric(State at_end, double makespan) const {
         if (!problem_.metric) return std::nullopt;
         at_end.fluents[Atom{"total-time", {}}] = makespan;
         try {
-            return ev_.value(problem_.metric->expression, at_end, {});
+            return ev_.value(with_violations(problem_.metric->expression, violations_), at_end, {});
         } catch (const state::EvalError&) {
             return std::nullopt;
         }
@@ -509,13 +529,16 @@ private:
 
     // --- conditions -------------------------------------------------------
 
-    void check_conditions(const SnapAction& s, double time) const {
+    void check_conditions(const SnapAction& s, double time) {
         if (s.kind == SnapKind::TimedLiteral) return;
         const GroundStep& g = *s.step;
         if (g.durative) check_durations(s, time);
         const Condition& c = g.durative ? g.durative->condition : g.action->precondition;
         const state::Phase ph = phase(s);
-        if (ev_.holds(c, state_, g.bindings, ph)) return;
+        if (ev_.holds(c, state_, g.bindings, ph)) {
+            count_preferences(ev_, c, state_, g.bindings, ph, violations_);
+            return;
+        }
         const std::string what = ev_.first_failure(c, state_, g.bindings, ph);
         const std::string part = s.kind == SnapKind::Start ? "at start condition"
                                  : s.kind == SnapKind::End ? "at end condition"
@@ -656,6 +679,7 @@ private:
         for (const auto& u : c.numeric)
             if (u.op != pddl::AssignOp::Assign) state_.fluents.try_emplace(u.fluent, 0.0);
         state::apply(c, state_);
+        axioms_.close(state_);
     }
 
     // Starts open their over-all conditions before the happening, ends close
@@ -689,11 +713,16 @@ private:
         }
     }
 
+    const pddl::Domain& domain_;
     const pddl::Problem& problem_;
     const ValidationOptions& options_;
     state::Evaluator ev_;
     ReadCollector reads_;
+    state::Axioms axioms_;
     State state_;
+    const bool record_;                     // the trajectory is kept only for constraints
+    Trajectory trajectory_;                 // the states passed, for (:constraints ...)
+    Violations violations_;                 // of preferences, for (is-violated NAME)
     std::map<std::size_t, Active> active_;  // by step index
 };
 

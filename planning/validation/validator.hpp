@@ -15,7 +15,14 @@
 //   - an over-all condition must hold in every state strictly inside its
 //     action: after the start happening and after every happening before the
 //     end one;
-//   - the goals must hold in the final state.
+//   - the goals must hold in the final state;
+//   - derived predicates (PDDL 2.2) hold in each state as their stratified
+//     fixpoint (state::Axioms); the mutual-exclusion check sees the atoms a
+//     condition reads, not the base facts a derived one rests on;
+//   - PDDL 3: hard constraints are judged on the states the plan passes
+//     through (validation/trajectory.hpp), and preferences of goals,
+//     preconditions and constraints counted for (is-violated NAME) in the
+//     metric; a preference over all of a durative action is not counted.
 //
 // The first failure is reported: which step (and line), which condition,
 // grounded, or which goal, at what time, and why.
