@@ -6,6 +6,7 @@
 #include "planning/pddl/error.hpp"
 #include "planning/pddl/parser.hpp"
 #include "planning/pddl/printer.hpp"
+#include "planning/state/axioms.hpp"
 
 namespace plansim::knowledge {
 
@@ -157,10 +158,28 @@ std::string Change::describe() const {
 
 // --- Construction -----------------------------------------------------------
 
-KnowledgeBase::KnowledgeBase(pddl::Domain domain) : domain_(std::move(domain)) {}
+namespace {
+
+// Derived predicates must be answerable in every state: rules that negate
+// themselves are refused when the knowledge base is made, not at a query.
+void check_stratified(const pddl::Domain& domain) {
+    const std::vector<pddl::TypedName> none;
+    const state::Evaluator eval(domain, none);
+    try {
+        state::Axioms(domain, eval);
+    } catch (const std::invalid_argument& e) {
+        throw KnowledgeError(KnowledgeError::Code::Invalid, e.what());
+    }
+}
+
+}  // namespace
+
+KnowledgeBase::KnowledgeBase(pddl::Domain domain) : domain_(std::move(domain)) { check_stratified(domain_); }
 
 KnowledgeBase::KnowledgeBase(pddl::Domain domain, const pddl::Problem& problem) : domain_(std::move(domain)) {
+    check_stratified(domain_);
     model_.problem_name = problem.name;
+    model_.constraints = problem.constraints;
     model_.requirements = problem.requirements;
     // The problem goes in as updates, so that it is checked exactly as later
     // updates are; the load itself is revision 0.
@@ -297,6 +316,13 @@ std::vector<pddl::TypedName> universe(const pddl::Domain& domain, const detail::
     return all;
 }
 
+// The stored facts with the derived ones their rules give.
+state::State closed_state(const pddl::Domain& domain, const detail::Model& m, const state::Evaluator& eval) {
+    state::State s = m.state;
+    state::Axioms(domain, eval).close(s);
+    return s;
+}
+
 }  // namespace
 
 std::vector<Name> KnowledgeBase::instances(const Name& type) const {
@@ -352,8 +378,16 @@ std::vector<Atom> KnowledgeBase::propositions(const Name& predicate, const std::
     }
     return read([&](const detail::Model& m) {
         std::vector<Atom> out;
-        for (const auto& f : m.state.facts)
-            if (s.matches(f)) out.push_back(f);
+        auto select = [&](const state::State& st) {
+            for (const auto& f : st.facts)
+                if (s.matches(f)) out.push_back(f);
+        };
+        if (domain_.derived.empty()) {
+            select(m.state);
+        } else {
+            const auto objects = universe(domain_, m);
+            select(closed_state(domain_, m, state::Evaluator(domain_, objects)));
+        }
         return out;
     });
 }
@@ -382,9 +416,10 @@ std::vector<Condition> KnowledgeBase::goals_open() const {
     return read([&](const detail::Model& m) {
         const auto objects = universe(domain_, m);
         const state::Evaluator eval(domain_, objects);
+        const state::State now = closed_state(domain_, m, eval);
         std::vector<Condition> out;
         for (const auto& g : m.goals)
-            if (!eval.holds(g, m.state, {})) out.push_back(g);
+            if (!eval.holds(g, now, {})) out.push_back(g);
         return out;
     });
 }
@@ -402,11 +437,12 @@ QueryResult KnowledgeBase::query_state(const std::vector<Condition>& items) cons
         const detail::Checker check(domain_, m);
         const auto objects = universe(domain_, m);
         const state::Evaluator eval(domain_, objects);
+        const state::State now = closed_state(domain_, m, eval);
         QueryResult r;
         for (Condition item : items) {
             detail::fold_case(item);
             check.condition(item);
-            const bool holds = eval.holds(item, m.state, {});
+            const bool holds = eval.holds(item, now, {});
             r.results.push_back(holds);
             if (!holds) r.false_items.push_back(std::move(item));
         }
@@ -437,6 +473,7 @@ pddl::Problem KnowledgeBase::problem() const {
         p.timed_literals = m.timed;
         p.goal.kind = Condition::Kind::And;
         p.goal.children = m.goals;
+        p.constraints = m.constraints;
         p.metric = m.metric;
         return p;
     });

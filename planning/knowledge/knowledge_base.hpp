@@ -199,6 +199,7 @@ struct Model {
     std::vector<pddl::Condition> goals;  // conjuncts, in order
     std::optional<pddl::Metric> metric;
     std::vector<pddl::TimedLiteral> timed;
+    pddl::Condition constraints;  // the loaded problem's PDDL 3 :constraints, kept for planning
     std::uint64_t revision = 0;
 };
 }  // namespace detail
@@ -230,21 +231,27 @@ public:
     std::vector<Name> instances(const Name& type = "object") const;
     // Facts of `predicate` ("" for all) whose arguments match `args`: an empty
     // string or "_" matches anything, and missing trailing arguments do too.
+    // Facts of derived predicates (domain().is_derived) are among them, as
+    // their rules give them now; they are read-only: an update to one is
+    // refused (KnowledgeError::Code::Invalid, saying why).
     std::vector<pddl::Atom> propositions(const Name& predicate = "",
                                          const std::vector<Name>& args = {}) const;
     // Defined fluents, selected the same way.
     std::vector<pddl::FluentValue> function_values(const Name& function = "",
                                                    const std::vector<Name>& args = {}) const;
+    // Goals as conjuncts; a soft goal is a (preference NAME ...) conjunct.
     std::vector<pddl::Condition> goals() const;
-    std::vector<pddl::Condition> goals_open() const;  // goals false in the current state
+    // Goals false in the current state; a soft goal is never open (it may be left unmet).
+    std::vector<pddl::Condition> goals_open() const;
     std::optional<pddl::Metric> metric() const;
     std::vector<pddl::TimedLiteral> timed_knowledge() const;
 
-    // Each item is a goal description (a fact, (not fact), a comparison, ...).
+    // Each item is a goal description (a fact, (not fact), a comparison, ...),
+    // judged with the derived facts included.
     QueryResult query_state(const std::vector<pddl::Condition>& items) const;
     QueryResult query_state(const std::vector<std::string>& items) const;
 
-    state::State state() const;
+    state::State state() const;  // the stored facts: derived ones are not stored
     // A consistent snapshot of everything above as a problem (all goals, as
     // one conjunction), for the problem generator.
     pddl::Problem problem() const;

@@ -278,6 +278,7 @@ void Mutator::apply(Update u) {
             clear_facts();
             clear_goals();
             remove_metric();
+            model_.constraints = {};
             while (!model_.objects.empty()) remove_instance(model_.objects.back().name);
             return;
     }
@@ -341,8 +342,19 @@ void Mutator::reindex() {
     for (size_t i = 0; i < model_.objects.size(); ++i) model_.object_index[model_.objects[i].name] = i;
 }
 
+// A derived predicate follows from its :derived rules (PDDL 2.2): stored
+// facts of it would contradict them, so it is read-only.
+void refuse_derived(const pddl::Domain& domain, const Atom& f) {
+    if (domain.is_derived(f.name))
+        throw KnowledgeError(Code::Invalid,
+                             "'" + f.name +
+                                 "' is a derived predicate: it follows from its :derived rules and "
+                                 "cannot be changed (read-only)");
+}
+
 void Mutator::add_fact(const Atom& f) {
     check_.fact(f);
+    refuse_derived(domain_, f);
     if (!model_.state.facts.insert(f).second) return;
     Change c = change(CK::FactAdded);
     c.atom = f;
@@ -351,6 +363,7 @@ void Mutator::add_fact(const Atom& f) {
 
 void Mutator::remove_fact(const Atom& f) {
     check_.fact(f);
+    refuse_derived(domain_, f);
     if (!model_.state.facts.erase(f)) return;
     Change c = change(CK::FactRemoved);
     c.atom = f;
@@ -425,6 +438,7 @@ void Mutator::remove_metric() {
 
 void Mutator::add_timed(const pddl::TimedLiteral& t) {
     check_.fact(t.atom);
+    refuse_derived(domain_, t.atom);
     if (!std::isfinite(t.time) || t.time < 0)
         throw KnowledgeError(Code::Invalid, "a timed literal needs a finite time >= 0");
     if (std::find(model_.timed.begin(), model_.timed.end(), t) != model_.timed.end()) return;
