@@ -81,7 +81,15 @@ json kb_read(const knowledge::KnowledgeBase& kb, const std::string& resource, co
             std::string type = filter.empty() ? "object" : filter;
             return {{"type", type}, {"instances", kb.instances(type)}};
         }
-        if (resource == "propositions") return {{"propositions", texts(kb.propositions(filter))}};
+        if (resource == "propositions") {
+            // Derived facts come from the domain's rules; they are marked so a
+            // client knows they are read-only.
+            const std::vector<pddl::Atom> facts = kb.propositions(filter);
+            std::vector<pddl::Atom> derived;
+            for (const auto& f : facts)
+                if (kb.domain().is_derived(f.name)) derived.push_back(f);
+            return {{"propositions", texts(facts)}, {"derived", texts(derived)}};
+        }
         if (resource == "fluents") {
             json out = json::array();
             for (const auto& f : kb.function_values(filter))
