@@ -9,6 +9,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "planning/grounding/derived_unfolding.hpp"
+
 namespace plansim::grounding {
 namespace {
 
@@ -811,8 +813,15 @@ private:
 }  // namespace
 
 Task ground(const pddl::Domain& domain, const pddl::Problem& problem, GroundingStats* stats) {
-    reject_unplannable(domain, problem);
-    return Grounder(domain, problem).run(stats);
+    if (domain.derived.empty()) {
+        reject_unplannable(domain, problem);
+        return Grounder(domain, problem).run(stats);
+    }
+    const pddl::Domain unfolded = unfold_derived(domain);
+    pddl::Problem p = problem;
+    p.goal = unfold_derived(domain, problem.goal);
+    reject_unplannable(unfolded, p);
+    return Grounder(unfolded, p).run(stats);
 }
 
 }  // namespace plansim::grounding

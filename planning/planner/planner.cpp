@@ -6,6 +6,7 @@
 #include <new>
 
 #include "planning/grounding/grounder.hpp"
+#include "planning/planner/soft_goals.hpp"
 #include "planning/search/search.hpp"
 #include "planning/validation/validator.hpp"
 
@@ -54,18 +55,20 @@ std::string describe(PlanStatus s) {
     }
 }
 
-PlanResult run(const pddl::Domain& domain, const pddl::Problem& problem, const PlannerOptions& options) {
+// One search on `planned` (the domain and problem as planned for), until
+// `deadline`; every plan is judged on the original `domain` and `problem`.
+PlanResult attempt(const pddl::Domain& planned_domain, const pddl::Problem& planned,
+                   const pddl::Domain& domain, const pddl::Problem& problem, const PlannerOptions& options,
+                   Clock::time_point t0, Clock::time_point deadline) {
     PlanResult result;
-    const auto t0 = Clock::now();
     grounding::GroundingStats gs;
-    const grounding::Task task = grounding::ground(domain, problem, &gs);
+    const grounding::Task task = grounding::ground(planned_domain, planned, &gs);
     result.stats.grounding_seconds = gs.seconds;
     result.stats.facts = gs.reachable_facts;
     result.stats.actions = gs.actions;
 
     search::SearchLimits limits;
-    limits.deadline =
-        t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_limit_s));
+    limits.deadline = deadline;
     limits.memory_limit_bytes = options.memory_limit_mb << 20;
     limits.cancel = options.cancel;
     limits.seed = options.seed;
@@ -97,6 +100,40 @@ PlanResult run(const pddl::Domain& domain, const pddl::Problem& problem, const P
     if (result.plan) result.status = PlanStatus::SolvedSatisficing;
     if (!result.plan && result.message.empty()) result.message = describe(result.status);
     return result;
+}
+
+bool better(const PlanResult& candidate, const PlanResult& best, bool minimize) {
+    if (!candidate.plan || !candidate.metric) return false;
+    if (!best.metric) return true;
+    return minimize ? *candidate.metric < *best.metric : *candidate.metric > *best.metric;
+}
+
+// Preferences: a plan for the hard goals first, then each soft goal in turn
+// made hard with an equal share of the time left, kept when the plan it gives
+// has a better metric (violations counted), as OPTIC improves a first plan.
+PlanResult run(const pddl::Domain& domain, const pddl::Problem& problem, const PlannerOptions& options) {
+    const auto t0 = Clock::now();
+    const auto deadline =
+        t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_limit_s));
+    if (!has_preferences(domain, problem))
+        return attempt(domain, problem, domain, problem, options, t0, deadline);
+    const pddl::Domain hard = without_preferences(domain);
+    std::vector<size_t> enforced;
+    PlanResult best =
+        attempt(hard, with_soft_goals(problem, enforced), domain, problem, options, t0, deadline);
+    const size_t soft = soft_goals(problem).size();
+    if (!best.plan || !options.anytime || !problem.metric) return best;
+    for (size_t i = 0; i < soft && Clock::now() < deadline; ++i) {
+        const auto share = (deadline - Clock::now()) / static_cast<long>(soft - i);
+        enforced.push_back(i);
+        PlanResult r = attempt(hard, with_soft_goals(problem, enforced), domain, problem, options, t0,
+                               Clock::now() + share);
+        if (better(r, best, problem.metric->minimize))
+            best = std::move(r);
+        else
+            enforced.pop_back();
+    }
+    return best;
 }
 
 }  // namespace
