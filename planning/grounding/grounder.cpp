@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "planning/grounding/constraint_compilation.hpp"
 #include "planning/grounding/derived_unfolding.hpp"
 
 namespace plansim::grounding {
@@ -156,7 +157,8 @@ Dnf drop_contradictions(Dnf d) {
 
 class Grounder {
 public:
-    Grounder(const pddl::Domain& d, const pddl::Problem& p) : domain_(d), problem_(p) {}
+    Grounder(const pddl::Domain& d, const pddl::Problem& p, const std::set<Name>& internal)
+        : domain_(d), problem_(p), internal_(internal) {}
 
     Task run(GroundingStats* stats) {
         const auto t0 = std::chrono::steady_clock::now();
@@ -681,6 +683,7 @@ private:
         ground_effect(*s.effect, scope, s.duration ? kStart : kNone, effects);
         GroundAction base;
         base.schema = *s.name;
+        base.internal = internal_.count(*s.name) != 0;
         for (int o : binding) base.args.push_back(objects_[o].name);
         base.durative = s.duration != nullptr;
         if (!effects.defined || (base.durative && !ground_duration(*s.duration, scope, base))) {
@@ -793,6 +796,7 @@ private:
 
     const pddl::Domain& domain_;
     const pddl::Problem& problem_;
+    const std::set<Name>& internal_;  // compiled actions (constraint monitors), never in a plan
     Task task_;
 
     std::vector<pddl::TypedName> objects_;
@@ -813,15 +817,19 @@ private:
 }  // namespace
 
 Task ground(const pddl::Domain& domain, const pddl::Problem& problem, GroundingStats* stats) {
-    if (domain.derived.empty()) {
+    const bool constrained = !domain.constraints.is_true() || !problem.constraints.is_true();
+    if (domain.derived.empty() && !constrained) {
         reject_unplannable(domain, problem);
-        return Grounder(domain, problem).run(stats);
+        return Grounder(domain, problem, {}).run(stats);
     }
-    const pddl::Domain unfolded = unfold_derived(domain);
-    pddl::Problem p = problem;
-    p.goal = unfold_derived(domain, problem.goal);
-    reject_unplannable(unfolded, p);
-    return Grounder(unfolded, p).run(stats);
+    CompiledConstraints c =
+        constrained ? compile_constraints(domain, problem) : CompiledConstraints{domain, problem, {}};
+    if (!c.domain.derived.empty()) {
+        c.problem.goal = unfold_derived(c.domain, c.problem.goal);
+        c.domain = unfold_derived(c.domain);
+    }
+    reject_unplannable(c.domain, c.problem);
+    return Grounder(c.domain, c.problem, c.internal_actions).run(stats);
 }
 
 }  // namespace plansim::grounding

@@ -78,14 +78,39 @@ TEST(PlannerPreferences, HardGoalsFirstThenSoftGoalsImproveTheMetric) {
     EXPECT_EQ(better.metric, 0.0);
 }
 
-TEST(PlannerConstraints, HardConstraintsAreRefusedByName) {
-    const PlanResult r = plan_for(kNotify, R"(
+TEST(PlannerConstraints, AlwaysAndSometimeAreCompiled) {
+    // always: every state of the plan is checked, so a goal that needs r1
+    // visited cannot be met.
+    const PlanResult never = plan_for(kNotify, R"(
 (define (problem n) (:domain notify) (:objects r1)
   (:init (at dock)) (:goal (notified r1))
   (:constraints (always (not (at r1)))))
 )");
+    EXPECT_EQ(never.status, PlanStatus::UnsolvableProven) << never.message;
+    // sometime: the plan must pass r2 on its way to r1; the monitor action is
+    // not written in it.
+    const PlanResult via = plan_for(kNotify, R"(
+(define (problem n) (:domain notify) (:objects r1 r2)
+  (:init (at dock)) (:goal (at r1))
+  (:constraints (and (sometime (at r2)) (always (not (notified r2))))))
+)");
+    ASSERT_EQ(via.status, PlanStatus::SolvedSatisficing) << via.message;
+    bool passed = false;
+    for (const auto& step : via.plan->steps) {
+        EXPECT_EQ(step.action.name.rfind("plansim-", 0), std::string::npos);
+        passed |= step.action.name == "go" && step.action.args.at(1).name == "r2";
+    }
+    EXPECT_TRUE(passed);
+}
+
+TEST(PlannerConstraints, OtherHardConstraintsAreRefusedByName) {
+    const PlanResult r = plan_for(kNotify, R"(
+(define (problem n) (:domain notify) (:objects r1)
+  (:init (at dock)) (:goal (notified r1))
+  (:constraints (within 5 (at r1))))
+)");
     EXPECT_EQ(r.status, PlanStatus::UnsupportedProblem);
-    EXPECT_NE(r.message.find("constraint (always ...)"), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find("constraint (within ...)"), std::string::npos) << r.message;
 }
 
 TEST(PlannerConstraints, ASoftConstraintIsCountedNotPlannedAround) {
