@@ -36,6 +36,11 @@ function(plansim_add_bench module comment)
   add_dependencies(bench bench-${module})
 endfunction()
 
+# Issue 15: coverage on the classical and numeric problems of ../shared/pddl-corpus.
+plansim_add_bench(corpus "the planner on the classical and numeric corpus problems" plansim_planning)
+target_compile_definitions(plansim-bench-corpus PRIVATE PLANSIM_SHARED_DIR="${PLANSIM_SHARED_DIR}")
+target_sources(plansim-bench-corpus PRIVATE child_run.cpp)
+
 if(NOT PLANSIM_PLANNING_ONLY)
   plansim_add_bench(sim "navigation's real-time factor, OMPL plan times" plansim_sim)
   plansim_add_bench(speech "synthesis, recognition, an SNR sweep" plansim_speech)
