@@ -65,6 +65,9 @@ void collect(const Condition& c, const TimeSpec* t, bool within_timed, bool posi
         case Condition::Kind::Imply:
         case Condition::Kind::Exists:
         case Condition::Kind::Forall:
+        // A preference (PDDL 3) is soft: it requires nothing, it is only read;
+        // the constraint operators never stand in an action's condition.
+        default:
             for (const auto& child : c.children) collect(child, t, within_timed, positive, false, b, out);
             return;
     }
