@@ -11,7 +11,9 @@ const T* find_named(const std::vector<T>& items, const Name& n) {
     return it == items.end() ? nullptr : &*it;
 }
 
-const char* modal_name(Condition::Kind k) {
+}  // namespace
+
+const char* modal_keyword(Condition::Kind k) {
     switch (k) {
         case Condition::Kind::Always: return "always";
         case Condition::Kind::Sometime: return "sometime";
@@ -26,12 +28,10 @@ const char* modal_name(Condition::Kind k) {
     }
 }
 
-}  // namespace
-
 std::string first_pddl3_construct(const Condition& c) {
     if (c.kind == Condition::Kind::Preference)
         return c.preference.empty() ? "preference (unnamed)" : "preference " + c.preference;
-    if (const char* m = modal_name(c.kind)) return std::string("constraint (") + m + " ...)";
+    if (const char* m = modal_keyword(c.kind)) return std::string("constraint (") + m + " ...)";
     for (const Condition& child : c.children) {
         std::string found = first_pddl3_construct(child);
         if (!found.empty()) return found;

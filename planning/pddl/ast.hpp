@@ -172,6 +172,10 @@ struct FunctionDecl {
 // that does not handle them refuses by name.
 std::string first_pddl3_construct(const Condition& c);
 
+// "always", "within"...: the keyword of a PDDL 3 constraint operator, or
+// nullptr for any other kind.
+const char* modal_keyword(Condition::Kind k);
+
 // (:derived (reachable ?a ?b) body), PDDL 2.2: the predicate holds exactly
 // when some rule's body does (least fixpoint, by strata of negation). The
 // predicate is declared in :predicates; no action may change it.

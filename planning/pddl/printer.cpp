@@ -33,21 +33,6 @@ const char* time_text(TimeSpec t) {
     return "at start";
 }
 
-const char* modal_text(Condition::Kind k) {
-    switch (k) {
-        case Condition::Kind::Always: return "always";
-        case Condition::Kind::Sometime: return "sometime";
-        case Condition::Kind::Within: return "within";
-        case Condition::Kind::AtMostOnce: return "at-most-once";
-        case Condition::Kind::SometimeAfter: return "sometime-after";
-        case Condition::Kind::SometimeBefore: return "sometime-before";
-        case Condition::Kind::AlwaysWithin: return "always-within";
-        case Condition::Kind::HoldDuring: return "hold-during";
-        case Condition::Kind::HoldAfter: return "hold-after";
-        default: return "always";
-    }
-}
-
 const char* assign_text(AssignOp op) {
     switch (op) {
         case AssignOp::Assign: return "assign";
@@ -187,7 +172,7 @@ public:
 
 private:
     std::string modal(const Condition& c, int indent) {
-        std::string out = std::string("(") + modal_text(c.kind);
+        std::string out = std::string("(") + modal_keyword(c.kind);
         for (double b : c.bounds) out += " " + format_number(b);
         for (const Condition& child : c.children) out += " " + condition(child, indent);
         return out + ")";
