@@ -9,6 +9,9 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "planning/grounding/constraint_compilation.hpp"
+#include "planning/grounding/derived_unfolding.hpp"
+
 namespace plansim::grounding {
 namespace {
 
@@ -16,6 +19,29 @@ using pddl::Condition;
 using pddl::Effect;
 using pddl::Name;
 using pddl::NumericExpr;
+
+std::string pddl_feature(const Condition& c) {
+    const std::string what = pddl::first_pddl3_construct(c);
+    return what.empty() ? "a PDDL 3 condition" : what;
+}
+
+// What the parser reads but this planner cannot plan for is refused by name
+// before any work: planning around it would give plans that are wrong.
+void reject_unplannable(const pddl::Domain& d, const pddl::Problem& p) {
+    if (!d.derived.empty())
+        throw UnsupportedFeature("derived predicates (:derived (" + d.derived[0].predicate +
+                                 " ...)): this planner does not plan with axioms");
+    auto refuse = [](const Condition& c, const std::string& where) {
+        const std::string what = pddl::first_pddl3_construct(c);
+        if (!what.empty()) throw UnsupportedFeature("PDDL 3 " + what + " in " + where);
+    };
+    refuse(d.constraints, "the domain's :constraints");
+    for (const pddl::Action& a : d.actions) refuse(a.precondition, "the precondition of " + a.name);
+    for (const pddl::DurativeAction& a : d.durative_actions)
+        refuse(a.condition, "the condition of " + a.name);
+    refuse(p.goal, "the goal");
+    refuse(p.constraints, "the problem's :constraints");
+}
 
 // A ground atom as [predicate or function index, object indices...].
 using Tuple = std::vector<int>;
@@ -131,7 +157,8 @@ Dnf drop_contradictions(Dnf d) {
 
 class Grounder {
 public:
-    Grounder(const pddl::Domain& d, const pddl::Problem& p) : domain_(d), problem_(p) {}
+    Grounder(const pddl::Domain& d, const pddl::Problem& p, const std::set<Name>& internal)
+        : domain_(d), problem_(p), internal_(internal) {}
 
     Task run(GroundingStats* stats) {
         const auto t0 = std::chrono::steady_clock::now();
@@ -446,6 +473,7 @@ private:
             case K::Number: return Expr{Expr::Kind::Number, e.value, -1, {}};
             case K::Duration: return Expr{Expr::Kind::Duration, 0.0, -1, {}};
             case K::Fluent: return ground_fluent(e.head, scope);
+            case K::IsViolated: throw UnsupportedFeature("preferences (is-violated " + e.head.name + ")");
             default: break;
         }
         Expr out;
@@ -511,8 +539,9 @@ private:
             }
             case K::Compare: return ground_comparison(c, scope, negated, time);
             case K::Timed: return ground_condition(c.children[0], scope, negated, to_time(c.time));
+            default: break;  // PDDL 3: refused before grounding (reject_unplannable)
         }
-        return Dnf{};
+        throw UnsupportedFeature(pddl_feature(c));
     }
 
     Dnf ground_quantified(const Condition& c, Scope& scope, bool negated, int time) {
@@ -654,6 +683,7 @@ private:
         ground_effect(*s.effect, scope, s.duration ? kStart : kNone, effects);
         GroundAction base;
         base.schema = *s.name;
+        base.internal = internal_.count(*s.name) != 0;
         for (int o : binding) base.args.push_back(objects_[o].name);
         base.durative = s.duration != nullptr;
         if (!effects.defined || (base.durative && !ground_duration(*s.duration, scope, base))) {
@@ -766,6 +796,7 @@ private:
 
     const pddl::Domain& domain_;
     const pddl::Problem& problem_;
+    const std::set<Name>& internal_;  // compiled actions (constraint monitors), never in a plan
     Task task_;
 
     std::vector<pddl::TypedName> objects_;
@@ -786,7 +817,19 @@ private:
 }  // namespace
 
 Task ground(const pddl::Domain& domain, const pddl::Problem& problem, GroundingStats* stats) {
-    return Grounder(domain, problem).run(stats);
+    const bool constrained = !domain.constraints.is_true() || !problem.constraints.is_true();
+    if (domain.derived.empty() && !constrained) {
+        reject_unplannable(domain, problem);
+        return Grounder(domain, problem, {}).run(stats);
+    }
+    CompiledConstraints c =
+        constrained ? compile_constraints(domain, problem) : CompiledConstraints{domain, problem, {}};
+    if (!c.domain.derived.empty()) {
+        c.problem.goal = unfold_derived(c.domain, c.problem.goal);
+        c.domain = unfold_derived(c.domain);
+    }
+    reject_unplannable(c.domain, c.problem);
+    return Grounder(c.domain, c.problem, c.internal_actions).run(stats);
 }
 
 }  // namespace plansim::grounding
