@@ -15,7 +15,10 @@ add_library(plansim_server_core STATIC
 target_link_libraries(plansim_server_core PUBLIC plansim_mission plansim_planning
   nlohmann_json::nlohmann_json PRIVATE plansim_sim plansim::sqlite3 spdlog::spdlog)
 
+add_library(plansim_worlds_dir STATIC app/worlds_dir.cpp)
+target_compile_definitions(plansim_worlds_dir PRIVATE PLANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 add_executable(plansim-server app/main.cpp app/config.cpp)
-target_compile_definitions(plansim-server PRIVATE PLANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(plansim-server PRIVATE plansim_web_api plansim_server_core CLI11::CLI11
-  spdlog::spdlog)
+target_link_libraries(plansim-server PRIVATE plansim_web_api plansim_server_core plansim_worlds_dir
+  CLI11::CLI11 spdlog::spdlog)
+

@@ -5,13 +5,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "server/app/worlds_dir.hpp"
+
 namespace plansim::server {
 namespace {
-
-std::filesystem::path default_worlds_dir() {
-    if (std::filesystem::is_directory("assets/worlds")) return "assets/worlds";
-    return std::filesystem::path(PLANSIM_SOURCE_DIR) / "assets" / "worlds";
-}
 
 // "30d", "12h", "90m", "45s"; a bare number is days. Throws std::invalid_argument.
 std::chrono::seconds parse_age(const std::string& text) {
