@@ -7,13 +7,13 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# The folder a path belongs to: server/ splits into app, mission, store and
-# the core; a module's own top-level files are "<module>/.".
+# The folder a path belongs to: server/ splits into app, campaign, mission,
+# store and the core; a module's own top-level files are "<module>/.".
 folder_of='
 function folder(p,   n, a) {
   n = split(p, a, "/")
   if (a[1] !~ /^(planning|sim|server|render|web_api)$/) return ""
-  if (a[1] == "server") return (n > 2 && a[2] ~ /^(app|mission|store)$/) ? "server/" a[2] : "server/core"
+  if (a[1] == "server") return (n > 2 && a[2] ~ /^(app|campaign|mission|store)$/) ? "server/" a[2] : "server/core"
   return n > 2 ? a[1] "/" a[2] : a[1] "/."
 }'
 
@@ -27,7 +27,7 @@ bad="$(awk '
 function rank(f) {
   if (f ~ /^server\/app/) return 5
   if (f ~ /^web_api/) return 4
-  if (f ~ /^server\/(core|store)/) return 3
+  if (f ~ /^server\/(core|store|campaign)/) return 3
   if (f ~ /^server\/mission/) return 2
   return 1
 }
@@ -37,8 +37,9 @@ function module(f) { sub(/\/.*/, "", f); return f }
 if [[ -n "$bad" ]]; then
   echo "check-layers: includes that run back up or across the bottom modules:"; echo "$bad"; exit 1
 fi
-# server/'s parts among themselves: core and store may not include app, mission may not include either.
-bad="$(grep -E '^server/(mission|store|core) server/app|^server/mission server/(core|store)' <<<"$edges" || true)"
+# server/'s parts among themselves: core, store and campaign may not include app; mission may not
+# include any of them; campaign (built on mission alone, for the tools) not core or store.
+bad="$(grep -E '^server/(mission|store|core|campaign) server/app|^server/mission server/(core|store|campaign)|^server/campaign server/(core|store)' <<<"$edges" || true)"
 if [[ -n "$bad" ]]; then echo "check-layers: server/ includes running back up:"; echo "$bad"; exit 1; fi
 # No circle between folders anywhere.
 if ! tsort <<<"$edges" >/dev/null 2>/tmp/check-layers.$$; then

@@ -1,5 +1,6 @@
 # server/: the closed loop (mission/) first; the HTTP server and the store build on it.
 add_subdirectory(mission)
+add_subdirectory(campaign)
 
 # plansim_server_core holds what the routes call (world catalog, mission
 # store, MissionManager). The executable lives in app/: it is the one part
