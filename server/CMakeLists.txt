@@ -23,3 +23,8 @@ add_executable(plansim-server app/main.cpp app/config.cpp)
 target_link_libraries(plansim-server PRIVATE plansim_web_api plansim_server_core plansim_worlds_dir
   CLI11::CLI11 spdlog::spdlog)
 
+# The campaign tools: one mission, and a campaign, without a server.
+add_executable(plansim-run app/plansim_run.cpp)
+target_link_libraries(plansim-run PRIVATE plansim_campaign plansim_worlds_dir CLI11::CLI11 Threads::Threads)
+add_executable(plansim-campaign app/plansim_campaign.cpp)
+target_link_libraries(plansim-campaign PRIVATE plansim_campaign plansim_worlds_dir CLI11::CLI11)

@@ -29,6 +29,7 @@ if(NOT PLANSIM_PLANNING_ONLY)
   plansim_add_tests(importer plansim_world_import)
   target_link_libraries(world_import_test PRIVATE plansim_mission)  # the exam reminder on an imported map
   plansim_add_tests(campaign plansim_campaign)
+  add_dependencies(campaign_run_test plansim-run plansim-campaign)  # they run the tools
   plansim_add_tests(server plansim_server_core)
   target_link_libraries(mission_store_limits_test PRIVATE plansim::sqlite3)  # writes an older database
   plansim_add_tests(http plansim_web_api)
