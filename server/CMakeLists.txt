@@ -6,6 +6,7 @@ add_subdirectory(campaign)
 # store, MissionManager). The executable lives in app/: it is the one part
 # that includes web_api/, so the layers read app -> web_api -> core -> mission.
 add_library(plansim_server_core STATIC
+  campaigns.cpp
   mission_manager.cpp
   mission_reader.cpp
   world_catalog.cpp
@@ -13,7 +14,7 @@ add_library(plansim_server_core STATIC
   storage_keeper.cpp
   store/event_batcher.cpp
   store/mission_store.cpp)
-target_link_libraries(plansim_server_core PUBLIC plansim_mission plansim_planning
+target_link_libraries(plansim_server_core PUBLIC plansim_campaign plansim_mission plansim_planning
   nlohmann_json::nlohmann_json PRIVATE plansim_sim plansim::sqlite3 spdlog::spdlog)
 
 add_library(plansim_worlds_dir STATIC app/worlds_dir.cpp)

@@ -13,6 +13,7 @@ add_library(plansim_web_api STATIC
   request_json.cpp
   router.cpp
   routes_mission_control.cpp
+  routes_campaigns.cpp
   routes_missions.cpp
   routes_service.cpp
   routes_web.cpp

@@ -76,10 +76,12 @@ struct ApiServer::Impl {
     RouteContext ctx;
     Router router{http};
 
-    Impl(ApiOptions opts, server::WorldCatalog& worlds, server::MissionManager& missions)
+    Impl(ApiOptions opts, server::WorldCatalog& worlds, server::MissionManager& missions,
+         server::Campaigns* campaigns)
         : options(std::move(opts)),
           http(connection_limits(options), options.http_threads + options.max_streams),
           ctx{options, worlds, missions, stopping} {
+        ctx.campaigns = campaigns;
         tune();
         guard();
         add_service_routes(router, ctx);
@@ -87,6 +89,7 @@ struct ApiServer::Impl {
         add_world_routes(router, ctx);
         add_mission_routes(router, ctx);
         add_mission_control_routes(router, ctx);
+        if (campaigns) add_campaign_routes(router, ctx);
         add_web_routes(router);
     }
 
@@ -183,11 +186,12 @@ struct ApiServer::Impl {
     }
 };
 
-ApiServer::ApiServer(ApiOptions options, server::WorldCatalog& worlds, server::MissionManager& missions) {
+ApiServer::ApiServer(ApiOptions options, server::WorldCatalog& worlds, server::MissionManager& missions,
+                     server::Campaigns* campaigns) {
     if (!is_loopback(options.host) && options.token.empty())
         throw std::invalid_argument("binding " + options.host +
                                     " (not loopback) needs a token (--token or PLANSIM_TOKEN)");
-    impl_ = std::make_unique<Impl>(std::move(options), worlds, missions);
+    impl_ = std::make_unique<Impl>(std::move(options), worlds, missions, campaigns);
 }
 
 ApiServer::~ApiServer() = default;

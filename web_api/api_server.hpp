@@ -16,6 +16,7 @@
 namespace plansim::server {
 class WorldCatalog;
 class MissionManager;
+class Campaigns;
 }  // namespace plansim::server
 
 namespace plansim::web_api {
@@ -40,7 +41,9 @@ bool is_loopback(const std::string& host);
 class ApiServer {
 public:
     // Throws std::invalid_argument when a non-loopback host has no token.
-    ApiServer(ApiOptions options, server::WorldCatalog& worlds, server::MissionManager& missions);
+    // campaigns: the /campaigns routes; none without.
+    ApiServer(ApiOptions options, server::WorldCatalog& worlds, server::MissionManager& missions,
+              server::Campaigns* campaigns = nullptr);
     ~ApiServer();
 
     // Binds the socket (throws std::runtime_error when it cannot); returns the port.

@@ -6,8 +6,10 @@
 #include <mutex>
 #include <string>
 
+#include "server/campaigns.hpp"
 #include "server/world_maps.hpp"
 #include "web_api/api_server.hpp"
+#include "web_api/error.hpp"
 #include "web_api/router.hpp"
 
 namespace plansim::web_api {
@@ -38,6 +40,7 @@ struct RouteContext {
     const ApiOptions& options;
     server::WorldCatalog& worlds;
     server::MissionManager& missions;
+    server::Campaigns* campaigns = nullptr;  // the /campaigns routes are added only with them
     std::atomic<bool>& stopping;
     server::WorldMaps maps;
     std::atomic<int> plans_running{0};
@@ -55,11 +58,17 @@ void add_world_routes(Router& router, RouteContext& ctx);
 void add_mission_routes(Router& router, RouteContext& ctx);
 // POST /missions/{id}/pause, /missions/{id}/resume
 void add_mission_control_routes(Router& router, RouteContext& ctx);
+// /campaigns and everything under it
+void add_campaign_routes(Router& router, RouteContext& ctx);
 // The viewer: GET /, /ui/... (the page), /web/{file} (its scripts and styles)
 void add_web_routes(Router& router);
 // The viewer's pages and assets: static, holding no mission data, so they
 // are served without the token (the page asks for it and sends it itself).
 bool is_web_page(const std::string& path);
+
+// A SpecError with a place is PDDL that does not parse or fit: 422 with the
+// place; any other is a field of the wrong shape: 400 naming it.
+ApiError spec_error(const mission::SpecError& e);
 
 // The request body as JSON (415/400 on faults).
 nlohmann::json json_body(const httplib::Request& req);

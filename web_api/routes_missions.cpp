@@ -50,16 +50,6 @@ json mission_json(const MissionRecord& r, const std::shared_ptr<mission::Mission
               {"snapshots", url + "/snapshots"}}}};
 }
 
-// A SpecError with a place is PDDL that does not parse or fit: 422 with the
-// place; any other is a field of the wrong shape.
-ApiError spec_error(const mission::SpecError& e) {
-    if (const auto& where = e.where())
-        return ApiError(
-            422, "pddl_error", e.what(),
-            {{"field", e.field()}, {"item", e.field()}, {"line", where->line}, {"column", where->column}});
-    return ApiError(400, "invalid_field", e.what(), {{"field", e.field()}});
-}
-
 // A mission said in words that cannot be mapped: 400 naming the words, with
 // the nearest valid name or the readings of an ambiguous sentence.
 ApiError text_error(const mission::TextError& e) {
@@ -277,6 +267,7 @@ void add_mission_resources(Router& router, std::shared_ptr<Missions> ms) {
             f.status = s;
         }
         if (req.has_param("world")) f.world = req.get_param_value("world");
+        if (req.has_param("campaign")) f.campaign = req.get_param_value("campaign");
         f.limit = query_integer("limit", req.get_param_value("limit"), req.has_param("limit"), 50, 1, 1000);
         f.offset = query_integer("offset", req.get_param_value("offset"), req.has_param("offset"), 0, 0,
                                  std::numeric_limits<std::int64_t>::max() / 2);
@@ -341,6 +332,14 @@ std::string sse_frame(const server::StoredEvent& e) {
 }
 
 }  // namespace
+
+ApiError spec_error(const mission::SpecError& e) {
+    if (const auto& where = e.where())
+        return ApiError(
+            422, "pddl_error", e.what(),
+            {{"field", e.field()}, {"item", e.field()}, {"line", where->line}, {"column", where->column}});
+    return ApiError(400, "invalid_field", e.what(), {{"field", e.field()}});
+}
 
 void StreamSeats::take(const std::string& client) {
     std::lock_guard lock(mutex_);

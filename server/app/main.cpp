@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include "server/app/config.hpp"
+#include "server/campaigns.hpp"
 #include "server/mission_manager.hpp"
 #include "server/store/mission_store.hpp"
 #include "server/world_catalog.hpp"
@@ -64,7 +65,8 @@ int main(int argc, char** argv) {
         for (const auto& w : worlds.all()) names += (names.empty() ? "" : ", ") + w->name;
         spdlog::info("worlds: {}", names.empty() ? "none" : names);
         server::MissionManager missions(store, worlds, server::manager_options(config));
-        web_api::ApiServer api(config.api, worlds, missions);
+        server::Campaigns campaigns(store, missions);
+        web_api::ApiServer api(config.api, worlds, missions, &campaigns);
         int port = api.bind();
         spdlog::info("plansim-server listening on http://{}:{} ({} worker(s), token {})", config.api.host,
                      port, config.workers, config.api.token.empty() ? "off" : "required");
@@ -79,6 +81,7 @@ int main(int argc, char** argv) {
         // listen() also returns when the socket fails: wake the waiter then.
         pthread_kill(waiter.native_handle(), SIGTERM);
         waiter.join();
+        campaigns.shutdown();  // first: it would submit missions into a stopping manager
         missions.shutdown();
         spdlog::info("stopped");
     } catch (const std::exception& e) {

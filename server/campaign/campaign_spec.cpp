@@ -161,21 +161,17 @@ json concrete_fault(const json& fault, std::uint64_t fault_seed, const sim::Worl
 struct Origin {
     const CampaignSpec& campaign;
     std::size_t variant;
-    bool explicit_variants;
     std::vector<std::size_t> fault_index;  // concrete fault -> its place in the list written
 
     std::string of(const std::string& field) const {
-        std::string top = field.substr(0, field.find_first_of(".["));
         std::string rest = field;
-        if (top == "faults" && field.size() > 7 && field[6] == '[') {
+        if (field.rfind("faults[", 0) == 0) {
             const std::size_t close = field.find(']');
             const std::size_t j = std::stoul(field.substr(7, close - 7));
             if (j < fault_index.size())
                 rest = "faults[" + std::to_string(fault_index[j]) + "]" + field.substr(close + 1);
         }
-        if (explicit_variants && campaign.variants[variant].patch.contains(top))
-            return "variants[" + std::to_string(variant) + "].patch." + rest;
-        return "template." + rest;
+        return campaign_field(campaign, variant, rest);
     }
 };
 
@@ -187,7 +183,7 @@ public:
         const Variant& variant = spec_.variants[v];
         json merged = spec_.mission_template;
         merged.merge_patch(variant.patch);
-        Origin origin{spec_, v, explicit_variants_, {}};
+        Origin origin{spec_, v, {}};
         PlannedMission out;
         out.variant = variant.name;
         out.baseline = !seed;
@@ -231,8 +227,6 @@ public:
         }
         return out;
     }
-
-    bool explicit_variants_ = true;
 
 private:
     static std::string message_of(const SpecError& e) {
@@ -295,13 +289,18 @@ nlohmann::json to_json(const CampaignSpec& spec) {
 
 std::vector<PlannedMission> expand(const CampaignSpec& spec, const WorldLookup& world_dir) {
     Expander expander(spec, world_dir);
-    expander.explicit_variants_ =
-        !(spec.variants.size() == 1 && spec.variants[0].name == "default" && spec.variants[0].patch.empty());
     std::vector<PlannedMission> out;
     for (std::size_t v = 0; v < spec.variants.size(); ++v) out.push_back(expander.mission(v, std::nullopt));
     for (std::size_t v = 0; v < spec.variants.size(); ++v)
         for (std::uint64_t seed : spec.seeds) out.push_back(expander.mission(v, seed));
     return out;
+}
+
+std::string campaign_field(const CampaignSpec& spec, std::size_t variant, const std::string& field) {
+    const std::string top = field.substr(0, field.find_first_of(".["));
+    if (variant < spec.variants.size() && spec.variants[variant].patch.contains(top))
+        return "variants[" + std::to_string(variant) + "].patch." + field;
+    return "template." + field;
 }
 
 nlohmann::json to_json(const PlannedMission& m) {

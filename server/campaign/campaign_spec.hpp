@@ -58,6 +58,11 @@ using WorldLookup = std::function<std::filesystem::path(const std::string& world
 // mission::SpecError with the field as the campaign spec names it.
 std::vector<PlannedMission> expand(const CampaignSpec& spec, const WorldLookup& world_dir);
 
+// A mission-spec field of variant `variant` as the campaign spec spells it:
+// "variants[1].patch.replan.strategy" when the variant's patch sets it, else
+// "template.replan.strategy".
+std::string campaign_field(const CampaignSpec& spec, std::size_t variant, const std::string& mission_field);
+
 nlohmann::json to_json(const PlannedMission& mission);
 PlannedMission planned_mission_from_json(const nlohmann::json& j);
 

@@ -125,7 +125,16 @@ MissionStore::MissionStore(const std::filesystem::path& data_dir) : data_dir_(da
             CREATE TABLE IF NOT EXISTS artifacts (
               mission TEXT NOT NULL REFERENCES missions(id), num INTEGER NOT NULL,
               kind TEXT NOT NULL, path TEXT NOT NULL, sim_time REAL NOT NULL,
-              PRIMARY KEY (mission, num));)");
+              PRIMARY KEY (mission, num));
+            CREATE TABLE IF NOT EXISTS campaigns (
+              num INTEGER PRIMARY KEY AUTOINCREMENT, id TEXT UNIQUE NOT NULL,
+              status TEXT NOT NULL, name TEXT NOT NULL, spec TEXT NOT NULL,
+              created_at TEXT NOT NULL, finished_at TEXT NOT NULL DEFAULT '');
+            CREATE TABLE IF NOT EXISTS campaign_missions (
+              campaign TEXT NOT NULL REFERENCES campaigns(id), idx INTEGER NOT NULL,
+              key TEXT NOT NULL, planned TEXT NOT NULL, mission TEXT NOT NULL DEFAULT '',
+              PRIMARY KEY (campaign, idx));
+            CREATE INDEX IF NOT EXISTS campaign_missions_mission ON campaign_missions(mission);)");
     add_column("missions", "goals", "TEXT NOT NULL DEFAULT '[]'");
     if (add_column("artifacts", "bytes", "INTEGER NOT NULL DEFAULT 0")) measure_artifacts();
     add_column("artifacts", "removed_at", "TEXT NOT NULL DEFAULT ''");
@@ -133,6 +142,9 @@ MissionStore::MissionStore(const std::filesystem::path& data_dir) : data_dir_(da
     Statement last(db_, "SELECT COALESCE(MAX(num), 0) FROM missions");
     last.step();
     last_num_ = last.integer(0);
+    Statement last_campaign(db_, "SELECT COALESCE(MAX(num), 0) FROM campaigns");
+    last_campaign.step();
+    last_campaign_ = last_campaign.integer(0);
 }
 
 MissionStore::~MissionStore() {
@@ -372,10 +384,13 @@ std::optional<MissionRecord> MissionStore::get(const std::string& id) const {
 std::vector<MissionRecord> MissionStore::list(const MissionFilter& f, std::int64_t& total) const {
     std::lock_guard lock(mutex_);
     // Empty filters match everything: (? = '' OR column = ?).
-    const std::string where = " FROM missions WHERE (? = '' OR status = ?) AND (? = '' OR world = ?)";
+    const std::string where =
+        " FROM missions WHERE (? = '' OR status = ?) AND (? = '' OR world = ?) AND (? = '' OR id IN "
+        "(SELECT mission FROM campaign_missions WHERE campaign = ?))";
     auto bind_filters = [&](Statement& s) {
         s.bind(1, f.status.value_or("")).bind(2, f.status.value_or(""));
         s.bind(3, f.world.value_or("")).bind(4, f.world.value_or(""));
+        s.bind(5, f.campaign.value_or("")).bind(6, f.campaign.value_or(""));
     };
     Statement count(db_, ("SELECT COUNT(*)" + where).c_str());
     bind_filters(count);
@@ -385,7 +400,7 @@ std::vector<MissionRecord> MissionStore::list(const MissionFilter& f, std::int64
         db_,
         (std::string("SELECT ") + kMissionColumns + where + " ORDER BY num DESC LIMIT ? OFFSET ?").c_str());
     bind_filters(q);
-    q.bind(5, f.limit).bind(6, f.offset);
+    q.bind(7, f.limit).bind(8, f.offset);
     std::vector<MissionRecord> out;
     while (q.step()) out.push_back(record_of(q));
     return out;
@@ -402,6 +417,107 @@ std::vector<StoredEvent> MissionStore::events(const std::string& id, std::int64_
     while (q.step())
         out.push_back({q.integer(0), q.real(1), q.text(2), q.text(3), nlohmann::json::parse(q.text(4))});
     return out;
+}
+
+std::vector<StoredEvent> MissionStore::events_of_type(const std::string& id, const std::string& type) const {
+    std::lock_guard lock(mutex_);
+    Statement q(db_,
+                "SELECT seq, sim_time, wall_time, type, data FROM events WHERE mission = ? AND type = ? "
+                "ORDER BY seq");
+    q.bind(1, id).bind(2, type);
+    std::vector<StoredEvent> out;
+    while (q.step())
+        out.push_back({q.integer(0), q.real(1), q.text(2), q.text(3), nlohmann::json::parse(q.text(4))});
+    return out;
+}
+
+CampaignRecord MissionStore::create_campaign(
+    const std::string& name, const nlohmann::json& spec,
+    const std::vector<std::pair<std::string, nlohmann::json>>& planned) {
+    std::lock_guard lock(mutex_);
+    CampaignRecord r{"", "running", name, wall_time_now(), "", spec};
+    const std::int64_t num = ++last_campaign_;
+    char id[32];
+    std::snprintf(id, sizeof id, "c%06lld", static_cast<long long>(num));
+    r.id = id;
+    exec("BEGIN IMMEDIATE");
+    try {
+        Statement(db_,
+                  "INSERT INTO campaigns(num, id, status, name, spec, created_at) VALUES (?, ?, ?, ?, ?, ?)")
+            .bind(1, num)
+            .bind(2, r.id)
+            .bind(3, r.status)
+            .bind(4, name)
+            .bind(5, spec.dump())
+            .bind(6, r.created_at)
+            .run();
+        Statement insert(db_,
+                         "INSERT INTO campaign_missions(campaign, idx, key, planned) VALUES (?, ?, ?, ?)");
+        for (std::size_t i = 0; i < planned.size(); ++i) {
+            insert.bind(1, r.id)
+                .bind(2, static_cast<std::int64_t>(i))
+                .bind(3, planned[i].first)
+                .bind(4, planned[i].second.dump())
+                .run();
+            insert.reset();
+        }
+        exec("COMMIT");
+    } catch (...) {
+        roll_back();
+        throw;
+    }
+    return r;
+}
+
+CampaignRecord MissionStore::campaign_of(Statement& q) {
+    return {q.text(0), q.text(1), q.text(2), q.text(4), q.text(5), nlohmann::json::parse(q.text(3))};
+}
+
+std::optional<CampaignRecord> MissionStore::campaign(const std::string& id) const {
+    std::lock_guard lock(mutex_);
+    Statement q(db_, "SELECT id, status, name, spec, created_at, finished_at FROM campaigns WHERE id = ?");
+    q.bind(1, id);
+    if (!q.step()) return std::nullopt;
+    return campaign_of(q);
+}
+
+std::vector<CampaignRecord> MissionStore::campaigns() const {
+    std::lock_guard lock(mutex_);
+    Statement q(db_,
+                "SELECT id, status, name, spec, created_at, finished_at FROM campaigns ORDER BY num DESC");
+    std::vector<CampaignRecord> out;
+    while (q.step()) out.push_back(campaign_of(q));
+    return out;
+}
+
+void MissionStore::set_campaign_status(const std::string& id, const std::string& status) {
+    std::lock_guard lock(mutex_);
+    Statement(db_, "UPDATE campaigns SET status = ?, finished_at = ? WHERE id = ?")
+        .bind(1, status)
+        .bind(2, status == "running" ? std::string() : wall_time_now())
+        .bind(3, id)
+        .run();
+}
+
+std::vector<CampaignMission> MissionStore::campaign_missions(const std::string& id) const {
+    std::lock_guard lock(mutex_);
+    Statement q(db_,
+                "SELECT c.key, c.planned, c.mission, COALESCE(m.status, '') FROM campaign_missions c "
+                "LEFT JOIN missions m ON m.id = c.mission WHERE c.campaign = ? ORDER BY c.idx");
+    q.bind(1, id);
+    std::vector<CampaignMission> out;
+    while (q.step()) out.push_back({q.text(0), nlohmann::json::parse(q.text(1)), q.text(2), q.text(3)});
+    return out;
+}
+
+void MissionStore::assign_campaign_mission(const std::string& campaign, const std::string& key,
+                                           const std::string& mission) {
+    std::lock_guard lock(mutex_);
+    Statement(db_, "UPDATE campaign_missions SET mission = ? WHERE campaign = ? AND key = ?")
+        .bind(1, mission)
+        .bind(2, campaign)
+        .bind(3, key)
+        .run();
 }
 
 std::vector<nlohmann::json> MissionStore::plans(const std::string& id) const {

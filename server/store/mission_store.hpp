@@ -71,8 +71,23 @@ struct RemovableArtifact {
     std::uint64_t bytes = 0;
 };
 
+// A campaign (server/campaign/campaign_spec.hpp) the server runs: its spec,
+// and its missions as planned, each with the server mission that runs it.
+struct CampaignRecord {
+    std::string id;      // "c" and a number
+    std::string status;  // running, finished, cancelled
+    std::string name, created_at, finished_at;
+    nlohmann::json spec;
+};
+struct CampaignMission {
+    std::string key;         // the planned mission's id within the campaign ("v0-s17")
+    nlohmann::json planned;  // campaign::to_json(PlannedMission)
+    std::string mission;     // the server mission running it; empty until submitted
+    std::string status;      // that mission's status; empty until submitted
+};
+
 struct MissionFilter {
-    std::optional<std::string> status, world;
+    std::optional<std::string> status, world, campaign;
     std::int64_t limit = 50, offset = 0;
 };
 
@@ -122,6 +137,20 @@ public:
     int mark_unfinished_interrupted();
     std::vector<MissionRecord> queued() const;  // oldest first
 
+    // The events of one type of a mission, in order (a report's re-plan causes).
+    std::vector<StoredEvent> events_of_type(const std::string& id, const std::string& type) const;
+
+    // Campaigns: the record and its planned missions in one transaction.
+    CampaignRecord create_campaign(const std::string& name, const nlohmann::json& spec,
+                                   const std::vector<std::pair<std::string, nlohmann::json>>& planned);
+    std::optional<CampaignRecord> campaign(const std::string& id) const;
+    std::vector<CampaignRecord> campaigns() const;  // newest first
+    void set_campaign_status(const std::string& id, const std::string& status);
+    std::vector<CampaignMission> campaign_missions(const std::string& id) const;
+    // `mission` empty: the planned mission is to be submitted (again).
+    void assign_campaign_mission(const std::string& campaign, const std::string& key,
+                                 const std::string& mission);
+
     std::filesystem::path artifact_dir(const std::string& id) const;
     const std::filesystem::path& data_dir() const { return data_dir_; }
 
@@ -144,11 +173,13 @@ private:
     void measure_artifacts();
     void close_event_log(const std::string& id, const nlohmann::json& data);
     static MissionRecord record_of(Statement& row);
+    static CampaignRecord campaign_of(Statement& row);
 
     std::filesystem::path data_dir_;
     Database db_;
     mutable std::mutex mutex_;   // guards db_ and last_num_
     std::int64_t last_num_ = 0;  // the highest mission number given
+    std::int64_t last_campaign_ = 0;
 };
 
 // Now, as ISO-8601 UTC with milliseconds: "2026-12-12T15:04:05.123Z".
