@@ -24,6 +24,8 @@ packages=(
   libcpp-httplib-dev libsqlite3-dev sqlite3 curl
   # the HTTP benchmark's load generator; jq for the README's curl lines
   wrk jq
+  # campaigns on a cluster (plansim-campaign submit --slurm) and the one-node Slurm test
+  slurm-wlm munge
   # the web viewer's browser tests (tests/browser): headless chromium, and a font for its screenshots
   chromium fonts-dejavu-core
 )

@@ -45,6 +45,15 @@ if(NOT PLANSIM_PLANNING_ONLY)
   add_dependencies(http_web_viewer_test plansim-server)
 endif()
 
+# A campaign through a real one-node Slurm cluster on localhost (munged,
+# slurmctld, slurmd from a generated slurm.conf); 77 is a skip, with the
+# reason (not root, or slurm-wlm/munge missing). Label: slurm.
+if(NOT PLANSIM_PLANNING_ONLY)
+  add_test(NAME slurm.campaign COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_campaign_test.sh
+    ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm.campaign PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS slurm)
+endif()
+
 # web_api/'s connection park alone: it needs cpp-httplib and no other module,
 # so the planning-only sanitizer build (scripts/sanitize.sh) runs it too.
 add_executable(connection_park_test web_api/connection_park_test.cpp

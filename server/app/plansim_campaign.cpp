@@ -1,6 +1,8 @@
 // plansim-campaign: a campaign (server/campaign/campaign_spec.hpp) without a
 // server.
 //   run CAMPAIGN.json --out DIR [--jobs N] [--worlds W]   expand, run the missions here, report
+//   submit CAMPAIGN.json --slurm --out SHARED_DIR [--partition P] [--array-max N]
+//                                                         one sbatch --array job of plansim-run tasks
 //   report DIR                                            DIR/report.json + report.html; the JSON on stdout
 // run resumes a DIR it was stopped in (missions with a record are kept).
 // Exit: 0 done, 2 a campaign spec that does not fit (the field named) or a
@@ -17,6 +19,7 @@
 
 #include "server/app/worlds_dir.hpp"
 #include "server/campaign/campaign_folder.hpp"
+#include "server/campaign/slurm_job.hpp"
 
 namespace {
 
@@ -84,6 +87,33 @@ int run(const std::string& spec_file, const fs::path& out, std::size_t jobs, con
     return 0;
 }
 
+// Expands the campaign into `out` and hands it to sbatch; prints the job id.
+int submit(const std::string& spec_file, const fs::path& out, const fs::path& worlds,
+           campaign::SlurmOptions options) {
+    const campaign::CampaignSpec spec = campaign::parse_campaign_spec(read_json(spec_file));
+    const campaign::WorldLookup lookup = [&](const std::string& world) { return worlds / world; };
+    const std::vector<campaign::PlannedMission> missions = campaign::expand(spec, lookup);
+    if (fs::exists(out / "campaign.json"))
+        throw std::runtime_error(out.string() + " holds a campaign already: give a new --out");
+    campaign::write_campaign(out, spec, missions);
+    if (options.plansim_run.empty())  // beside this binary, where the build and `make install` put both
+        options.plansim_run = fs::canonical("/proc/self/exe").parent_path() / "plansim-run";
+    const std::string command = campaign::write_slurm_job(out, missions, lookup, options);
+    FILE* sbatch = popen((command + " 2>&1").c_str(), "r");
+    if (!sbatch) throw std::runtime_error("cannot run sbatch");
+    std::string said;
+    char buf[256];
+    while (fgets(buf, sizeof buf, sbatch)) said += buf;
+    const int rc = pclose(sbatch);
+    if (rc != 0) throw std::runtime_error(command + " failed: " + said);
+    const std::string job = said.substr(0, said.find_first_of(";\n"));
+    std::ofstream(out / "slurm" / "job_id") << job << '\n';
+    std::cout << job << '\n';
+    std::cerr << missions.size() << " missions submitted as Slurm job " << job
+              << "; when it is done: plansim-campaign report " << out.string() << '\n';
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -98,6 +128,22 @@ int main(int argc, char** argv) {
     run_cmd->add_option("--jobs", jobs, "missions run at once (default: the cores)")
         ->check(CLI::Range(1, 1024));
     run_cmd->add_option("--worlds", worlds, "the folder of worlds (<name>/world.json)");
+    CLI::App* submit_cmd =
+        app.add_subcommand("submit", "expand the campaign into SHARED_DIR and submit it to Slurm");
+    bool slurm = false;
+    std::string partition, plansim_run;
+    std::size_t array_max = 0;
+    submit_cmd->add_option("campaign", spec_file, "the campaign spec (JSON)")->required();
+    submit_cmd->add_flag("--slurm", slurm, "submit to Slurm (sbatch --array); the one backend for now")
+        ->required();
+    submit_cmd->add_option("--out", out, "the campaign's folder, on a file system every node sees")
+        ->required();
+    submit_cmd->add_option("--partition", partition, "the Slurm partition");
+    submit_cmd->add_option("--array-max", array_max, "at most this many tasks at once (--array=...%N)")
+        ->check(CLI::Range(1, 1000000));
+    submit_cmd->add_option("--worlds", worlds, "the folder of worlds, as the nodes see it");
+    submit_cmd->add_option("--plansim-run", plansim_run,
+                           "plansim-run as the nodes see it (default: beside this binary)");
     CLI::App* report_cmd =
         app.add_subcommand("report", "write DIR/report.json and report.html; print the JSON");
     report_cmd->add_option("dir", dir, "a campaign's folder")->required();
@@ -108,6 +154,12 @@ int main(int argc, char** argv) {
     }
     try {
         if (*run_cmd) return run(spec_file, out, jobs, worlds);
+        if (*submit_cmd) {
+            campaign::SlurmOptions options{plansim_run.empty() ? fs::path() : fs::absolute(plansim_run),
+                                           partition.empty() ? std::nullopt : std::optional(partition),
+                                           array_max ? std::optional(array_max) : std::nullopt};
+            return submit(spec_file, out, fs::absolute(worlds), options);
+        }
         std::cout << campaign::write_report(dir).dump(2) << '\n';
         return 0;
     } catch (const plansim::mission::SpecError& e) {

@@ -6,6 +6,7 @@ add_library(plansim_campaign STATIC
   campaign_report.cpp
   campaign_spec.cpp
   mission_folder.cpp
-  report_page.cpp)
+  report_page.cpp
+  slurm_job.cpp)
 target_link_libraries(plansim_campaign PUBLIC plansim_mission nlohmann_json::nlohmann_json PRIVATE plansim_sim
   Threads::Threads)
