@@ -43,6 +43,8 @@ if(NOT PLANSIM_PLANNING_ONLY)
   plansim_add_bench(mission "the five-room campus mission, without rendering" plansim_mission)
   plansim_add_bench(resilience "issue 13's fault matrix: recovery rates and costs" plansim_mission)
   plansim_add_bench(text "missions read from sentences, typed and spoken" plansim_mission)
+  plansim_add_bench(campaign "campaign throughput vs cores x one mission, the report over 1,000 missions"
+    plansim_campaign)
   plansim_add_bench(import "a 4000 x 4000 ROS map imported; OMPL on an imported map" plansim_world_import)
   plansim_add_bench(http "GET /health with wrk, 200 concurrent mission submissions"
     plansim::httplib nlohmann_json::nlohmann_json Threads::Threads)

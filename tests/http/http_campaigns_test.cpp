@@ -48,6 +48,7 @@ TEST(HttpCampaigns, SpecErrorsAre400WithTheField) {
     auto field_of = [&](const json& body) {
         const Response r = s.post("/campaigns", body);
         EXPECT_EQ(r.status, 400) << r.body;
+        expect_conforms("POST", "/campaigns", r);
         return r.json()["error"].value("field", "");
     };
     json c = campus_campaign(2);
@@ -83,6 +84,8 @@ TEST(HttpCampaigns, CancelStopsTheCampaignAndItsMissions) {
     });
     const Response cancelled = s.post("/campaigns/" + id + "/cancel", json::object());
     ASSERT_EQ(cancelled.status, 200) << cancelled.body;
+    expect_conforms("POST", "/campaigns/" + id + "/cancel", cancelled);
+    expect_conforms("POST", "/campaigns", posted);
     EXPECT_EQ(cancelled.json()["status"], "cancelled");
     EXPECT_EQ(s.post("/campaigns/" + id + "/cancel", json::object()).status, 409);
     // Every submitted mission ends, and none is submitted after the cancel.
@@ -132,6 +135,9 @@ TEST(HttpCampaigns, ARestartMidCampaignKeepsWhatFinishedAndRunsTheRest) {
     EXPECT_EQ(missions["total"].get<std::size_t>(), 6 + interrupted);
     const Response report = s.get("/campaigns/" + id + "/report");
     ASSERT_EQ(report.status, 200) << report.body;
+    expect_conforms("GET", "/campaigns/" + id + "/report", report);
+    expect_conforms("GET", "/campaigns", s.get("/campaigns"));
+    expect_conforms("GET", "/campaigns/" + id, s.get("/campaigns/" + id));
     const json v = report.json()["variants"][0];
     EXPECT_EQ(v["missions"], 5);
     EXPECT_EQ(v["succeeded"]["count"].get<int>() + v["partially_succeeded"]["count"].get<int>() +
