@@ -4,6 +4,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "server/campaign/campaign_folder.hpp"
 #include "server/campaign/mission_folder.hpp"
 
 namespace plansim::server {
@@ -29,11 +30,14 @@ double seconds_between(const std::string& from, const std::string& to) {
     return a < 0 || b < 0 ? 0.0 : b - a;
 }
 
-bool ended(const CampaignMission& m) { return !m.mission.empty() && is_final_status(m.status); }
+bool ended(const CampaignMission& m) {
+    return !m.record.is_null() || (!m.mission.empty() && is_final_status(m.status));
+}
 
 }  // namespace
 
-Campaigns::Campaigns(MissionStore& store, MissionManager& missions) : store_(store), missions_(missions) {
+Campaigns::Campaigns(MissionStore& store, MissionManager& missions, std::filesystem::path import_dir)
+    : store_(store), missions_(missions), import_dir_(std::move(import_dir)) {
     for (const CampaignRecord& c : store_.campaigns()) {
         if (c.status != "running") continue;
         std::size_t again = 0;
@@ -84,6 +88,32 @@ CampaignRecord Campaigns::submit(const nlohmann::json& body) {
     }
     wake_.notify_all();
     return record;
+}
+
+CampaignRecord Campaigns::import_folder(const std::string& dir) {
+    if (import_dir_.empty())
+        throw mission::SpecError(
+            "dir", "this server imports no campaign folders (start it with --campaign-import-dir)");
+    std::error_code ec;
+    const std::filesystem::path root = std::filesystem::canonical(import_dir_, ec);
+    const std::filesystem::path folder = std::filesystem::weakly_canonical(root / dir, ec);
+    const auto [end, _] = std::mismatch(root.begin(), root.end(), folder.begin(), folder.end());
+    if (ec || root.empty() || end != root.end())
+        throw mission::SpecError("dir", "must be a folder under the server's campaign import folder");
+    campaign::CampaignFolder read;
+    try {
+        read = campaign::read_campaign(folder);
+    } catch (const std::exception&) {
+        // The message would name the server's paths: say what is wanted instead.
+        throw mission::SpecError("dir", "not a campaign folder (campaign.json, missions.json, missions/)");
+    }
+    std::vector<std::pair<std::string, json>> rows;
+    std::vector<json> records;
+    for (const campaign::MissionResult& m : read.missions) {
+        rows.emplace_back(m.mission.id, campaign::to_json(m.mission));
+        records.push_back(m.record ? *m.record : json());
+    }
+    return store_.create_campaign(read.spec.name, campaign::to_json(read.spec), rows, "imported", records);
 }
 
 void Campaigns::feed(std::stop_token stop) {
@@ -155,7 +185,9 @@ json Campaigns::describe(const CampaignRecord& c) const {
         if (m.planned.value("baseline", false)) continue;
         ++total;
         done += ended(m);
-        const std::string status = m.mission.empty() ? "not_submitted" : m.status;
+        const std::string status = !m.record.is_null() ? m.record.value("status", "unknown")
+                                   : m.mission.empty() ? "not_submitted"
+                                                       : m.status;
         statuses[status] = statuses.value(status, 0) + 1;
     }
     json eta = nullptr;
@@ -209,7 +241,9 @@ std::vector<campaign::MissionResult> Campaigns::results(const CampaignRecord&,
     std::vector<campaign::MissionResult> out;
     for (const CampaignMission& m : ms) {
         campaign::MissionResult r{campaign::planned_mission_from_json(m.planned), std::nullopt};
-        if (ended(m))
+        if (!m.record.is_null())
+            r.record = m.record;
+        else if (ended(m))
             if (const auto record = store_.get(m.mission)) {
                 mission::MissionOutcome outcome;
                 outcome.status =

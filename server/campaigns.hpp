@@ -29,13 +29,19 @@ namespace plansim::server {
 
 class Campaigns {
 public:
-    Campaigns(MissionStore& store, MissionManager& missions);
+    // import_dir: the folder POST /campaigns/import may read under; empty: none.
+    Campaigns(MissionStore& store, MissionManager& missions, std::filesystem::path import_dir = {});
     ~Campaigns();
     Campaigns(const Campaigns&) = delete;
     Campaigns& operator=(const Campaigns&) = delete;
 
     // Throws mission::SpecError naming the field as the campaign spec spells it.
     CampaignRecord submit(const nlohmann::json& body);
+    // A finished campaign folder (a Slurm run's, campaign_folder.hpp) under
+    // the import folder, kept as it is: status "imported", its missions'
+    // records read once. Throws mission::SpecError("dir") for a folder that is
+    // not one, outside the import folder, or when there is none.
+    CampaignRecord import_folder(const std::string& dir);
     // The campaign and its progress: done/total, per status, ETA; null when unknown.
     std::optional<nlohmann::json> describe(const std::string& id) const;
     nlohmann::json list() const;
@@ -56,6 +62,7 @@ private:
 
     MissionStore& store_;
     MissionManager& missions_;
+    std::filesystem::path import_dir_;
     mutable std::mutex mutex_;  // guards started_
     // When this process began feeding each running campaign, and how many of its missions had ended then: the
     // ETA.

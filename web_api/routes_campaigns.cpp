@@ -2,6 +2,7 @@
 // progress, cancel, and the report as JSON, a page and its plots.
 #include "server/campaign/report_page.hpp"
 #include "server/campaigns.hpp"
+#include "sim/json/object_reader.hpp"
 #include "web_api/error.hpp"
 #include "web_api/request_json.hpp"
 #include "web_api/routes.hpp"
@@ -31,6 +32,20 @@ void add_campaign_routes(Router& router, RouteContext& ctx) {
             throw spec_error(e);
         } catch (const mission::WorldError& e) {
             throw ApiError(422, "world_unusable", e.what(), {{"field", "world"}});
+        }
+        res.set_header("Location", "/campaigns/" + record.id);
+        send_json(res, 201, *campaigns.describe(record.id));
+    });
+    router.post("/campaigns/import", [&campaigns](const httplib::Request& req, httplib::Response& res) {
+        const json body = json_body(req);
+        sim::ObjectReader r(body, "");
+        const std::string dir = r.required_string("dir");
+        r.finish();
+        server::CampaignRecord record;
+        try {
+            record = campaigns.import_folder(dir);
+        } catch (const mission::SpecError& e) {
+            throw spec_error(e);
         }
         res.set_header("Location", "/campaigns/" + record.id);
         send_json(res, 201, *campaigns.describe(record.id));

@@ -109,6 +109,9 @@ ServerConfig parse_config(int argc, char** argv) {
             },
             "AGE")
         ->capture_default_str();
+    app.add_option("--campaign-import-dir", c.campaign_import_dir,
+                   "POST /campaigns/import may read finished campaign folders (a Slurm run's) under this one")
+        ->envname("PLANSIM_CAMPAIGN_IMPORT_DIR");
     app.add_flag("--allow-planner-command", c.allow_planner_command,
                  "let missions run an external planner command line (a shell command: trusted clients only)")
         ->envname("PLANSIM_ALLOW_PLANNER_COMMAND");

@@ -20,6 +20,8 @@ struct ServerConfig {
     // Folders of worlds (<name>/world.json); default: assets/worlds here, else
     // in the source tree.
     std::vector<std::filesystem::path> worlds_dirs;
+    // POST /campaigns/import reads campaign folders under this one only; empty: no import.
+    std::filesystem::path campaign_import_dir;
     std::size_t workers = 0;           // 0: the number of cores
     std::size_t queue_capacity = 256;  // missions waiting beyond the running ones
     bool allow_planner_command = false;

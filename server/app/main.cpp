@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
         for (const auto& w : worlds.all()) names += (names.empty() ? "" : ", ") + w->name;
         spdlog::info("worlds: {}", names.empty() ? "none" : names);
         server::MissionManager missions(store, worlds, server::manager_options(config));
-        server::Campaigns campaigns(store, missions);
+        server::Campaigns campaigns(store, missions, config.campaign_import_dir);
         web_api::ApiServer api(config.api, worlds, missions, &campaigns);
         int port = api.bind();
         spdlog::info("plansim-server listening on http://{}:{} ({} worker(s), token {})", config.api.host,

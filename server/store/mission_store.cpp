@@ -133,6 +133,7 @@ MissionStore::MissionStore(const std::filesystem::path& data_dir) : data_dir_(da
             CREATE TABLE IF NOT EXISTS campaign_missions (
               campaign TEXT NOT NULL REFERENCES campaigns(id), idx INTEGER NOT NULL,
               key TEXT NOT NULL, planned TEXT NOT NULL, mission TEXT NOT NULL DEFAULT '',
+              record TEXT NOT NULL DEFAULT '',
               PRIMARY KEY (campaign, idx));
             CREATE INDEX IF NOT EXISTS campaign_missions_mission ON campaign_missions(mission);)");
     add_column("missions", "goals", "TEXT NOT NULL DEFAULT '[]'");
@@ -433,9 +434,10 @@ std::vector<StoredEvent> MissionStore::events_of_type(const std::string& id, con
 
 CampaignRecord MissionStore::create_campaign(
     const std::string& name, const nlohmann::json& spec,
-    const std::vector<std::pair<std::string, nlohmann::json>>& planned) {
+    const std::vector<std::pair<std::string, nlohmann::json>>& planned, const std::string& status,
+    const std::vector<nlohmann::json>& records) {
     std::lock_guard lock(mutex_);
-    CampaignRecord r{"", "running", name, wall_time_now(), "", spec};
+    CampaignRecord r{"", status, name, wall_time_now(), status == "running" ? "" : wall_time_now(), spec};
     const std::int64_t num = ++last_campaign_;
     char id[32];
     std::snprintf(id, sizeof id, "c%06lld", static_cast<long long>(num));
@@ -443,21 +445,24 @@ CampaignRecord MissionStore::create_campaign(
     exec("BEGIN IMMEDIATE");
     try {
         Statement(db_,
-                  "INSERT INTO campaigns(num, id, status, name, spec, created_at) VALUES (?, ?, ?, ?, ?, ?)")
+                  "INSERT INTO campaigns(num, id, status, name, spec, created_at, finished_at) "
+                  "VALUES (?, ?, ?, ?, ?, ?, ?)")
             .bind(1, num)
             .bind(2, r.id)
             .bind(3, r.status)
             .bind(4, name)
             .bind(5, spec.dump())
             .bind(6, r.created_at)
+            .bind(7, r.finished_at)
             .run();
-        Statement insert(db_,
-                         "INSERT INTO campaign_missions(campaign, idx, key, planned) VALUES (?, ?, ?, ?)");
+        Statement insert(
+            db_, "INSERT INTO campaign_missions(campaign, idx, key, planned, record) VALUES (?, ?, ?, ?, ?)");
         for (std::size_t i = 0; i < planned.size(); ++i) {
             insert.bind(1, r.id)
                 .bind(2, static_cast<std::int64_t>(i))
                 .bind(3, planned[i].first)
                 .bind(4, planned[i].second.dump())
+                .bind(5, i < records.size() && !records[i].is_null() ? records[i].dump() : std::string())
                 .run();
             insert.reset();
         }
@@ -501,12 +506,15 @@ void MissionStore::set_campaign_status(const std::string& id, const std::string&
 
 std::vector<CampaignMission> MissionStore::campaign_missions(const std::string& id) const {
     std::lock_guard lock(mutex_);
-    Statement q(db_,
-                "SELECT c.key, c.planned, c.mission, COALESCE(m.status, '') FROM campaign_missions c "
-                "LEFT JOIN missions m ON m.id = c.mission WHERE c.campaign = ? ORDER BY c.idx");
+    Statement q(
+        db_,
+        "SELECT c.key, c.planned, c.mission, COALESCE(m.status, ''), c.record FROM campaign_missions c "
+        "LEFT JOIN missions m ON m.id = c.mission WHERE c.campaign = ? ORDER BY c.idx");
     q.bind(1, id);
     std::vector<CampaignMission> out;
-    while (q.step()) out.push_back({q.text(0), nlohmann::json::parse(q.text(1)), q.text(2), q.text(3)});
+    while (q.step())
+        out.push_back({q.text(0), nlohmann::json::parse(q.text(1)), q.text(2), q.text(3),
+                       q.text(4).empty() ? nlohmann::json() : nlohmann::json::parse(q.text(4))});
     return out;
 }
 

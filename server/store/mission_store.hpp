@@ -75,7 +75,7 @@ struct RemovableArtifact {
 // and its missions as planned, each with the server mission that runs it.
 struct CampaignRecord {
     std::string id;      // "c" and a number
-    std::string status;  // running, finished, cancelled
+    std::string status;  // running, finished, cancelled, imported
     std::string name, created_at, finished_at;
     nlohmann::json spec;
 };
@@ -84,6 +84,7 @@ struct CampaignMission {
     nlohmann::json planned;  // campaign::to_json(PlannedMission)
     std::string mission;     // the server mission running it; empty until submitted
     std::string status;      // that mission's status; empty until submitted
+    nlohmann::json record;   // an imported campaign's: the mission's record.json; null otherwise
 };
 
 struct MissionFilter {
@@ -141,8 +142,11 @@ public:
     std::vector<StoredEvent> events_of_type(const std::string& id, const std::string& type) const;
 
     // Campaigns: the record and its planned missions in one transaction.
+    // `records`: an imported campaign's, by planned mission (null: not finished); empty otherwise.
     CampaignRecord create_campaign(const std::string& name, const nlohmann::json& spec,
-                                   const std::vector<std::pair<std::string, nlohmann::json>>& planned);
+                                   const std::vector<std::pair<std::string, nlohmann::json>>& planned,
+                                   const std::string& status = "running",
+                                   const std::vector<nlohmann::json>& records = {});
     std::optional<CampaignRecord> campaign(const std::string& id) const;
     std::vector<CampaignRecord> campaigns() const;  // newest first
     void set_campaign_status(const std::string& id, const std::string& status);

@@ -3,6 +3,7 @@
 // are recomputed here from the missions' own event logs; the tools' exit
 // statuses and files.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -22,7 +23,10 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-fs::path worlds() { return fs::path(PLANSIM_BINARY_DIR) / "test-worlds/campaign"; }
+// Per process: ctest -j runs the cases of this file at once, each in its own process.
+std::string per_process(const std::string& name) { return name + "-" + std::to_string(getpid()); }
+
+fs::path worlds() { return fs::path(PLANSIM_BINARY_DIR) / "test-worlds" / per_process("campaign"); }
 const WorldLookup kLookup = [](const std::string& world) { return worlds() / world; };
 
 // The exam reminder whose notifications fail this often.
@@ -55,7 +59,7 @@ json flaky_campaign() {
 }
 
 fs::path fresh_dir(const std::string& name) {
-    const fs::path dir = fs::path(PLANSIM_BINARY_DIR) / "test-artifacts/campaign" / name;
+    const fs::path dir = fs::path(PLANSIM_BINARY_DIR) / "test-artifacts/campaign" / per_process(name);
     fs::remove_all(dir);
     return dir;
 }
@@ -74,7 +78,8 @@ std::vector<json> read_events(const fs::path& file) {
 
 // A tool's exit status, its stdout in `out`.
 int run_tool(const std::string& command, std::string* out = nullptr) {
-    const fs::path capture = fs::path(PLANSIM_BINARY_DIR) / "test-artifacts/campaign/stdout.txt";
+    const fs::path capture =
+        fs::path(PLANSIM_BINARY_DIR) / "test-artifacts/campaign" / per_process("stdout.txt");
     fs::create_directories(capture.parent_path());
     const int rc = std::system((command + " > " + capture.string()).c_str());
     if (out) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <set>
@@ -154,6 +155,45 @@ TEST(HttpCampaigns, ARestartMidCampaignKeepsWhatFinishedAndRunsTheRest) {
     const json list = s.get("/campaigns").json()["campaigns"];
     ASSERT_EQ(list.size(), 1u);
     EXPECT_EQ(list[0]["id"], id);
+}
+
+// A campaign run elsewhere (on Slurm, or here with plansim-campaign) is
+// imported from its folder: the server's report equals the folder's.
+TEST(HttpCampaigns, AFinishedCampaignFolderIsImported) {
+    const fs::path root = fs::path(PLANSIM_BINARY_DIR) / "test-artifacts/http" /
+                          ("campaigns_import_root-" + std::to_string(getpid()));
+    fs::remove_all(root);
+    fs::create_directories(root);
+    json c = campus_campaign(1);
+    c["template"] = {{"world", "exam_symbolic"}, {"goals", {"(notified wp1)", "(notified wp2)"}}};
+    c["seeds"] = json::array({3, 4, 5});
+    std::ofstream(root / "campaign.json") << c.dump();
+    ASSERT_EQ(run({std::string(PLANSIM_BINARY_DIR) + "/server/plansim-campaign", "run",
+                   (root / "campaign.json").string(), "--out", (root / "done").string(), "--worlds",
+                   std::string(PLANSIM_SOURCE_DIR) + "/tests/mission/worlds"}),
+              0);
+    ServerProcess s("campaigns_import", {"--campaign-import-dir", root.string()});
+    const Response r = s.post("/campaigns/import", {{"dir", "done"}});
+    ASSERT_EQ(r.status, 201) << r.body;
+    expect_conforms("POST", "/campaigns/import", r);
+    const std::string id = r.json()["id"];
+    EXPECT_EQ(r.json()["status"], "imported");
+    EXPECT_EQ(r.json()["done"], 3);
+    json served = s.get("/campaigns/" + id + "/report").json();
+    json local = json::parse(read_file(root / "done/report.json"));
+    for (json* report : {&served, &local}) {
+        report->erase("wall_time_s");
+        report->erase("id");
+    }
+    EXPECT_EQ(served, local);
+    EXPECT_EQ(s.post("/campaigns/" + id + "/cancel", json::object()).status, 409);
+    // Only folders under the import folder, and only campaign folders.
+    for (const char* dir : {"../", "/etc", "nothing-here"}) {
+        const Response bad = s.post("/campaigns/import", {{"dir", dir}});
+        EXPECT_EQ(bad.status, 400) << dir;
+        EXPECT_EQ(bad.json()["error"]["field"], "dir") << dir;
+        EXPECT_EQ(bad.body.find(root.string()), std::string::npos) << "no server path in the answer";
+    }
 }
 
 }  // namespace
