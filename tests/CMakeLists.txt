@@ -28,11 +28,14 @@ if(NOT PLANSIM_PLANNING_ONLY)
   plansim_add_tests(mission plansim_mission)
   plansim_add_tests(importer plansim_world_import)
   target_link_libraries(world_import_test PRIVATE plansim_mission)  # the exam reminder on an imported map
+  plansim_add_tests(campaign plansim_campaign)
+  add_dependencies(campaign_run_test plansim-run plansim-campaign)  # they run the tools
   plansim_add_tests(server plansim_server_core)
   target_link_libraries(mission_store_limits_test PRIVATE plansim::sqlite3)  # writes an older database
   plansim_add_tests(http plansim_web_api)
   add_dependencies(http_contract_test plansim-server)
   add_dependencies(http_missions_test plansim-server)
+  add_dependencies(http_campaigns_test plansim-server plansim-campaign)
   add_dependencies(http_end_to_end_test plansim-server)
   add_dependencies(http_connections_test plansim-server)
   add_dependencies(http_restart_cycles_test plansim-server)
@@ -40,6 +43,15 @@ if(NOT PLANSIM_PLANNING_ONLY)
   add_dependencies(http_worlds_test plansim-server)
   add_dependencies(http_mission_text_test plansim-server)
   add_dependencies(http_web_viewer_test plansim-server)
+endif()
+
+# A campaign through a real one-node Slurm cluster on localhost (munged,
+# slurmctld, slurmd from a generated slurm.conf); 77 is a skip, with the
+# reason (not root, or slurm-wlm/munge missing). Label: slurm.
+if(NOT PLANSIM_PLANNING_ONLY)
+  add_test(NAME slurm.campaign COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_campaign_test.sh
+    ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm.campaign PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS slurm)
 endif()
 
 # web_api/'s connection park alone: it needs cpp-httplib and no other module,

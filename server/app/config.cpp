@@ -5,13 +5,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "server/app/worlds_dir.hpp"
+
 namespace plansim::server {
 namespace {
-
-std::filesystem::path default_worlds_dir() {
-    if (std::filesystem::is_directory("assets/worlds")) return "assets/worlds";
-    return std::filesystem::path(PLANSIM_SOURCE_DIR) / "assets" / "worlds";
-}
 
 // "30d", "12h", "90m", "45s"; a bare number is days. Throws std::invalid_argument.
 std::chrono::seconds parse_age(const std::string& text) {
@@ -112,6 +109,9 @@ ServerConfig parse_config(int argc, char** argv) {
             },
             "AGE")
         ->capture_default_str();
+    app.add_option("--campaign-import-dir", c.campaign_import_dir,
+                   "POST /campaigns/import may read finished campaign folders (a Slurm run's) under this one")
+        ->envname("PLANSIM_CAMPAIGN_IMPORT_DIR");
     app.add_flag("--allow-planner-command", c.allow_planner_command,
                  "let missions run an external planner command line (a shell command: trusted clients only)")
         ->envname("PLANSIM_ALLOW_PLANNER_COMMAND");
