@@ -77,6 +77,8 @@ if(NOT PLANSIM_PLANNING_ONLY)
       set_tests_properties(browser.${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
         ENVIRONMENT "PLANSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};PLANSIM_BINARY_DIR=${PROJECT_BINARY_DIR}")
     endforeach()
+    # A campaign of nine campus missions runs before its page is opened.
+    set_tests_properties(browser.campaign_report PROPERTIES TIMEOUT 300)
   else()
     message(STATUS "browser tests: no node found, not registered")
   endif()
