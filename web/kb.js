@@ -11,9 +11,13 @@ function itemText(item) {
   return `${item.head} = ${item.value}`;  // a fluent
 }
 
-function listOf(body) {
-  const items = Object.values(body).find(Array.isArray) || [];
-  return el('ul', {}, items.map((i) => el('li', {}, el('code', {}, itemText(i)))));
+// The resource's own list (`propositions`, `fluents`, `goals`); a derived
+// fact (from the domain's :derived rules, read-only) is marked as such.
+function listOf(body, resource) {
+  const items = body[resource] || [];
+  const derived = new Set(body.derived || []);
+  return el('ul', {}, items.map((i) => el('li', derived.has(i) ? { class: 'derived', title: 'derived: read-only' } : {},
+    el('code', {}, itemText(i)))));
 }
 
 export function kbBrowser(id) {
@@ -23,7 +27,7 @@ export function kbBrowser(id) {
   const refresh = async () => {
     try {
       const bodies = await Promise.all(RESOURCES.map((r) => api(`/missions/${id}/kb/${r}`)));
-      RESOURCES.forEach((r, i) => clear(panes[r], listOf(bodies[i])));
+      RESOURCES.forEach((r, i) => clear(panes[r], listOf(bodies[i], r)));
       note.textContent = `read at ${new Date().toLocaleTimeString()}`;
     } catch (failure) {
       note.textContent = failure.message;

@@ -1,6 +1,7 @@
-// Text a mission brings is shown as text, never run: a problem that names an
-// object <script>…</script> shows it verbatim in the mission's spec and in the
-// reason it failed with, and a goal naming one comes back in the API's error,
+// Text a mission brings is shown as text, never run: a problem whose comment
+// holds <script>…</script> shows it verbatim in the mission's spec; an object
+// named so is refused at submission (a PDDL name starts with a letter), the
+// error quoting it; and a goal naming one comes back in the API's error,
 // shown as text beside the field.
 import fs from 'node:fs';
 import path from 'node:path';
@@ -17,13 +18,18 @@ async function noScriptRan(page) {
 
 browserTest('pddl_text', async ({ page, url }) => {
   const pddl = (f) => fs.readFileSync(path.join(source, 'pddl/exam_reminder', f), 'utf8');
+  const named = await fetch(`${url}/missions`, { method: 'POST', headers: { 'Content-Type': 'application/json' },
+    body: JSON.stringify({ world: 'exam_symbolic', domain: pddl('domain_distance.pddl'),
+      problem: pddl('problem_distance.pddl').replace('(:objects', `(:objects ${SCRIPT}`), goals: ['(notified wp1)'] }) });
+  const refusal = await named.json();
+  console.log(`an object named so: ${named.status} ${refusal.error.message}`);
+  check(named.status === 422 && refusal.error.field === 'problem' && refusal.error.message.includes(SCRIPT),
+    'the name is refused at submission, quoted');
+
   const mission = await post(`${url}/missions`, { world: 'exam_symbolic', domain: pddl('domain_distance.pddl'),
-    problem: pddl('problem_distance.pddl').replace('(:objects', `(:objects ${SCRIPT}`), goals: ['(notified wp1)'] });
+    problem: pddl('problem_distance.pddl').replace('(:objects', `; ${SCRIPT}\n  (:objects`), goals: ['(notified wp1)'] });
   await page.goto(`${url}/ui/missions/${mission.id}`);
-  check(await waitForEnd(page) === 'failed', 'the loop refuses the name');
-  const reason = await page.$eval('.mission-head .reason', (p) => p.textContent);
-  console.log(`reason shown: ${reason}`);
-  check(reason.includes(SCRIPT), 'the reason quotes the name as text');
+  check(await waitForEnd(page) === 'succeeded', 'a comment is no part of the model');
   check((await page.$eval('pre.spec-text', (pre) => pre.textContent)).includes(SCRIPT), 'the spec shows it as text');
   await noScriptRan(page);
 

@@ -80,9 +80,9 @@ TEST(HttpCampaigns, CancelStopsTheCampaignAndItsMissions) {
     const std::string id = posted.json()["id"];
     EXPECT_EQ(posted.header("location"), "/campaigns/" + id);
     EXPECT_EQ(posted.json()["total"], 20);
-    wait_for(s, id, [&](const json&) {
-        return s.get("/missions?campaign=" + id + "&status=executing").json()["total"] == 1;
-    });
+    // One of the campaign's counted missions executing: the fault-free
+    // reference run, which goes first, is not one of them.
+    wait_for(s, id, [&](const json& c) { return c["statuses"].value("executing", 0) == 1; });
     const Response cancelled = s.post("/campaigns/" + id + "/cancel", json::object());
     ASSERT_EQ(cancelled.status, 200) << cancelled.body;
     expect_conforms("POST", "/campaigns/" + id + "/cancel", cancelled);
