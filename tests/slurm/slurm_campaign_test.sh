@@ -36,7 +36,14 @@ munged --force --key-file="$tmp/munge-key/munge.key" --socket="$tmp/munge-run/mu
   --pid-file="$tmp/munge-run/munged.pid" --log-file="$tmp/munged.log" --seed-file="$tmp/munge-key/seed" \
   || fail "munged did not start"
 
-free_port() { python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
+# A port nothing listens on (bash alone: a bare Debian has no python3).
+free_port() {
+  local port
+  while :; do
+    port=$(shuf -i 20000-60999 -n 1)
+    (exec 3<>"/dev/tcp/127.0.0.1/$port") 2>/dev/null || { echo "$port"; return; }
+  done
+}
 host=$(hostname -s)
 cat > "$tmp/slurm.conf" <<CONF
 ClusterName=plansimtest
