@@ -10,8 +10,11 @@ namespace {
 
 static_assert(sizeof(dTriIndex) == sizeof(std::uint32_t), "ODE built with 16-bit triangle indices");
 
-// ODE keeps global state (its random generator, and per-thread collider
-// caches); every use goes through this lock.
+// Debian's ODE is built without ODE_EXT_mt_collisions: its triangle-mesh
+// colliders keep their caches in process-wide objects. Collision, and making
+// or removing objects, go through this lock; the quick step, the larger part
+// of a step, runs unlocked (it draws from a per-thread generator, see
+// ode_random.cpp, and on the world's own threading implementation).
 std::mutex& ode_lock() {
     static std::mutex lock;
     return lock;
@@ -36,6 +39,11 @@ PhysicsWorld::PhysicsWorld(const TriangleSoup& campus, const RobotSpec& robot, P
     std::lock_guard lock(ode_lock());
     ensure_ode_ready();
     world_ = dWorldCreate();
+    // ODE's default is one self-threaded implementation for every world, whose
+    // job lists break when two worlds step at once.
+    threading_ = dThreadingAllocateSelfThreadedImplementation();
+    dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_),
+                                         threading_);
     dWorldSetGravity(world_, 0, 0, -9.81);
     dWorldSetERP(world_, 0.2);
     dWorldSetCFM(world_, 1e-6);
@@ -60,6 +68,7 @@ PhysicsWorld::~PhysicsWorld() {
     dSpaceDestroy(space_);  // destroys its geoms
     dGeomTriMeshDataDestroy(campus_data_);
     dWorldDestroy(world_);
+    dThreadingFreeImplementation(threading_);
 }
 
 void PhysicsWorld::build_robot(Pose2 start) {
@@ -117,11 +126,13 @@ void PhysicsWorld::place_bodies(Pose2 pose) {
 }
 
 void PhysicsWorld::step(double dt) {
-    std::lock_guard lock(ode_lock());
     ensure_ode_ready();
-    dRandSetSeed(random_state_);
     bumper_.clear();
-    dSpaceCollide(space_, this, &PhysicsWorld::near_callback);
+    {
+        std::lock_guard lock(ode_lock());
+        dSpaceCollide(space_, this, &PhysicsWorld::near_callback);
+    }
+    dRandSetSeed(random_state_);  // this thread's generator, set to this world's draws
     dWorldQuickStep(world_, dt);
     dJointGroupEmpty(contacts_);
     random_state_ = dRandGetSeed();

@@ -2,8 +2,9 @@
 // boxes that faults add, and kenny as three bodies (chassis, two wheels on
 // hinge velocity motors, a caster ball on the chassis). One fixed step at a
 // time; bit-identical for a seed, also when several worlds step in parallel
-// threads (ODE's random state is global, so each world keeps its own and
-// swaps it in around its step, under one process-wide lock).
+// threads: each world keeps its own random state and swaps it into the
+// thread's generator around its quick step (ode_random.cpp), and only the
+// collision pass, whose triangle-mesh caches ODE shares, takes a lock.
 #pragma once
 
 #include <cstdint>
@@ -61,6 +62,7 @@ private:
 
     RobotSpec spec_;
     dWorldID world_ = nullptr;
+    dThreadingImplementationID threading_ = nullptr;
     dSpaceID space_ = nullptr;
     dJointGroupID contacts_ = nullptr;
     dTriMeshDataID campus_data_ = nullptr;
