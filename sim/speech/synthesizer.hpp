@@ -1,10 +1,10 @@
 #pragma once
 // Text to speech with espeak-ng. espeak-ng keeps its state in globals, hangs
 // when terminated and initialised again, and lets one utterance change the
-// next; so it is initialised once per process (on the first Synthesizer) and
-// each synthesis runs in a forked child process from that initialised state,
-// under one process-wide lock: Synthesizers may be used from any thread, one
-// synthesis at a time. Synthesis is deterministic: the same text and options
+// next; so it runs in a synthesis server process, forked on the first
+// synthesis, which initialises it once and forks a child from that state for
+// each utterance. Synthesizers may be used from any thread; the server takes
+// one request at a time. Synthesis is deterministic: the same text and options
 // give the same samples, whatever was synthesised before.
 #include <string>
 
