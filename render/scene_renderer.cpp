@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -215,6 +216,66 @@ void add_robot(TriangleBatch& batch, const FrameState& frame, float halo) {
 
 }  // namespace
 
+// A framebuffer with a colour and, optionally, a depth renderbuffer.
+struct RenderTarget {
+    unsigned fbo = 0, color = 0, depth = 0;
+
+    void create(int width, int height, int samples, bool with_depth, const char* what) {
+        glGenFramebuffers(1, &fbo);
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+        glGenRenderbuffers(1, &color);
+        glBindRenderbuffer(GL_RENDERBUFFER, color);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+        if (with_depth) {
+            glGenRenderbuffers(1, &depth);
+            glBindRenderbuffer(GL_RENDERBUFFER, depth);
+            glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+            glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+        }
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw std::runtime_error(std::string("OpenGL: the ") + what + " framebuffer is incomplete");
+    }
+    ~RenderTarget() {
+        glDeleteRenderbuffers(1, &color);
+        glDeleteRenderbuffers(1, &depth);
+        glDeleteFramebuffers(1, &fbo);
+    }
+};
+
+// Resolves `rect` of the multisampled `from` through `resolve` and reads it
+// into `out` (BGR, rect's size).
+void read_back(const RenderTarget& from, const RenderTarget& resolve, cv::Rect rect, cv::Mat& out) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, from.fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve.fbo);
+    glBlitFramebuffer(rect.x, rect.y, rect.br().x, rect.br().y, rect.x, rect.y, rect.br().x, rect.br().y,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve.fbo);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glPixelStorei(GL_PACK_ROW_LENGTH, int(out.step / out.elemSize()));
+    glReadPixels(rect.x, rect.y, rect.width, rect.height, GL_BGR, GL_UNSIGNED_BYTE, out.data);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+}
+
+// The pixels the triangles can cover, with a pixel's margin for antialiased
+// edges; the whole frame when any vertex is behind the camera.
+cv::Rect screen_bounds(const std::vector<Vertex>& vertices, const glm::mat4& view_projection, int w, int h) {
+    const cv::Rect frame(0, 0, w, h);
+    glm::vec2 lo(INFINITY), hi(-INFINITY);
+    for (const Vertex& v : vertices) {
+        const glm::vec4 clip = view_projection * glm::vec4(v.position, 1);
+        if (clip.w <= 1e-4f) return frame;
+        const glm::vec2 pixel = (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * glm::vec2(w, h);
+        lo = glm::min(lo, pixel);
+        hi = glm::max(hi, pixel);
+    }
+    if (vertices.empty()) return {};
+    const cv::Point a(int(std::floor(std::max(lo.x, -1.0f))) - 1, int(std::floor(std::max(lo.y, -1.0f))) - 1);
+    const cv::Point b(int(std::ceil(std::min(hi.x, w + 1.0f))) + 1,
+                      int(std::ceil(std::min(hi.y, h + 1.0f))) + 1);
+    return cv::Rect(a, b) & frame;
+}
+
 struct SceneRenderer::Gpu {
     unsigned program = 0;
     int view_projection = -1;
@@ -223,17 +284,16 @@ struct SceneRenderer::Gpu {
     GpuMesh statics;
     GpuMesh dynamics;
     TriangleBatch dynamic_batch;
-    unsigned draw_fbo = 0, draw_color = 0, draw_depth = 0;
-    unsigned resolve_fbo = 0, resolve_color = 0;
+    // The static scene (floor, campus, rooms, waypoints) as last seen, colour
+    // and depth: a fixed camera sees it the same in every frame, so a frame
+    // copies it and draws only what moves, instead of shading the campus again.
+    RenderTarget static_layer;
+    std::optional<glm::mat4> static_view;
+    cv::Mat static_image;  // the static layer resolved, BGR
+    RenderTarget draw;     // multisampled
+    RenderTarget resolve;  // single-sampled, read back
 
-    ~Gpu() {
-        glDeleteProgram(program);
-        glDeleteRenderbuffers(1, &draw_color);
-        glDeleteRenderbuffers(1, &draw_depth);
-        glDeleteRenderbuffers(1, &resolve_color);
-        glDeleteFramebuffers(1, &draw_fbo);
-        glDeleteFramebuffers(1, &resolve_fbo);
-    }
+    ~Gpu() { glDeleteProgram(program); }
 };
 
 SceneRenderer::SceneRenderer(const SceneDescription& scene, const RenderOptions& options)
@@ -257,27 +317,9 @@ SceneRenderer::SceneRenderer(const SceneDescription& scene, const RenderOptions&
     GLint max_samples = 0;
     glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
     const int samples = std::clamp(options.msaa_samples, 0, int(max_samples));
-    glGenFramebuffers(1, &g.draw_fbo);
-    glGenRenderbuffers(1, &g.draw_color);
-    glGenRenderbuffers(1, &g.draw_depth);
-    glBindRenderbuffer(GL_RENDERBUFFER, g.draw_color);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, options.width, options.height);
-    glBindRenderbuffer(GL_RENDERBUFFER, g.draw_depth);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, options.width,
-                                     options.height);
-    glBindFramebuffer(GL_FRAMEBUFFER, g.draw_fbo);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.draw_color);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.draw_depth);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw std::runtime_error("OpenGL: the multisampled framebuffer is incomplete");
-    glGenFramebuffers(1, &g.resolve_fbo);
-    glGenRenderbuffers(1, &g.resolve_color);
-    glBindRenderbuffer(GL_RENDERBUFFER, g.resolve_color);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, options.width, options.height);
-    glBindFramebuffer(GL_FRAMEBUFFER, g.resolve_fbo);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.resolve_color);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw std::runtime_error("OpenGL: the resolve framebuffer is incomplete");
+    g.static_layer.create(options.width, options.height, samples, true, "static layer");
+    g.draw.create(options.width, options.height, samples, true, "multisampled");
+    g.resolve.create(options.width, options.height, 0, false, "resolve");
 
     TriangleBatch batch;
     const float margin = 2;
@@ -314,6 +356,22 @@ SceneRenderer::SceneRenderer(const SceneDescription& scene, const RenderOptions&
 
 SceneRenderer::~SceneRenderer() = default;
 
+void SceneRenderer::draw_static_layer(const glm::mat4& mirrored_view_projection) {
+    Gpu& g = *gpu_;
+    glBindFramebuffer(GL_FRAMEBUFFER, g.static_layer.fbo);
+    glClearColor(palette::background.r, palette::background.g, palette::background.b, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    // The campus before the grid floor, so the depth test rejects the floor
+    // that the campus's own floor hides before it is shaded.
+    glUniform1i(g.grid, 0);
+    g.statics.draw();
+    glUniform1i(g.grid, 1);
+    g.floor.draw();
+    g.static_view = mirrored_view_projection;
+    g.static_image.create(options_.height, options_.width, CV_8UC3);
+    read_back(g.static_layer, g.resolve, {0, 0, options_.width, options_.height}, g.static_image);
+}
+
 cv::Mat SceneRenderer::render(const FrameState& frame, const Camera& camera) {
     Gpu& g = *gpu_;
     const int w = options_.width, h = options_.height;
@@ -349,31 +407,33 @@ cv::Mat SceneRenderer::render(const FrameState& frame, const Camera& camera) {
     add_robot(batch, frame, std::max(kBodyRadius + 0.26f, min_halo));
     g.dynamics.upload(batch.vertices());
 
-    glBindFramebuffer(GL_FRAMEBUFFER, g.draw_fbo);
-    glViewport(0, 0, w, h);
-    glClearColor(palette::background.r, palette::background.g, palette::background.b, 1);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glUseProgram(g.program);
     // Drawn upside down, so that GL's bottom-up rows read back as the image's
     // top-down ones with no flip pass; the mirror turns the winding round.
     const glm::mat4 mirrored = glm::scale(glm::mat4(1), glm::vec3(1, -1, 1)) * view_projection;
+    glViewport(0, 0, w, h);
     glFrontFace(GL_CW);
+    glUseProgram(g.program);
     glUniformMatrix4fv(g.view_projection, 1, GL_FALSE, glm::value_ptr(mirrored));
-    // Near to far, so the depth test rejects what is hidden before it is shaded:
-    // the campus's own floor hides most of the grid floor beneath it.
-    glUniform1i(g.grid, 0);
-    g.dynamics.draw();
-    g.statics.draw();
-    glUniform1i(g.grid, 1);
-    g.floor.draw();
+    if (g.static_view != mirrored) draw_static_layer(mirrored);
 
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, g.draw_fbo);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g.resolve_fbo);
-    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, g.resolve_fbo);
-    cv::Mat image(h, w, CV_8UC3);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, w, h, GL_BGR, GL_UNSIGNED_BYTE, image.data);
+    // Only the pixels that what moves may touch are drawn, resolved and read
+    // back; the rest of the frame is the static layer's, resolved once.
+    const cv::Rect dirty = screen_bounds(batch.vertices(), mirrored, w, h);
+    cv::Mat image = g.static_image.clone();
+    if (!dirty.empty()) {
+        for (const auto& [from, to] :
+             {std::pair{g.static_layer.color, g.draw.color}, std::pair{g.static_layer.depth, g.draw.depth}})
+            glCopyImageSubData(from, GL_RENDERBUFFER, 0, dirty.x, dirty.y, 0, to, GL_RENDERBUFFER, 0, dirty.x,
+                               dirty.y, 0, dirty.width, dirty.height, 1);
+        glBindFramebuffer(GL_FRAMEBUFFER, g.draw.fbo);
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(dirty.x, dirty.y, dirty.width, dirty.height);
+        glUniform1i(g.grid, 0);
+        g.dynamics.draw();
+        glDisable(GL_SCISSOR_TEST);
+        cv::Mat region = image(dirty);
+        read_back(g.draw, g.resolve, dirty, region);
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (const GLenum error = glGetError(); error != GL_NO_ERROR)
         throw std::runtime_error("OpenGL error " + std::to_string(error) + " while rendering a frame");

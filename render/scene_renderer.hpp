@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
 #include <opencv2/core.hpp>
 
 #include "render/camera.hpp"
@@ -38,6 +39,9 @@ public:
 
 private:
     struct Gpu;
+    // Draws the static scene into its layer; expects the program in use with
+    // `mirrored_view_projection` set.
+    void draw_static_layer(const glm::mat4& mirrored_view_projection);
     void draw_labels(cv::Mat& image, const FrameState& frame, const View& view) const;
 
     SceneDescription scene_;

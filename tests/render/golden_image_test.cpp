@@ -62,13 +62,27 @@ protected:
     DemoTour tour_{scene_};
 };
 
-// The recorder's default: 640x480, no MSAA, overview with the HUD.
+// The recorder's default: 640x480, 4x MSAA, overview with the HUD.
 TEST_F(GoldenImage, OverviewWithHud) {
     SceneRenderer renderer(scene_, RecorderOptions().render);
     const double t = 14;
     cv::Mat image = renderer.render(tour_.frame(t), Camera(scene_, "overview", hud_insets()));
     draw_hud(image, t, tour_.hud(t, 4));
     expect_matches_golden(image, "overview_hud_t14.png");
+}
+
+// A frame draws only what moves over the static layer it keeps from the
+// frames before: it must come out as if it were the renderer's first,
+// whatever those frames showed and from whichever camera. (That the first
+// frame is right, the goldens say.)
+TEST_F(GoldenImage, AFrameIsAsIfItWereTheFirst) {
+    SceneRenderer fresh(scene_, {480, 360, 4}), used(scene_, {480, 360, 4});
+    const Camera overview(scene_, "overview"), follow(scene_, "follow");
+    for (const double t : {3.0, 14.0}) used.render(tour_.frame(t), overview);
+    used.render(tour_.frame(21), follow);
+    used.render(tour_.frame(5), overview);
+    const cv::Mat expected = fresh.render(tour_.frame(11.2), overview);
+    EXPECT_EQ(cv::norm(used.render(tour_.frame(11.2), overview), expected, cv::NORM_INF), 0);
 }
 
 TEST_F(GoldenImage, FollowCamera) {
