@@ -25,11 +25,9 @@
 namespace plansim::render {
 
 struct RecorderOptions {
-    // Frame size and antialiasing. No MSAA by default: on llvmpipe 4x MSAA more
-    // than doubles a frame's CPU time (its resolve alone is ~2.7 ms at 640x480)
-    // and keeps a 2-core machine under 60 frames/s; the grid is antialiased in
-    // the shader and labels and HUD by OpenCV either way. Set 4 for nicer edges.
-    RenderOptions render{640, 480, 0};
+    // Frame size and antialiasing: 4x MSAA, which costs little as a frame
+    // resolves only the pixels of what moves (SceneRenderer); 0 for none.
+    RenderOptions render{640, 480, 4};
     std::string camera = "overview";  // overview, follow, or a camera of the world
     bool hud = true;
     double fps = 10;              // video frames per second

@@ -110,7 +110,7 @@ async function fillForWorld(form, body, worldName) {
       field('video', 'render.video', el('input', { name: 'video', type: 'checkbox' })),
       field('size', 'render.width', el('select', { name: 'size' },
         ['640x480', '1280x720'].map((size) => el('option', { value: size }, size.replace('x', ' × '))))),
-      field('antialiasing (slower)', 'render.antialiasing', el('input', { name: 'antialiasing', type: 'checkbox' })),
+      field('antialiasing', 'render.antialiasing', el('input', { name: 'antialiasing', type: 'checkbox', checked: true })),
       field('snapshot every (s, 0 none)', 'render.snapshot_every_s',
         el('input', { name: 'snapshot_every_s', type: 'number', step: 'any', value: 0 }))),
     field('seed', 'seed', el('input', { name: 'seed', type: 'number', placeholder: '1' })),

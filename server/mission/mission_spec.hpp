@@ -54,7 +54,7 @@ struct RenderSpec {
     int width = 640, height = 480;
     // 4x MSAA. Off by default: on llvmpipe it doubles what a mission with a
     // video takes (docs/benchmarks.md, "Render pipeline").
-    bool antialiasing = false;
+    bool antialiasing = true;
     double fps = 10, playback_speed = 4;
     std::string camera = "overview";
     double snapshot_every_s = 0;  // 0: no periodic snapshots

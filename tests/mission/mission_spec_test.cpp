@@ -36,7 +36,7 @@ TEST(MissionSpec, ReadsEveryField) {
       "dispatch": {"overrun_fraction": 0.25, "stall_s": 4},
       "faults": [{"at": 40.0, "type": "block_path", "from": "wp2", "to": "wp3"},
                  {"id": "loud", "at": 0, "type": "noise", "waypoint": "wp3", "snr_db": -5}],
-      "render": {"video": true, "width": 320, "height": 240, "antialiasing": true, "fps": 5,
+      "render": {"video": true, "width": 320, "height": 240, "antialiasing": false, "fps": 5,
                  "playback_speed": 8, "camera": "lobby", "snapshot_every_s": 10},
       "seed": 7})json");
     const MissionSpec spec = parse_mission_spec(body);
@@ -58,8 +58,8 @@ TEST(MissionSpec, ReadsEveryField) {
     EXPECT_DOUBLE_EQ(spec.faults[1].snr_db, -5);
     EXPECT_EQ(spec.render.video, true);
     EXPECT_EQ(spec.render.camera, "lobby");
-    EXPECT_TRUE(spec.render.antialiasing);
-    EXPECT_FALSE(parse_mission_spec(json::object()).render.antialiasing);
+    EXPECT_FALSE(spec.render.antialiasing);
+    EXPECT_TRUE(parse_mission_spec(json::object()).render.antialiasing);
     EXPECT_EQ(spec.seed, 7u);
     // to_json writes what parse reads.
     const MissionSpec again = parse_mission_spec(to_json(spec));
