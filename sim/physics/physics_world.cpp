@@ -127,12 +127,12 @@ void PhysicsWorld::place_bodies(Pose2 pose) {
 
 void PhysicsWorld::step(double dt) {
     ensure_ode_ready();
+    dRandSetSeed(random_state_);  // this thread's generator, set to this world's draws
     bumper_.clear();
     {
         std::lock_guard lock(ode_lock());
         dSpaceCollide(space_, this, &PhysicsWorld::near_callback);
     }
-    dRandSetSeed(random_state_);  // this thread's generator, set to this world's draws
     dWorldQuickStep(world_, dt);
     dJointGroupEmpty(contacts_);
     random_state_ = dRandGetSeed();
