@@ -36,22 +36,30 @@ munged --force --key-file="$tmp/munge-key/munge.key" --socket="$tmp/munge-run/mu
   --pid-file="$tmp/munge-run/munged.pid" --log-file="$tmp/munged.log" --seed-file="$tmp/munge-key/seed" \
   || fail "munged did not start"
 
-# A port nothing listens on (bash alone: a bare Debian has no python3).
+# A port no socket uses, in any state, and not $1 (bash alone: a bare Debian
+# has no python3). Below the kernel's ephemeral range, so that no client
+# connection of a test running beside this one takes it before slurmd binds
+# it (a probe by connect() once passed a port a client held).
 free_port() {
-  local port
+  local first ephemeral port hex
+  read -r ephemeral _ < /proc/sys/net/ipv4/ip_local_port_range
+  first=$(( ephemeral > 12000 ? 10000 : 1024 ))
   while :; do
-    port=$(shuf -i 20000-60999 -n 1)
-    (exec 3<>"/dev/tcp/127.0.0.1/$port") 2>/dev/null || { echo "$port"; return; }
+    port=$(shuf -i "$first-$(( ephemeral - 1 ))" -n 1)
+    [[ $port == "${1:-}" ]] && continue
+    printf -v hex ':%04X ' "$port"
+    grep -qs -- "$hex" /proc/net/tcp /proc/net/tcp6 || { echo "$port"; return; }
   done
 }
 host=$(hostname -s)
+ctld_port=$(free_port)
 cat > "$tmp/slurm.conf" <<CONF
 ClusterName=plansimtest
 SlurmctldHost=$host(127.0.0.1)
 SlurmUser=root
 SlurmdUser=root
-SlurmctldPort=$(free_port)
-SlurmdPort=$(free_port)
+SlurmctldPort=$ctld_port
+SlurmdPort=$(free_port "$ctld_port")
 AuthType=auth/munge
 AuthInfo=socket=$tmp/munge-run/munge.sock
 CredType=cred/munge
