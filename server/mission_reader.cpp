@@ -48,6 +48,7 @@ mission::MissionSpec MissionReader::hear(std::string_view wav, mission::MissionS
     spec.from_text = nlohmann::json{{"heard_from", "audio"},
                                     {"transcript", heard.text},
                                     {"audio_seconds", audio.seconds()},
+                                    {"hearings", heard.hearings},
                                     {"decode_ms", heard.decode_ms}};
     return understand(std::move(spec), world, model);
 }

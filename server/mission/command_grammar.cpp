@@ -76,7 +76,7 @@ private:
 
 // The places as they are said: a numbered room by its number, others with
 // an optional "the" ("the lobby").
-std::vector<std::string> place_phrases(const CommandVocabulary& v, const Without& without) {
+std::vector<std::string> place_phrases(const CommandVocabulary& v) {
     std::vector<std::string> out;
     std::set<std::string> seen;
     for (const Place& p : v.places) {
@@ -84,7 +84,6 @@ std::vector<std::string> place_phrases(const CommandVocabulary& v, const Without
         for (const auto& name : p.names) {
             const std::string s = spoken(name);
             const bool numbered = std::isdigit(static_cast<unsigned char>(name.back()[0]));
-            if (numbered && without.rooms.count(std::stoi(name.back()))) continue;
             if (!s.empty() && seen.insert(s).second) out.push_back(numbered ? s : "[ the ] " + s);
         }
     }
@@ -95,17 +94,15 @@ std::vector<std::string> place_phrases(const CommandVocabulary& v, const Without
 // can hear in noise. Lists have "and" before their last item, a command has
 // at most three clauses, and "every room" takes one exception list or one
 // room first or last.
-CommandGrammar build(const CommandVocabulary& v, const std::function<bool(const std::string&)>& known,
-                     const Without& without) {
+CommandGrammar build(const CommandVocabulary& v, const std::function<bool(const std::string&)>& known) {
     Builder b(known);
-    std::vector<std::string> room_numbers, numbers;
+    std::vector<std::string> room_numbers, numbers;  // numbers: of minutes, plural
     for (const Place& p : v.places)
         if (p.in_problem && p.room_number && *p.room_number >= 1 &&
-            *p.room_number <= speech::max_spoken_number && !without.rooms.count(*p.room_number))
+            *p.room_number <= speech::max_spoken_number)
             room_numbers.push_back(speech::spoken_number(*p.room_number));
-    for (int n = 1; n <= speech::max_spoken_number; ++n)
-        if (!without.minutes.count(n)) numbers.push_back(speech::spoken_number(n));
-    const std::vector<std::string> places = b.keep(place_phrases(v, without));
+    for (int n = 2; n <= speech::max_spoken_number; ++n) numbers.push_back(speech::spoken_number(n));
+    const std::vector<std::string> places = b.keep(place_phrases(v));
     if (places.empty())
         throw std::invalid_argument("world " + v.world + ": no place has a name that can be spoken");
     room_numbers = b.keep(room_numbers);
@@ -121,9 +118,13 @@ CommandGrammar build(const CommandVocabulary& v, const std::function<bool(const 
     if (v.shapes.count(Verb::notify)) {
         g += "<notify> = (" + alternatives(b.keep({"remind", "tell", "notify", "inform", "warn"})) +
              ") <targets> [<message>];\n";
+        // Verb and noun agree with the number: "there are one minute left"
+        // is a reading noise makes of "twelve minutes", never a sentence.
         g += "<message> = " +
-             alternatives(b.keep({"that the exam ends in <minutes>", "that there are <minutes> left",
-                                  "that <minutes> remain", "there are <minutes> left"})) +
+             alternatives(
+                 b.keep({"that the exam ends in <minutes>", "[ that ] there are <number> minutes left",
+                         "[ that ] there is one minute left", "that <number> minutes remain",
+                         "that one minute remains"})) +
              ";\n";
         g += "<minutes> = " + alternatives(b.keep({"<number> minutes", "one minute"})) + ";\n";
         g += "<number> = " + alternatives(numbers) + ";\n";
@@ -163,14 +164,11 @@ CommandGrammar build(const CommandVocabulary& v, const std::function<bool(const 
 
 // Built twice: once to learn which words it would use, once with those the
 // dictionary has.
-CommandGrammar command_grammar(const CommandVocabulary& v, const std::filesystem::path& dictionary,
-                               const Without& without) {
+CommandGrammar command_grammar(const CommandVocabulary& v, const std::filesystem::path& dictionary) {
     std::set<std::string> asked;
-    build(
-        v, [&](const std::string& w) { return asked.insert(w), true; }, without);
+    build(v, [&](const std::string& w) { return asked.insert(w), true; });
     const std::set<std::string> known = speech::dictionary_words(dictionary, {asked.begin(), asked.end()});
-    return build(
-        v, [&](const std::string& w) { return known.count(w) > 0; }, without);
+    return build(v, [&](const std::string& w) { return known.count(w) > 0; });
 }
 
 }  // namespace plansim::mission

@@ -6,7 +6,6 @@
 #pragma once
 
 #include <filesystem>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -19,15 +18,8 @@ struct CommandGrammar {
     std::vector<std::string> words;  // every word it can produce
 };
 
-// Numbers a grammar must not produce: the rival reading of a command
-// (command_listener.hpp) says another number where one was heard.
-struct Without {
-    std::set<int> minutes, rooms;
-};
-
 // dictionary: the recogniser's (RecognizerOptions::dictionary). Throws
 // std::invalid_argument when no place of the world can be spoken.
-CommandGrammar command_grammar(const CommandVocabulary& vocabulary, const std::filesystem::path& dictionary,
-                               const Without& without = {});
+CommandGrammar command_grammar(const CommandVocabulary& vocabulary, const std::filesystem::path& dictionary);
 
 }  // namespace plansim::mission

@@ -1,33 +1,14 @@
 #include "server/mission/command_listener.hpp"
 
-#include <algorithm>
+#include <chrono>
+#include <future>
 #include <vector>
 
 #include "server/mission/mission_text.hpp"
 #include "sim/speech/message.hpp"
-#include "sim/speech/spoken_number.hpp"
 
 namespace plansim::mission {
 namespace {
-
-struct NumberSlot {
-    std::size_t begin, end;  // words [begin, end)
-    int value;
-};
-
-std::vector<NumberSlot> numbers_in(const std::vector<std::string>& words) {
-    std::vector<NumberSlot> out;
-    for (std::size_t i = 0; i < words.size(); ++i) {
-        if (i + 1 < words.size())
-            if (auto n = speech::parse_spoken_number(words[i] + " " + words[i + 1])) {
-                out.push_back({i, i + 2, *n});
-                ++i;
-                continue;
-            }
-        if (auto n = speech::parse_spoken_number(words[i])) out.push_back({i, i + 1, *n});
-    }
-    return out;
-}
 
 std::string joined(const std::vector<std::string>& words, std::size_t begin, std::size_t end) {
     std::string out;
@@ -35,36 +16,67 @@ std::string joined(const std::vector<std::string>& words, std::size_t begin, std
     return out;
 }
 
+// The words of `a` where it departs from `b`, or of `b` where `a` is all in
+// it: what was heard two ways.
+std::string differing_words(const std::string& a, const std::string& b) {
+    const std::vector<std::string> x = speech::words_of(a), y = speech::words_of(b);
+    std::size_t head = 0, tail = 0;
+    while (head < x.size() && head < y.size() && x[head] == y[head]) ++head;
+    while (tail < x.size() - head && tail < y.size() - head &&
+           x[x.size() - 1 - tail] == y[y.size() - 1 - tail])
+        ++tail;
+    return head + tail < x.size() ? joined(x, head, x.size() - tail) : joined(y, head, y.size() - tail);
+}
+
+// Two readings give one mission when the goals, their order and the
+// message's minutes are the same ("return to the dock", "go to the dock").
+bool same_mission(const std::string& a, const std::string& b, const CommandVocabulary& vocabulary) {
+    if (a == b) return true;
+    try {
+        const UnderstoodMission x = understand_text(a, vocabulary), y = understand_text(b, vocabulary);
+        return x.goals == y.goals && x.order == y.order && x.minutes == y.minutes;
+    } catch (const TextError&) {
+        return false;  // a reading the text reader refuses is no mission to agree on
+    }
+}
+
 }  // namespace
 
 CommandListener::CommandListener(const CommandVocabulary& vocabulary, speech::RecognizerOptions options)
-    : vocabulary_(vocabulary),
-      dictionary_(options.dictionary),
-      grammar_(command_grammar(vocabulary, options.dictionary)),
-      recognizer_(grammar_.jsgf, grammar_.words, std::move(options)) {}
+    : vocabulary_(vocabulary), grammar_(command_grammar(vocabulary, options.dictionary)) {
+    // Wider than pocketsphinx's defaults: under a grammar this strict, 10 dB
+    // of noise pruned the only path through some commands, and nothing was
+    // heard (1 in 15 at 10 dB); it costs about 40 % more decoding time.
+    options.beam = 1e-70;
+    options.word_beam = 1e-50;
+    for (std::size_t i = 0; i < warps.size(); ++i) {
+        options.frequency_warp = warps[i];
+        recognizers_[i] = std::make_unique<speech::Recognizer>(grammar_.jsgf, grammar_.words, options);
+    }
+}
 
 HeardCommand CommandListener::hear(const speech::Audio& audio) {
-    const speech::Transcript best = recognizer_.recognize(audio);
-    HeardCommand out{best.text, std::nullopt, best.decode_ms};
-    if (best.text.empty())
-        throw TextError("", "nothing was heard that is a command: speak it again, or type it");
-    const std::vector<std::string> words = speech::words_of(best.text);
-    // The best reading that says none of the numbers heard: under a grammar
-    // of the same shape, so its score compares with the reading heard.
-    for (const NumberSlot& slot : numbers_in(words)) {
-        Without other;
-        const bool minutes = slot.end < words.size() && words[slot.end].rfind("minute", 0) == 0;
-        (minutes ? other.minutes : other.rooms).insert(slot.value);
-        const CommandGrammar without = command_grammar(vocabulary_, dictionary_, other);
-        const speech::Transcript rival = recognizer_.recognize(audio, without.jsgf);
-        out.decode_ms += rival.decode_ms;
-        if (rival.text.empty()) continue;  // nothing else fits the audio at all
-        const int margin = best.score - rival.score;
-        out.weakest_margin = std::min(out.weakest_margin.value_or(margin), margin);
-        if (margin < min_margin)
-            throw TextError(joined(words, slot.begin, slot.end),
-                            "heard, but not surely: say it again, or type it", {}, {best.text, rival.text});
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<std::future<speech::Transcript>> others;
+    for (std::size_t i = 1; i < warps.size(); ++i)
+        others.push_back(
+            std::async(std::launch::async, [&, i] { return recognizers_[i]->recognize(audio); }));
+    std::vector<std::string> readings = {recognizers_[0]->recognize(audio).text};
+    for (auto& f : others) readings.push_back(f.get().text);
+
+    HeardCommand out;
+    for (const std::string& r : readings) {
+        if (r.empty()) continue;
+        if (out.text.empty()) out.text = r;
+        if (!same_mission(out.text, r, vocabulary_))
+            throw TextError(differing_words(out.text, r), "heard two ways: say it again, or type it", {},
+                            {out.text, r});
+        ++out.hearings;
     }
+    if (out.text.empty())
+        throw TextError("", "nothing was heard that is a command: speak it again, or type it");
+    out.decode_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return out;
 }
 

@@ -22,7 +22,8 @@ void require_file(const std::filesystem::path& path, const char* what) {
 
 // What ps_set_jsgf_string does, without its leak: this pocketsphinx never
 // frees the parsed grammar.
-bool set_grammar(ps_decoder_t* decoder, const std::string& jsgf_text, const char* search) {
+bool set_grammar(ps_decoder_t* decoder, const std::string& jsgf_text) {
+    constexpr const char* search = "grammar";  // a decoder has one
     jsgf_t* jsgf = jsgf_parse_string(jsgf_text.c_str(), nullptr);
     if (jsgf == nullptr) return false;
     jsgf_rule_t* rule = jsgf_get_public_rule(jsgf);
@@ -35,9 +36,6 @@ bool set_grammar(ps_decoder_t* decoder, const std::string& jsgf_text, const char
     fsg_model_free(fsg);  // the search holds its own reference
     return ok;
 }
-
-constexpr const char* kMain = "message";
-constexpr const char* kCheck = "check";
 
 }  // namespace
 
@@ -75,11 +73,18 @@ Recognizer::Recognizer(const std::string& jsgf, const std::vector<std::string>& 
     if (config == nullptr)
         throw std::runtime_error("recognizer: pocketsphinx rejected its configuration; see " +
                                  options_.log_file.string());
+    cmd_ln_set_float_r(config, "-beam", options_.beam);
+    cmd_ln_set_float_r(config, "-pbeam", options_.beam);
+    cmd_ln_set_float_r(config, "-wbeam", options_.word_beam);
+    if (options_.frequency_warp != 1.0) {
+        cmd_ln_set_str_r(config, "-warp_type", "inverse_linear");
+        cmd_ln_set_str_r(config, "-warp_params", std::to_string(options_.frequency_warp).c_str());
+    }
     decoder_ = ps_init(config);
     cmd_ln_free_r(config);  // the decoder holds its own reference
     if (decoder_ == nullptr)
         throw std::runtime_error("recognizer: pocketsphinx did not start; see " + options_.log_file.string());
-    if (!set_grammar(decoder_, jsgf, kMain)) {
+    if (!set_grammar(decoder_, jsgf)) {
         ps_free(decoder_);
         throw std::runtime_error("recognizer: pocketsphinx rejected the grammar; see " +
                                  options_.log_file.string());
@@ -90,26 +95,6 @@ Recognizer::~Recognizer() { ps_free(decoder_); }
 
 Transcript Recognizer::recognize(const Audio& audio) {
     std::lock_guard guard(lock_);
-    return decode(audio);
-}
-
-Transcript Recognizer::recognize(const Audio& audio, const std::string& jsgf) {
-    std::lock_guard guard(lock_);
-    if (!set_grammar(decoder_, jsgf, kCheck))
-        throw std::invalid_argument("recognizer: pocketsphinx rejected the grammar; see " +
-                                    options_.log_file.string());
-    Transcript t;
-    try {
-        t = decode(audio);
-    } catch (...) {
-        ps_set_search(decoder_, kMain);
-        throw;
-    }
-    ps_set_search(decoder_, kMain);
-    return t;
-}
-
-Transcript Recognizer::decode(const Audio& audio) {
     if (audio.sample_rate != sample_rate)
         throw std::invalid_argument("recognizer: audio at " + std::to_string(audio.sample_rate) +
                                     " Hz, needs " + std::to_string(sample_rate) + " Hz");

@@ -41,6 +41,14 @@ struct RecognizerOptions {
     std::filesystem::path dictionary = "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict";
     // pocketsphinx's log; empty: a per-process file in the temporary directory.
     std::filesystem::path log_file;
+    // Vocal tract length normalisation: the filter bank's frequency axis
+    // scaled by this factor (pocketsphinx's inverse_linear warp); 1 leaves
+    // the features as the model was trained on. A voice heard the same at
+    // several warps is heard surely (command_listener.hpp).
+    double frequency_warp = 1.0;
+    // pocketsphinx's pruning: paths (-beam, -pbeam) and word exits (-wbeam)
+    // this far below the frame's best are dropped; the defaults are its own.
+    double beam = 1e-48, word_beam = 7e-29;
 };
 
 // Those of `wanted` that a pocketsphinx dictionary has (alternative
@@ -65,17 +73,10 @@ public:
     // audio must be 16 kHz mono. Throws std::invalid_argument otherwise and
     // std::runtime_error when the decoder fails.
     Transcript recognize(const Audio& audio);
-    // The same audio heard with another grammar, e.g. one reading's
-    // alternatives, to weigh it against them (path scores of one audio are
-    // comparable); the recogniser's own grammar stays. Throws
-    // std::invalid_argument when pocketsphinx rejects the grammar.
-    Transcript recognize(const Audio& audio, const std::string& jsgf);
 
     const std::filesystem::path& log_file() const { return options_.log_file; }
 
 private:
-    Transcript decode(const Audio& audio);  // lock_ held
-
     RecognizerOptions options_;
     ps_decoder_s* decoder_ = nullptr;
     std::mutex lock_;

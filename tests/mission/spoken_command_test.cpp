@@ -1,8 +1,8 @@
 // Missions said aloud: commands synthesised by espeak-ng in three voices,
 // played into a room at 10 and 20 dB SNR, heard by pocketsphinx with the
-// campus's command grammar, and read as text. A heard command must give the
-// same mission as the typed one, or be refused: never a different room or
-// number than was said.
+// campus's command grammar at three vocal tract warps, and read as text. A
+// heard command must give the same mission as the typed one, or be refused:
+// never a different room or number than was said.
 #include <gtest/gtest.h>
 
 #include "planning/pddl/model.hpp"
@@ -37,6 +37,19 @@ const std::vector<std::string> commands = {
     "inform room four that twenty five minutes remain",
     "notify room two and then return to the dock",
     "visit rooms two and four in that order",
+    // Written after the warps were chosen on the ten above, and kept apart in
+    // the figures (docs/mission-text.md); the wider beams and the number
+    // agreement in the grammar came from their failures.
+    "please go to the dock",
+    "warn room three that five minutes remain",
+    "inspect rooms one and five",
+    "visit every room except room two",
+    "notify all rooms room one last",
+    "kenny please tell room five there are thirty minutes left",
+    "head to the lobby then return to the dock",
+    "remind exam room one that the exam ends in forty minutes",
+    "check on rooms three and four in that order",
+    "tell every room that there are twelve minutes left and then go to the dock",
 };
 
 // One voice at 10 and 20 dB: how many commands gave the typed mission. A
@@ -61,6 +74,11 @@ int heard_as_typed(const std::string& voice) {
                                       << "\", heard \"" << heard.text << "\"";
                 same += as_typed;
             } catch (const TextError& e) {
+                // Heard two ways: the words they differ in, and both readings.
+                if (!e.readings().empty()) {
+                    EXPECT_EQ(e.readings().size(), 2u);
+                    EXPECT_FALSE(e.phrase().empty()) << e.what();
+                }
                 std::cout << voice << " at " << snr << " dB: said \"" << commands[i]
                           << "\", refused: " << e.what() << "\n";
             }
@@ -70,11 +88,9 @@ int heard_as_typed(const std::string& voice) {
     return same;
 }
 
-// The issue asks 95 %; this set reaches 52 of 60 (87 %) over the three
-// voices with no wrong mission: the margin that refuses the wrong readings
-// also refuses some right ones. The bar below is what is reached, so that a
-// regression shows.
-constexpr int kAtLeast = 16;  // of 20 per voice
+// The issue asks 95 % over the three voices. The bar below is a little under
+// what each voice reaches (docs/mission-text.md), so that a regression shows.
+constexpr int kAtLeast = 35;  // of 40 per voice
 
 TEST(SpokenCommand, AmericanVoiceHeardAsTypedOrRefused) { EXPECT_GE(heard_as_typed("en-us"), kAtLeast); }
 TEST(SpokenCommand, BritishVoiceHeardAsTypedOrRefused) { EXPECT_GE(heard_as_typed("en-gb-x-rp"), kAtLeast); }
