@@ -324,8 +324,15 @@ bool RelaxedPlanHeuristic::apply_numeric(const RelaxedAction& a, int action) {
         Interval& x = values_[e->var];
         const Interval v = range(e->value);
         const Interval before = x;
+        // An undefined fluent (NaN) takes its first defined value from an
+        // assign (settlers' carts: space-in is assigned when one is built);
+        // any other update of it is an error in the plan, so it stays undefined.
+        const bool undefined = std::isnan(x.lo);
+        if (undefined && (e->op != pddl::AssignOp::Assign || std::isnan(v.lo) || std::isnan(v.hi))) continue;
         switch (e->op) {
-            case pddl::AssignOp::Assign: x = {std::min(x.lo, v.lo), std::max(x.hi, v.hi)}; break;
+            case pddl::AssignOp::Assign:
+                x = undefined ? v : Interval{std::min(x.lo, v.lo), std::max(x.hi, v.hi)};
+                break;
             case pddl::AssignOp::Increase:
                 if (v.hi > 0) x.hi = kInf;
                 if (v.lo < 0) x.lo = -kInf;
@@ -337,9 +344,9 @@ bool RelaxedPlanHeuristic::apply_numeric(const RelaxedAction& a, int action) {
             case pddl::AssignOp::ScaleUp:
             case pddl::AssignOp::ScaleDown: x = {-kInf, kInf}; break;
         }
-        if (x.hi > before.hi && raise_achiever_[e->var] < 0) raise_achiever_[e->var] = action;
-        if (x.lo < before.lo && lower_achiever_[e->var] < 0) lower_achiever_[e->var] = action;
-        widened |= x.hi > before.hi || x.lo < before.lo;
+        if ((undefined || x.hi > before.hi) && raise_achiever_[e->var] < 0) raise_achiever_[e->var] = action;
+        if ((undefined || x.lo < before.lo) && lower_achiever_[e->var] < 0) lower_achiever_[e->var] = action;
+        widened |= undefined || x.hi > before.hi || x.lo < before.lo;
     }
     return widened;
 }

@@ -493,6 +493,38 @@ TEST(PlannerNumeric, ConditionsAndIncreaseDecreaseAssign) {
     EXPECT_DOUBLE_EQ(value_of(s, "(legs)"), 3.0);
 }
 
+// A fluent undefined in the initial state and first assigned by an action
+// (IPC settlers: a cart's space-in is assigned when the cart is built). The
+// relaxation once kept it undefined through the assign and proved the goal
+// unreachable.
+TEST(PlannerNumeric, AFluentAssignedBeforeItIsReadIsReachable) {
+    const Model m = parse(R"(
+(define (domain carts)
+  (:requirements :typing :fluents)
+  (:types cart)
+  (:predicates (potential ?c - cart) (built ?c - cart) (loaded))
+  (:functions (space-in ?c - cart))
+  (:action build
+    :parameters (?c - cart)
+    :precondition (potential ?c)
+    :effect (and (not (potential ?c)) (built ?c) (assign (space-in ?c) 1)))
+  (:action load
+    :parameters (?c - cart)
+    :precondition (and (built ?c) (> (space-in ?c) 0))
+    :effect (and (loaded) (decrease (space-in ?c) 1))))
+)",
+                          R"(
+(define (problem one) (:domain carts)
+  (:objects c1 - cart)
+  (:init (potential c1))
+  (:goal (loaded)))
+)");
+    const Solution s = solve_valid(m);
+    ASSERT_TRUE(s.ok);
+    EXPECT_LT(only(s.plan(), "(build c1)").time, only(s.plan(), "(load c1)").time);
+    EXPECT_DOUBLE_EQ(value_of(s, "(space-in c1)"), 0.0);
+}
+
 // Durations are distance over speed, both static fluents.
 TEST(PlannerNumeric, DurationsFromFluents) {
     const Model m = parse(R"(
