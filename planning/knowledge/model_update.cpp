@@ -228,6 +228,7 @@ private:
     void add_instance(const pddl::TypedName& inst);
     void remove_instance(const Name& name);
     void drop_mentions(const Name& name);
+    void drop_constraints_on(const Name& name);
     void add_fact(const Atom& f);
     void remove_fact(const Atom& f);
     void set_fluent(const Atom& head, pddl::AssignOp op, double value);
@@ -335,6 +336,20 @@ void Mutator::drop_mentions(const Name& name) {
         if (mentions(t.atom, name)) timed.push_back(t);
     for (const auto& t : timed) remove_timed(t);
     if (model_.metric && mentions(model_.metric->expression, name)) remove_metric();
+    drop_constraints_on(name);
+}
+
+// A constraint on a removed object goes with it, as its goals do: each
+// conjunct of :constraints that names it (the whole, when it is not a
+// conjunction).
+void Mutator::drop_constraints_on(const Name& name) {
+    Condition& c = model_.constraints;
+    if (!mentions(c, name)) return;
+    if (c.kind != Condition::Kind::And) {
+        c = {};
+        return;
+    }
+    std::erase_if(c.children, [&](const Condition& x) { return mentions(x, name); });
 }
 
 void Mutator::reindex() {

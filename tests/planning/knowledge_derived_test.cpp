@@ -85,5 +85,24 @@ TEST(KnowledgeSoftGoals, TheProblemKeepsItsConstraints) {
     EXPECT_EQ(pddl::to_pddl(kb.problem().constraints), "(always (reachable r1 r2))");
 }
 
+// Removing an object removes the constraints that name it, as it removes its
+// goals: the problem generated next must parse.
+TEST(KnowledgeSoftGoals, RemovingAnObjectRemovesTheConstraintsThatNameIt) {
+    pddl::Domain d = pddl::parse_domain(kGraph, "graph.pddl");
+    const pddl::Problem p = pddl::parse_problem(R"(
+(define (problem rooms) (:domain graph) (:objects r1 r2 r3)
+  (:init (door r1 r2) (door r2 r3))
+  (:goal (notified r1))
+  (:constraints (and (always (reachable r1 r2)) (sometime (notified r3)))))
+)",
+                                                "rooms.pddl", d);
+    KnowledgeBase kb(d, p);
+    kb.remove_instance("r3");
+    EXPECT_EQ(pddl::to_pddl(kb.problem().constraints), "(and (always (reachable r1 r2)))");
+    EXPECT_NO_THROW(pddl::parse_problem(pddl::to_pddl(kb.problem()), "generated.pddl", d));
+    kb.remove_instance("r2");
+    EXPECT_EQ(pddl::to_pddl(kb.problem().constraints), "(and)");
+}
+
 }  // namespace
 }  // namespace plansim::knowledge
