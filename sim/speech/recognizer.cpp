@@ -3,6 +3,7 @@
 #include <pocketsphinx.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <set>
@@ -37,19 +38,51 @@ bool set_grammar(ps_decoder_t* decoder, const std::string& jsgf_text) {
     return ok;
 }
 
-}  // namespace
-
-std::set<std::string> dictionary_words(const std::filesystem::path& dict,
-                                       const std::vector<std::string>& wanted) {
+// The dictionary's entries for `wanted` (alternative pronunciations, "two(2)",
+// folded in): the words found and their lines.
+std::pair<std::set<std::string>, std::string> dictionary_entries(const std::filesystem::path& dict,
+                                                                 const std::vector<std::string>& wanted) {
     const std::set<std::string> want(wanted.begin(), wanted.end());
-    std::set<std::string> found;
+    std::pair<std::set<std::string>, std::string> out;
     std::ifstream in(dict);
     std::string line;
     while (std::getline(in, line)) {
         std::string word = line.substr(0, line.find_first_of(" \t("));
-        if (want.count(word)) found.insert(std::move(word));
+        if (!want.count(word)) continue;
+        out.first.insert(std::move(word));
+        out.second += line + "\n";
     }
-    return found;
+    return out;
+}
+
+// A dictionary of just the grammar's words, for the decoder to load: all of
+// cmudict's 135,000 took 0.26 s and 22 MB of each decoder, and a mission
+// starts one for its notifications. Removed once the decoder has read it.
+class DictionaryExcerpt {
+public:
+    explicit DictionaryExcerpt(const std::string& entries) {
+        static std::atomic<int> count{0};
+        path_ = std::filesystem::temp_directory_path() /
+                ("plansim-dictionary-" + std::to_string(getpid()) + "-" + std::to_string(count++) + ".dict");
+        std::ofstream out(path_);
+        if (!(out << entries).flush())
+            throw std::runtime_error("recognizer: cannot write the dictionary excerpt " + path_.string());
+    }
+    ~DictionaryExcerpt() {
+        std::error_code ignored;
+        std::filesystem::remove(path_, ignored);
+    }
+    const std::filesystem::path& path() const { return path_; }
+
+private:
+    std::filesystem::path path_;
+};
+
+}  // namespace
+
+std::set<std::string> dictionary_words(const std::filesystem::path& dict,
+                                       const std::vector<std::string>& wanted) {
+    return dictionary_entries(dict, wanted).first;
 }
 
 Recognizer::Recognizer(const std::string& jsgf, const std::vector<std::string>& words,
@@ -57,7 +90,7 @@ Recognizer::Recognizer(const std::string& jsgf, const std::vector<std::string>& 
     : options_(std::move(options)) {
     require_file(options_.acoustic_model / "mdef", "acoustic model");
     require_file(options_.dictionary, "dictionary");
-    const auto known = dictionary_words(options_.dictionary, words);
+    const auto [known, entries] = dictionary_entries(options_.dictionary, words);
     for (const std::string& w : words)
         if (!known.count(w))
             throw std::runtime_error("recognizer: the word '" + w + "' is not in the dictionary " +
@@ -67,8 +100,9 @@ Recognizer::Recognizer(const std::string& jsgf, const std::vector<std::string>& 
         options_.log_file = std::filesystem::temp_directory_path() /
                             ("plansim-pocketsphinx-" + std::to_string(getpid()) + ".log");
 
+    const DictionaryExcerpt dictionary(entries);
     cmd_ln_t* config = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", options_.acoustic_model.c_str(), "-dict",
-                                   options_.dictionary.c_str(), "-logfn", options_.log_file.c_str(),
+                                   dictionary.path().c_str(), "-logfn", options_.log_file.c_str(),
                                    "-samprate", "16000", nullptr);
     if (config == nullptr)
         throw std::runtime_error("recognizer: pocketsphinx rejected its configuration; see " +
