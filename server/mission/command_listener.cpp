@@ -46,7 +46,8 @@ CommandListener::CommandListener(const CommandVocabulary& vocabulary, speech::Re
     : vocabulary_(vocabulary), grammar_(command_grammar(vocabulary, options.dictionary)) {
     // Wider than pocketsphinx's defaults: under a grammar this strict, 10 dB
     // of noise pruned the only path through some commands, and nothing was
-    // heard (1 in 15 at 10 dB); it costs about 40 % more decoding time.
+    // heard (8 of 120 test hearings, all at 10 dB); it costs about 40 % more
+    // decoding time.
     options.beam = 1e-70;
     options.word_beam = 1e-50;
     for (std::size_t i = 0; i < warps.size(); ++i) {
