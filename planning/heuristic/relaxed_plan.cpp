@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <utility>
 
 namespace plansim::heuristic {
 
@@ -23,6 +24,49 @@ int til_of(int achiever) { return -2 - achiever; }
 
 double product(double a, double b) { return (a == 0.0 || b == 0.0) ? 0.0 : a * b; }
 
+// The variables whose values can matter to what is reachable: those a
+// condition or a duration reads, and those an effect on one of them reads.
+// The rest (total-cost, fuel-used) only feed the metric; widening them in
+// every evaluation took over half of it on IPC's action-cost domains.
+std::vector<char> variables_read(const grounding::Task& task) {
+    std::vector<grounding::VarId> read;
+    auto conditions = [&](const grounding::ConditionSet& c) {
+        for (const auto& n : c.numeric) {
+            n.lhs.collect_vars(read);
+            n.rhs.collect_vars(read);
+        }
+    };
+    auto effect_conditions = [&](const grounding::EffectSet& e) {
+        for (const auto& c : e.conditional) conditions(c.condition);
+    };
+    conditions(task.goal);
+    for (const auto& a : task.actions) {
+        for (const auto* c : {&a.at_start, &a.over_all, &a.at_end}) conditions(*c);
+        for (const auto* e : {&a.start_effects, &a.end_effects}) effect_conditions(*e);
+        a.duration.min.collect_vars(read);
+        a.duration.max.collect_vars(read);
+    }
+    std::vector<char> is_read(task.variables.size(), 0);
+    for (auto v : read) is_read[v] = 1;
+    for (bool grew = true; grew;) {
+        grew = false;
+        auto effects = [&](const std::vector<grounding::NumericEffect>& list) {
+            for (const auto& n : list) {
+                if (!is_read[n.var]) continue;
+                read.clear();
+                n.value.collect_vars(read);
+                for (auto v : read) grew |= !std::exchange(is_read[v], 1);
+            }
+        };
+        for (const auto& a : task.actions)
+            for (const auto* e : {&a.start_effects, &a.end_effects}) {
+                effects(e->numeric);
+                for (const auto& c : e->conditional) effects(c.numeric);
+            }
+    }
+    return is_read;
+}
+
 }  // namespace
 
 RelaxedPlanHeuristic::RelaxedPlanHeuristic(const grounding::Task& task)
@@ -33,13 +77,17 @@ RelaxedPlanHeuristic::RelaxedPlanHeuristic(const grounding::Task& task)
 }
 
 void RelaxedPlanHeuristic::build() {
-    auto add_effects = [](const grounding::EffectSet& e, RelaxedAction& r) {
+    variable_read_ = variables_read(task_);
+    auto add_effects = [this](const grounding::EffectSet& e, RelaxedAction& r) {
         r.adds.insert(r.adds.end(), e.adds.begin(), e.adds.end());
-        for (const auto& n : e.numeric) r.numeric_effects.push_back(&n);
-        // Conditional effects count as unconditional: an optimistic relaxation.
+        add_numeric(e.numeric, r);
+        // A conditional effect whose condition is negative only holds in the
+        // relaxation (which ignores negative conditions); add_conditional
+        // takes the others.
         for (const auto& c : e.conditional) {
+            if (!c.condition.positive.empty() || !c.condition.numeric.empty()) continue;
             r.adds.insert(r.adds.end(), c.adds.begin(), c.adds.end());
-            for (const auto& n : c.numeric) r.numeric_effects.push_back(&n);
+            add_numeric(c.numeric, r);
         }
     };
     for (int i = 0; i < actions_; ++i) {
@@ -60,6 +108,7 @@ void RelaxedPlanHeuristic::build() {
         }
         add_effects(a.start_effects, start);
         relaxed_.push_back(std::move(start));
+        add_conditional(a.start_effects, start_of_.back());
         if (!a.durative) continue;
         RelaxedAction end;
         end.snap = {SnapKind::End, i};
@@ -73,6 +122,7 @@ void RelaxedPlanHeuristic::build() {
         end.adds.push_back(ended(i));
         add_effects(a.end_effects, end);
         relaxed_.push_back(std::move(end));
+        add_conditional(a.end_effects, static_cast<int>(relaxed_.size()) - 1);
     }
     const int synthetic = add_long_supports();
     std::vector<std::vector<int>> consumer_lists(facts_ + 2 * actions_ + synthetic);
@@ -83,8 +133,13 @@ void RelaxedPlanHeuristic::build() {
         for (int f : pre) consumer_lists[f].push_back(static_cast<int>(r));
         initial_unmet_.push_back(static_cast<int>(pre.size()));
         if (pre.empty()) unconditional_.push_back(static_cast<int>(r));
-        relaxed_[r].has_numeric = (relaxed_[r].numeric_a && !relaxed_[r].numeric_a->empty()) ||
-                                  (relaxed_[r].numeric_b && !relaxed_[r].numeric_b->empty());
+        std::vector<grounding::VarId> read;
+        for (const auto* e : relaxed_[r].numeric_effects) e->value.collect_vars(read);
+        relaxed_[r].effects_read_variables = !read.empty();
+        const auto lists = relaxed_[r].numeric_lists();
+        relaxed_[r].has_numeric =
+            std::any_of(lists.begin(), lists.end(), [](const auto* list) { return list && !list->empty(); });
+        if (relaxed_[r].owner < 0) relaxed_[r].owner = static_cast<int>(r);
     }
     consumers_ = FlatLists(consumer_lists);
     std::vector<int> achievers(consumer_lists.size(), 0);
@@ -101,6 +156,35 @@ void RelaxedPlanHeuristic::build() {
     std::vector<std::vector<int>> add_lists;
     for (const auto& r : relaxed_) add_lists.push_back(r.adds);
     adds_ = FlatLists(add_lists);
+}
+
+// FF's treatment of a conditional effect: a relaxed action of its own, with
+// the snap's conditions and the effect's, that adds what the effect adds.
+// Counting its adds as the snap's made a truck that drives anywhere carry
+// every parcel there (logistics ADL), and the heuristic lost its way.
+void RelaxedPlanHeuristic::add_conditional(const grounding::EffectSet& e, int owner) {
+    for (const auto& c : e.conditional) {
+        if (c.condition.positive.empty() && c.condition.numeric.empty()) continue;  // see add_effects
+        RelaxedAction r;
+        r.owner = owner;
+        r.snap = relaxed_[owner].snap;
+        r.deletes = relaxed_[owner].deletes;
+        r.preconditions = relaxed_[owner].preconditions;
+        r.preconditions.insert(r.preconditions.end(), c.condition.positive.begin(),
+                               c.condition.positive.end());
+        r.numeric_a = relaxed_[owner].numeric_a;
+        r.numeric_b = relaxed_[owner].numeric_b;
+        r.numeric_c = &c.condition.numeric;
+        r.adds = c.adds;
+        add_numeric(c.numeric, r);
+        relaxed_.push_back(std::move(r));
+    }
+}
+
+void RelaxedPlanHeuristic::add_numeric(const std::vector<grounding::NumericEffect>& effects,
+                                       RelaxedAction& r) {
+    for (const auto& n : effects)
+        if (variable_read_[n.var]) r.numeric_effects.push_back(&n);
 }
 
 namespace {
@@ -205,7 +289,7 @@ bool RelaxedPlanHeuristic::numeric_ok(const NumericCondition& c) const {
 }
 
 bool RelaxedPlanHeuristic::numeric_ok(const RelaxedAction& a) const {
-    for (const auto* list : {a.numeric_a, a.numeric_b})
+    for (const auto* list : a.numeric_lists())
         if (list)
             for (const auto& c : *list)
                 if (!numeric_ok(c)) return false;
@@ -227,6 +311,7 @@ void RelaxedPlanHeuristic::reset(const temporal::TemporalState& s) {
     frontier_.clear();
     next_frontier_.clear();
     waiting_.clear();
+    fired_readers_.clear();
     if (time_aware_) {  // the time-ordered graph's own bookkeeping
         events_.clear();
         pending_time_.assign(n, kInf);
@@ -318,7 +403,11 @@ void RelaxedPlanHeuristic::settle(int fact, int layer, int achiever, double time
     if (is_goal_[fact]) --goals_unreached_;
 }
 
-bool RelaxedPlanHeuristic::apply_numeric(const RelaxedAction& a, int action) {
+// `again`: the action fired before, and a variable its effects read has
+// widened since. A bound it would widen now goes to infinity, as Metric-FF's
+// does after its first layers: x := y + 1, y := x + 1 would otherwise widen
+// both by one forever.
+bool RelaxedPlanHeuristic::apply_numeric(const RelaxedAction& a, int action, bool again) {
     bool widened = false;
     for (const auto* e : a.numeric_effects) {
         Interval& x = values_[e->var];
@@ -332,6 +421,8 @@ bool RelaxedPlanHeuristic::apply_numeric(const RelaxedAction& a, int action) {
         switch (e->op) {
             case pddl::AssignOp::Assign:
                 x = undefined ? v : Interval{std::min(x.lo, v.lo), std::max(x.hi, v.hi)};
+                if (again && !undefined)
+                    x = {x.lo < before.lo ? -kInf : x.lo, x.hi > before.hi ? kInf : x.hi};
                 break;
             case pddl::AssignOp::Increase:
                 if (v.hi > 0) x.hi = kInf;
@@ -349,6 +440,17 @@ bool RelaxedPlanHeuristic::apply_numeric(const RelaxedAction& a, int action) {
         widened |= undefined || x.hi > before.hi || x.lo < before.lo;
     }
     return widened;
+}
+
+// Effects that read variables are applied again while what they read
+// widens: "fill: fuel += rate" fired while rate was 0 must raise fuel once
+// "open valve" has raised rate, whichever fired first. Applying each
+// effect once left fuel at 0, and a reachable goal was a dead end.
+void RelaxedPlanHeuristic::widen_fired() {
+    for (bool grew = true; grew;) {
+        grew = false;
+        for (int r : fired_readers_) grew |= apply_numeric(relaxed_[r], r, true);
+    }
 }
 
 bool RelaxedPlanHeuristic::goal_reached() const {
@@ -375,15 +477,19 @@ bool RelaxedPlanHeuristic::expand() {
             action_layer_[r] = layer_;
             const RelaxedAction& a = relaxed_[r];
             for (int f : adds_.of(r)) reach_fact(f, layer_ + 1, r);
-            if (!a.numeric_effects.empty()) widened |= apply_numeric(a, r);
+            if (a.numeric_effects.empty()) continue;
+            widened |= apply_numeric(a, r);
+            if (a.effects_read_variables) fired_readers_.push_back(r);
         }
         ready.clear();
-        if (widened)
+        if (widened) {
+            widen_fired();
             std::erase_if(waiting_, [&](int r) {
                 if (!numeric_ok(relaxed_[r])) return false;
                 ready.push_back(r);
                 return true;
             });
+        }
         std::swap(frontier_, next_frontier_);
         next_frontier_.clear();
         ++layer_;
@@ -451,7 +557,11 @@ void RelaxedPlanHeuristic::fire(int r) {
         reach_fact(f, action_layer_[r] + 1, r,
                    start + (ends_later ? min_duration_[a.snap.index] : temporal::kEpsilon));
     }
-    if (a.numeric_effects.empty() || !apply_numeric(a, r)) return;
+    if (a.numeric_effects.empty()) return;
+    const bool widened = apply_numeric(a, r);
+    if (a.effects_read_variables) fired_readers_.push_back(r);
+    if (!widened) return;
+    widen_fired();
     std::vector<int> now_ok;
     std::erase_if(waiting_, [&](int w) {
         if (!numeric_ok(relaxed_[w])) return false;
@@ -497,7 +607,11 @@ Evaluation RelaxedPlanHeuristic::extract(const temporal::TemporalState& s) {
             }
             include(a, layer - 1, s);
         }
-    out.value = static_cast<int>(plan_.size());
+    // A snap counts once, however many of its conditional effects serve.
+    out.value = 0;
+    snap_seen_.assign(relaxed_.size(), 0);
+    for (int r : plan_)
+        if (!std::exchange(snap_seen_[relaxed_[r].owner], 1)) ++out.value;
     out.conflicts.assign(out.helpful.size(), 0);
     rank_helpful(out);
     return out;
@@ -507,8 +621,9 @@ void RelaxedPlanHeuristic::rank_helpful(Evaluation& out) {
     needed_by_.assign(consumers_.lists(), 0);
     for (int r : plan_)
         for (int f : relaxed_[r].preconditions) ++needed_by_[f];
+    snap_seen_.assign(relaxed_.size(), 0);
     for (int r : plan_) {
-        if (action_layer_[r] != 0) continue;
+        if (action_layer_[r] != 0 || std::exchange(snap_seen_[relaxed_[r].owner], 1)) continue;
         const RelaxedAction& a = relaxed_[r];
         int conflicts = 0;
         for (int f : *a.deletes) {
@@ -533,7 +648,7 @@ void RelaxedPlanHeuristic::include(int r, int at_most, const temporal::TemporalS
     // before this action happens must be achieved by another.
     for (int f : relaxed_[r].adds) achieved_at_[f] = std::min(achieved_at_[f], layer + 1);
     for (int f : relaxed_[r].preconditions) need_fact(f, layer);
-    for (const auto* list : {relaxed_[r].numeric_a, relaxed_[r].numeric_b})
+    for (const auto* list : relaxed_[r].numeric_lists())
         if (list)
             for (const auto& c : *list) support_numeric(c, s, layer);
 }

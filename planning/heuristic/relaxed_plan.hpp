@@ -1,12 +1,14 @@
 // The FF heuristic over snap actions: a relaxed planning graph in which the
 // start and the end of each durative action are separate actions (an end
 // needs its start), delete effects are ignored and numeric variables grow to
-// intervals (Metric-FF's relaxation, coarsened). Its value is the number of
+// intervals (Metric-FF's relaxation, coarsened); a conditional effect is a
+// relaxed action of its own, as in FF. Its value is the number of
 // snap actions in a relaxed plan; its helpful actions are the snaps of that
 // plan that can be applied now. Actions still running must end in the
 // relaxed plan too, so a state with work in flight is not mistaken for a goal.
 #pragma once
 
+#include <array>
 #include <limits>
 #include <span>
 #include <vector>
@@ -50,9 +52,15 @@ private:
         std::vector<int> adds;
         const std::vector<grounding::NumericCondition>* numeric_a = nullptr;
         const std::vector<grounding::NumericCondition>* numeric_b = nullptr;
+        const std::vector<grounding::NumericCondition>* numeric_c = nullptr;  // a conditional effect's
         std::vector<const grounding::NumericEffect*> numeric_effects;
         const std::vector<grounding::FactId>* deletes = nullptr;
-        bool has_numeric = false;  // any numeric condition
+        bool has_numeric = false;             // any numeric condition
+        bool effects_read_variables = false;  // a numeric effect's value is not a constant
+        int owner = -1;  // the relaxed action of the snap itself (this one, or it is an effect's)
+        std::array<const std::vector<grounding::NumericCondition>*, 3> numeric_lists() const {
+            return {numeric_a, numeric_b, numeric_c};
+        }
     };
     struct Interval {
         double lo = 0.0, hi = 0.0;
@@ -67,6 +75,8 @@ private:
     };
 
     void build();
+    void add_conditional(const grounding::EffectSet& e, int owner);
+    void add_numeric(const std::vector<grounding::NumericEffect>& effects, RelaxedAction& r);
     int add_long_supports();
     void reach_long_support(const LongSupport& support, const temporal::TemporalState& s, int layer);
     void reset(const temporal::TemporalState& s);
@@ -76,7 +86,8 @@ private:
     void reach_fact(int fact, int layer, int achiever, double time = 0.0);
     void settle(int fact, int layer, int achiever, double time);
     void set_available_times(const temporal::TemporalState& s);
-    bool apply_numeric(const RelaxedAction& a, int action);
+    bool apply_numeric(const RelaxedAction& a, int action, bool again = false);
+    void widen_fired();
     bool expand();
     bool expand_by_time();
     void consider(int relaxed_action);
@@ -98,6 +109,7 @@ private:
     std::vector<double> min_duration_;  // action -> a lower bound of its duration
     bool time_aware_ = true;
     std::vector<LongSupport> long_supports_;
+    std::vector<char> variable_read_;  // var -> read by a condition, a duration or such an effect
     // Lists of ints stored back to back: the graph is walked thousands of
     // times per second, and one allocation per list scattered it in memory.
     class FlatLists {
@@ -147,6 +159,7 @@ private:
     std::vector<Interval> values_;
     std::vector<int> raise_achiever_, lower_achiever_;  // var -> action that widened it
     std::vector<int> frontier_, next_frontier_, waiting_;
+    std::vector<int> fired_readers_;  // fired, with effects that read variables
     std::vector<int> goal_facts_;
     std::vector<char> is_goal_;
     int goals_unreached_ = 0;
@@ -156,6 +169,7 @@ private:
     // Per extraction.
     std::vector<std::vector<int>> goals_;  // layer -> facts to achieve there
     std::vector<char> in_plan_;
+    std::vector<char> snap_seen_;   // owner -> its snap counted (or offered) already
     std::vector<int> needed_by_;    // fact -> relaxed-plan actions that need it
     std::vector<int> achieved_at_;  // fact -> earliest layer a chosen action adds it
     std::vector<int> plan_;
