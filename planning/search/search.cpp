@@ -29,6 +29,9 @@ constexpr size_t kPlateauLimit = 50000;
 constexpr int kEagerDestructiveStarts = 1;
 // Hill-climbs of the improvement phase, at most.
 constexpr int kMaxClimbs = 64;
+// Turns the helpful list of the deferred search gets in a row after each new
+// best value (Fast Downward's default boost).
+constexpr int kBoost = 1000;
 
 struct Node {
     TemporalState state;
@@ -42,6 +45,17 @@ struct SearchSpace {
 
 // Why a search stopped before it finished, if it did.
 enum class Stop { None, Timeout, Memory, Cancel };
+
+// Freeing millions of states takes seconds: when the search was stopped,
+// that is left to another thread, so a cancel returns at once.
+struct Release {
+    SearchSpace& space;
+    const Stop& stop;
+    ~Release() {
+        if (stop == Stop::None || space.nodes.size() < 10000) return;
+        std::thread([doomed = std::make_unique<SearchSpace>(std::move(space))] {}).detach();
+    }
+};
 
 // Which hill-climb to run. The defaults are the first plan's climbs; the
 // improvement phase varies the order and the steepness from climb to climb,
@@ -81,7 +95,10 @@ public:
             const Evaluation plain = timed ? evaluate(init) : e;
             if (!(timed && hill_climb(init, plain, first_plan)) && stop_ == Stop::None) {
                 result_.stats.used_best_first = true;
-                best_first(init, plain);
+                if (has_time())
+                    best_first(init, plain);
+                else
+                    lazy_best_first(init, plain);
             }
             heuristic_.set_time_aware(timed);
         }
@@ -260,16 +277,7 @@ private:
         SearchSpace space;
         auto& nodes = space.nodes;
         auto& by_situation = space.by_situation;
-        // Freeing millions of states takes seconds: when the search was
-        // stopped, that is left to another thread, so a cancel returns at once.
-        struct Release {
-            SearchSpace& space;
-            const Stop& stop;
-            ~Release() {
-                if (stop == Stop::None || space.nodes.size() < 10000) return;
-                std::thread([doomed = std::make_unique<SearchSpace>(std::move(space))] {}).detach();
-            }
-        } release{space, stop_};
+        Release release{space, stop_};
         nodes.push_back({init, init_eval.helpful});
         open_all.emplace(init_eval.value, 0.0, 0);
         by_situation[init.situation_hash()].push_back(0);
@@ -308,6 +316,76 @@ private:
         }
     }
 
+    // Greedy best-first search with deferred evaluation, as LAMA searches
+    // classical tasks: a successor waits in the open lists at its parent's
+    // value and is generated and evaluated only when taken out, and the list
+    // of helpful successors is taken first for a while after each new best
+    // value (Fast Downward's boost). Where a state has hundreds of
+    // applicable actions and one evaluation walks tens of thousands, this
+    // evaluates a few states per step instead of all of them. Makespan means
+    // nothing to order by here: the task has no durations.
+    void lazy_best_first(const TemporalState& init, const Evaluation& init_eval) {
+        using Entry = std::tuple<int, size_t, size_t, Snap>;  // parent's h, order, parent node, snap
+        auto later = [](const Entry& a, const Entry& b) {
+            return std::pair(std::get<0>(a), std::get<1>(a)) > std::pair(std::get<0>(b), std::get<1>(b));
+        };
+        using Open = std::priority_queue<Entry, std::vector<Entry>, decltype(later)>;
+        Open open_all(later), open_helpful(later);
+        SearchSpace space;
+        Release release{space, stop_};
+        auto& [nodes, by_situation] = space;
+        size_t order = 0;
+        int best_h = init_eval.value, boost = 0;
+        auto expand = [&](size_t id, int h) {
+            ++result_.stats.expanded;
+            const TemporalState& state = nodes[id].state;
+            std::vector<Snap> helpful = std::move(nodes[id].helpful);
+            for (const auto& r : state.running) helpful.push_back({SnapKind::End, r.action});
+            for (const Snap& snap : applier_.applicable(state)) {
+                ++result_.stats.generated;
+                open_all.emplace(h, order, id, snap);
+                stored_bytes_ += sizeof(Entry);
+                if (std::find(helpful.begin(), helpful.end(), snap) != helpful.end()) {
+                    open_helpful.emplace(h, order, id, snap);
+                    stored_bytes_ += sizeof(Entry);
+                }
+                ++order;
+            }
+        };
+        nodes.push_back({init, init_eval.helpful});
+        by_situation[init.situation_hash()].push_back(0);
+        stored_bytes_ = state_bytes(init);
+        expand(0, init_eval.value);
+        for (size_t turn = 0; !open_all.empty() || !open_helpful.empty(); ++turn) {
+            if (out_of_budget()) return;
+            const bool helpful_turn = boost > 0 || turn % 2;
+            auto& open =
+                (helpful_turn && !open_helpful.empty()) || open_all.empty() ? open_helpful : open_all;
+            const size_t parent = std::get<2>(open.top());
+            const Snap snap = std::get<3>(open.top());
+            open.pop();
+            boost = std::max(0, boost - 1);
+            auto next = applier_.apply(nodes[parent].state, snap);
+            if (!next) continue;
+            if (applier_.is_goal(*next)) {
+                if (record(*next)) return;
+                continue;
+            }
+            if (is_duplicate(*next, nodes, by_situation, false)) continue;
+            Evaluation e = evaluate(*next);
+            if (e.value == kDeadEnd) continue;
+            if (e.value < best_h) {
+                best_h = e.value;
+                boost += kBoost;
+            }
+            const size_t id = nodes.size();
+            stored_bytes_ += state_bytes(*next);
+            by_situation[next->situation_hash()].push_back(id);
+            nodes.push_back({std::move(*next), std::move(e.helpful)});
+            expand(id, e.value);
+        }
+    }
+
     // A state seen before is searched again only when improving plans and
     // when it is reached earlier than before.
     bool is_duplicate(const TemporalState& s, const std::vector<Node>& nodes,
@@ -328,6 +406,11 @@ private:
     }
 
     bool time_metric() const { return !task_.has_metric || task_.metric.uses_total_time; }
+
+    bool has_time() const {
+        return !task_.timed_literals.empty() || std::any_of(task_.actions.begin(), task_.actions.end(),
+                                                            [](const auto& a) { return a.durative; });
+    }
 
     // Half the budget goes to hill-climbing again from the start, each climb
     // in another seeded order and cut where it cannot beat the best plan,

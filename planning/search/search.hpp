@@ -1,6 +1,7 @@
 // Search for a temporal plan over snap actions: enforced hill-climbing with
 // helpful actions first (fast on most domains), then a complete greedy
-// best-first search with duplicate detection when hill-climbing gets stuck;
+// best-first search with duplicate detection when hill-climbing gets stuck
+// (deferred evaluation, as LAMA's, where the task has no time in it);
 // after the first plan, the remaining budget goes to plans of shorter
 // makespan (or better metric), found by best-first search bounded by the
 // best plan so far.
