@@ -333,7 +333,8 @@ private:
         Open open_all(later), open_helpful(later);
         SearchSpace space;
         Release release{space, stop_};
-        auto& [nodes, by_situation] = space;
+        auto& nodes = space.nodes;
+        auto& by_situation = space.by_situation;
         size_t order = 0;
         int best_h = init_eval.value, boost = 0;
         auto expand = [&](size_t id, int h) {
