@@ -24,6 +24,13 @@ int til_of(int achiever) { return -2 - achiever; }
 
 double product(double a, double b) { return (a == 0.0 || b == 0.0) ? 0.0 : a * b; }
 
+// A conditional effect gets a relaxed action of its own (add_conditional)
+// unless its condition is negative only, which the relaxation ignores: then
+// it holds whenever its snap happens.
+bool has_own_action(const grounding::ConditionalEffect& c) {
+    return !c.condition.positive.empty() || !c.condition.numeric.empty();
+}
+
 // The variables whose values can matter to what is reachable: those a
 // condition or a duration reads, and those an effect on one of them reads.
 // The rest (total-cost, fuel-used) only feed the metric; widening them in
@@ -81,11 +88,8 @@ void RelaxedPlanHeuristic::build() {
     auto add_effects = [this](const grounding::EffectSet& e, RelaxedAction& r) {
         r.adds.insert(r.adds.end(), e.adds.begin(), e.adds.end());
         add_numeric(e.numeric, r);
-        // A conditional effect whose condition is negative only holds in the
-        // relaxation (which ignores negative conditions); add_conditional
-        // takes the others.
         for (const auto& c : e.conditional) {
-            if (!c.condition.positive.empty() || !c.condition.numeric.empty()) continue;
+            if (has_own_action(c)) continue;
             r.adds.insert(r.adds.end(), c.adds.begin(), c.adds.end());
             add_numeric(c.numeric, r);
         }
@@ -142,6 +146,7 @@ void RelaxedPlanHeuristic::build() {
         if (relaxed_[r].owner < 0) relaxed_[r].owner = static_cast<int>(r);
     }
     consumers_ = FlatLists(consumer_lists);
+    snap_seen_.assign(relaxed_.size(), 0);
     std::vector<int> achievers(consumer_lists.size(), 0);
     for (const auto& r : relaxed_)
         for (int f : r.adds) ++achievers[f];
@@ -164,7 +169,7 @@ void RelaxedPlanHeuristic::build() {
 // every parcel there (logistics ADL), and the heuristic lost its way.
 void RelaxedPlanHeuristic::add_conditional(const grounding::EffectSet& e, int owner) {
     for (const auto& c : e.conditional) {
-        if (c.condition.positive.empty() && c.condition.numeric.empty()) continue;  // see add_effects
+        if (!has_own_action(c)) continue;
         RelaxedAction r;
         r.owner = owner;
         r.snap = relaxed_[owner].snap;
@@ -609,9 +614,9 @@ Evaluation RelaxedPlanHeuristic::extract(const temporal::TemporalState& s) {
         }
     // A snap counts once, however many of its conditional effects serve.
     out.value = 0;
-    snap_seen_.assign(relaxed_.size(), 0);
     for (int r : plan_)
         if (!std::exchange(snap_seen_[relaxed_[r].owner], 1)) ++out.value;
+    forget_snaps_seen();
     out.conflicts.assign(out.helpful.size(), 0);
     rank_helpful(out);
     return out;
@@ -621,7 +626,6 @@ void RelaxedPlanHeuristic::rank_helpful(Evaluation& out) {
     needed_by_.assign(consumers_.lists(), 0);
     for (int r : plan_)
         for (int f : relaxed_[r].preconditions) ++needed_by_[f];
-    snap_seen_.assign(relaxed_.size(), 0);
     for (int r : plan_) {
         if (action_layer_[r] != 0 || std::exchange(snap_seen_[relaxed_[r].owner], 1)) continue;
         const RelaxedAction& a = relaxed_[r];
@@ -633,6 +637,13 @@ void RelaxedPlanHeuristic::rank_helpful(Evaluation& out) {
         out.helpful.push_back(a.snap);
         out.conflicts.push_back(conflicts);
     }
+    forget_snaps_seen();
+}
+
+// Clears only the marks the relaxed plan set: clearing all of them took a
+// pass over every relaxed action, twice per evaluation.
+void RelaxedPlanHeuristic::forget_snaps_seen() {
+    for (int r : plan_) snap_seen_[relaxed_[r].owner] = 0;
 }
 
 void RelaxedPlanHeuristic::need_fact(int fact, int at_most) {

@@ -96,6 +96,7 @@ private:
     Evaluation extract(const temporal::TemporalState& s);
     void need_fact(int fact, int at_most);
     void rank_helpful(Evaluation& out);
+    void forget_snaps_seen();
     void include(int relaxed_action, int at_most, const temporal::TemporalState& s);
     void support_numeric(const grounding::NumericCondition& c, const temporal::TemporalState& s, int at_most);
 
@@ -169,7 +170,7 @@ private:
     // Per extraction.
     std::vector<std::vector<int>> goals_;  // layer -> facts to achieve there
     std::vector<char> in_plan_;
-    std::vector<char> snap_seen_;   // owner -> its snap counted (or offered) already
+    std::vector<char> snap_seen_;   // owner -> its snap counted (or offered) already; all 0 between uses
     std::vector<int> needed_by_;    // fact -> relaxed-plan actions that need it
     std::vector<int> achieved_at_;  // fact -> earliest layer a chosen action adds it
     std::vector<int> plan_;
