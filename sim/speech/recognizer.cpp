@@ -7,8 +7,10 @@
 #include <chrono>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
+#include <sphinxbase/ckd_alloc.h>
 #include <sphinxbase/fsg_model.h>
 #include <sphinxbase/jsgf.h>
 
@@ -110,6 +112,7 @@ Recognizer::Recognizer(const std::string& jsgf, const std::vector<std::string>& 
     cmd_ln_set_float_r(config, "-beam", options_.beam);
     cmd_ln_set_float_r(config, "-pbeam", options_.beam);
     cmd_ln_set_float_r(config, "-wbeam", options_.word_beam);
+    cmd_ln_set_int_r(config, "-topn", options_.gaussians);
     if (options_.frequency_warp != 1.0) {
         cmd_ln_set_str_r(config, "-warp_type", "inverse_linear");
         cmd_ln_set_str_r(config, "-warp_params", std::to_string(options_.frequency_warp).c_str());
@@ -126,6 +129,16 @@ Recognizer::Recognizer(const std::string& jsgf, const std::vector<std::string>& 
 }
 
 Recognizer::~Recognizer() { ps_free(decoder_); }
+
+int Recognizer::phones_of(const std::string& pronunciation) const {
+    char* phones = ps_lookup_word(decoder_, pronunciation.c_str());
+    if (phones == nullptr) return 0;
+    std::istringstream in(phones);
+    ckd_free(phones);
+    int n = 0;
+    for (std::string phone; in >> phone;) ++n;
+    return n;
+}
 
 Transcript Recognizer::recognize(const Audio& audio) {
     std::lock_guard guard(lock_);
@@ -149,12 +162,12 @@ Transcript Recognizer::recognize(const Audio& audio) {
         hyp != nullptr ? logmath_exp(ps_get_logmath(decoder_), ps_get_prob(decoder_)) : 0.0;
     const double frame_s = 1.0 / cmd_ln_int32_r(ps_get_config(decoder_), "-frate");
     for (ps_seg_t* seg = hyp ? ps_seg_iter(decoder_) : nullptr; seg != nullptr; seg = ps_seg_next(seg)) {
-        std::string word = ps_seg_word(seg);
-        word = word.substr(0, word.find('('));  // "two(2)": an alternative pronunciation
+        const std::string heard = ps_seg_word(seg);
+        const std::string word = heard.substr(0, heard.find('('));  // "two(2)": an alternative pronunciation
         if (word.empty() || word.front() == '<' || word.front() == '[') continue;  // <s>, <sil>, [NOISE]
         int first = 0, last = 0;
         ps_seg_frames(seg, &first, &last);
-        transcript.words.push_back({word, first * frame_s, (last + 1) * frame_s});
+        transcript.words.push_back({word, first * frame_s, (last + 1) * frame_s, phones_of(heard)});
     }
     transcript.decode_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -26,6 +26,7 @@ namespace plansim::speech {
 struct WordTiming {
     std::string word;
     double start_s = 0, end_s = 0;
+    int phones = 0;  // of the pronunciation heard; a phone takes the model 30 ms at the least
 };
 
 struct Transcript {
@@ -49,6 +50,9 @@ struct RecognizerOptions {
     // pocketsphinx's pruning: paths (-beam, -pbeam) and word exits (-wbeam)
     // this far below the frame's best are dropped; the defaults are its own.
     double beam = 1e-48, word_beam = 7e-29;
+    // Gaussians scored per frame in each of the model's codebooks (-topn; the
+    // en-us model has 128 a codebook); pocketsphinx's default is 4.
+    int gaussians = 4;
 };
 
 // Those of `wanted` that a pocketsphinx dictionary has (alternative
@@ -77,6 +81,9 @@ public:
     const std::filesystem::path& log_file() const { return options_.log_file; }
 
 private:
+    // The phones of a dictionary entry ("two(2)"), 0 when it has none.
+    int phones_of(const std::string& pronunciation) const;
+
     RecognizerOptions options_;
     ps_decoder_s* decoder_ = nullptr;
     std::mutex lock_;

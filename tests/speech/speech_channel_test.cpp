@@ -82,6 +82,22 @@ TEST(SpeechChannel, SameSeedSameAudioAndTranscript) {
     EXPECT_NE(channel().say(mission[2], {6.0}, 78).heard, a.heard);
 }
 
+// Each word heard comes with its pronunciation's phones, and takes at least
+// the model's least time for them: three states of a 10 ms frame a phone.
+TEST(SpeechChannel, WordsHeardComeWithTheirPhones) {
+    const auto u = channel().say(mission[4], {30.0}, 6);  // "... room five ... ten minutes"
+    ASSERT_TRUE(u.check.matched) << u.transcript.text;
+    int fives = 0;
+    for (const speech::WordTiming& w : u.transcript.words) {
+        EXPECT_GT(w.phones, 0) << w.word;
+        EXPECT_GE(w.end_s - w.start_s, w.phones * 0.03 - 1e-9) << w.word;
+        if (w.word != "five") continue;
+        EXPECT_EQ(w.phones, 3) << "F AY V";
+        ++fives;
+    }
+    EXPECT_EQ(fives, 1) << u.transcript.text;
+}
+
 TEST(SpeechChannel, ResultDoesNotDependOnWhatWasDecodedBefore) {
     const auto& t = channel().message_template();
     speech::Recognizer fresh(t.jsgf(), t.vocabulary());
