@@ -2,10 +2,12 @@
 
 #include <chrono>
 #include <future>
+#include <map>
 #include <vector>
 
 #include "server/mission/mission_text.hpp"
 #include "sim/speech/message.hpp"
+#include "sim/speech/spoken_number.hpp"
 
 namespace plansim::mission {
 namespace {
@@ -40,16 +42,38 @@ bool same_mission(const std::string& a, const std::string& b, const CommandVocab
     }
 }
 
+// Numbers, and the words only one place's names have.
+std::set<std::string> deciding_words(const CommandVocabulary& vocabulary) {
+    std::set<std::string> out;
+    for (int n = 1; n <= speech::max_spoken_number; ++n)
+        for (std::string& w : speech::words_of(speech::spoken_number(n))) out.insert(std::move(w));
+    std::map<std::string, int> places_with;
+    for (const Place& place : vocabulary.places) {
+        std::set<std::string> words;
+        for (const std::vector<std::string>& name : place.names) words.insert(name.begin(), name.end());
+        for (const std::string& w : words) ++places_with[w];
+    }
+    for (const auto& [word, places] : places_with)
+        if (places == 1) out.insert(word);
+    return out;
+}
+
 }  // namespace
 
 CommandListener::CommandListener(const CommandVocabulary& vocabulary, speech::RecognizerOptions options)
-    : vocabulary_(vocabulary), grammar_(command_grammar(vocabulary, options.dictionary)) {
+    : vocabulary_(vocabulary),
+      grammar_(command_grammar(vocabulary, options.dictionary)),
+      deciding_words_(deciding_words(vocabulary)) {
     // Wider than pocketsphinx's defaults: under a grammar this strict, 10 dB
     // of noise pruned the only path through some commands, and nothing was
     // heard (8 of 120 test hearings, all at 10 dB); it costs about 40 % more
     // decoding time.
     options.beam = 1e-70;
     options.word_beam = 1e-50;
+    // Twice pocketsphinx's default: at 4 of 128 a codebook, noise moved the
+    // acoustic scores enough to refuse 3 more of 120 test hearings, at about
+    // 10 % more decoding time (docs/mission-text.md, "Spoken").
+    options.gaussians = 8;
     for (std::size_t i = 0; i < warps.size(); ++i) {
         options.frequency_warp = warps[i];
         recognizers_[i] = std::make_unique<speech::Recognizer>(grammar_.jsgf, grammar_.words, options);
@@ -62,23 +86,30 @@ HeardCommand CommandListener::hear(const speech::Audio& audio) {
     for (std::size_t i = 1; i < warps.size(); ++i)
         others.push_back(
             std::async(std::launch::async, [&, i] { return recognizers_[i]->recognize(audio); }));
-    std::vector<std::string> readings = {recognizers_[0]->recognize(audio).text};
-    for (auto& f : others) readings.push_back(f.get().text);
+    std::vector<speech::Transcript> readings = {recognizers_[0]->recognize(audio)};
+    for (auto& f : others) readings.push_back(f.get());
 
     HeardCommand out;
-    for (const std::string& r : readings) {
-        if (r.empty()) continue;
-        if (out.text.empty()) out.text = r;
-        if (!same_mission(out.text, r, vocabulary_))
-            throw TextError(differing_words(out.text, r), "heard two ways: say it again, or type it", {},
-                            {out.text, r});
+    for (const speech::Transcript& r : readings) {
+        if (r.text.empty()) continue;
+        if (out.text.empty()) out.text = r.text;
+        if (!same_mission(out.text, r.text, vocabulary_))
+            throw TextError(differing_words(out.text, r.text), "heard two ways: say it again, or type it", {},
+                            {out.text, r.text});
         ++out.hearings;
     }
     if (out.text.empty())
         throw TextError("", "nothing was heard that is a command: speak it again, or type it");
+    for (const speech::Transcript& r : readings) require_deciding_words_said(r);
     out.decode_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return out;
+}
+
+void CommandListener::require_deciding_words_said(const speech::Transcript& heard) const {
+    for (const speech::WordTiming& w : heard.words)
+        if (deciding_words_.count(w.word) && w.end_s - w.start_s < w.phones * kShortestPhone_s)
+            throw TextError(w.word, "heard too briefly to be sure it was said: say it again, or type it");
 }
 
 }  // namespace plansim::mission

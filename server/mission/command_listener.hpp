@@ -6,6 +6,11 @@
 // never guessed. In noise "ten" can become "fifty three", and a wrong number
 // is a wrong mission.
 //
+// Warps can agree on a mistake: a burst of noise heard as one more room
+// ("rooms two five and four") by all three. Such a word is squeezed into
+// near the least time the model can give it, so a word that tells places or
+// numbers apart, heard in under kShortestPhone_s a phone, refuses the command.
+//
 // Why not a score margin (the rival reading decoded without the number
 // heard, as before): pocketsphinx normalises each frame's senone scores by
 // the best of those its search evaluated, so the path scores of decodings
@@ -15,6 +20,7 @@
 
 #include <array>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "server/mission/command_grammar.hpp"
@@ -35,21 +41,31 @@ public:
     // The model's own warp, then a shorter and a longer vocal tract: about
     // the spread between speakers of one sex.
     static constexpr std::array<double, 3> warps = {1.0, 0.9, 1.1};
+    // The model's least is 30 ms a phone (three states, a 10 ms frame each).
+    // Of 1,360 such words that 240 test hearings at three warps heard as
+    // said, the shortest took 60 ms a phone; the six noise made up, 33 to 47.
+    static constexpr double kShortestPhone_s = 0.045;
 
     // Throws std::runtime_error when the recogniser cannot start,
     // std::invalid_argument when no place of the world can be spoken.
     explicit CommandListener(const CommandVocabulary& vocabulary, speech::RecognizerOptions options = {});
 
-    // audio: 16 kHz mono. Throws TextError when no warp hears a command, or
-    // two hear different missions (with the words they differ in and both
-    // readings).
+    // audio: 16 kHz mono. Throws TextError when no warp hears a command, two
+    // hear different missions (with the words they differ in and both
+    // readings), or a word that decides the mission was heard too briefly.
     HeardCommand hear(const speech::Audio& audio);
 
     const CommandGrammar& grammar() const { return grammar_; }
 
 private:
+    // Throws TextError naming the first deciding word heard too briefly.
+    void require_deciding_words_said(const speech::Transcript& heard) const;
+
     CommandVocabulary vocabulary_;
     CommandGrammar grammar_;
+    // The words that tell one mission from another: numbers, and each word
+    // that only one place's names have ("three", "dock"; not "room").
+    std::set<std::string> deciding_words_;
     std::array<std::unique_ptr<speech::Recognizer>, warps.size()> recognizers_;
 };
 

@@ -52,45 +52,50 @@ const std::vector<std::string> commands = {
     "tell every room that there are twelve minutes left and then go to the dock",
 };
 
-// One voice at 10 and 20 dB: how many commands gave the typed mission. A
-// heard command that gives another mission fails the test at once.
+// One voice at 10 and 20 dB, each in two draws of the room's noise: how many
+// commands gave the typed mission. A heard command that gives another mission
+// fails the test at once.
 int heard_as_typed(const std::string& voice) {
     const CommandVocabulary v = campus();
     CommandListener listener(v);
     const speech::Resampler to_16k(22050, speech::Recognizer::sample_rate);
     const speech::Synthesizer synthesizer({voice, 175});
     int same = 0;
-    for (const double snr : {10.0, 20.0})
-        for (std::size_t i = 0; i < commands.size(); ++i) {
-            const UnderstoodMission typed = understand_text(commands[i], v);
-            const speech::Audio room =
-                speech::RoomAcoustics{}.play(to_16k(synthesizer.synthesize(commands[i])), {snr}, 7 + i);
-            try {
-                const HeardCommand heard = listener.hear(room);
-                const UnderstoodMission m = understand_text(heard.text, v);
-                const bool as_typed =
-                    m.goals == typed.goals && m.minutes == typed.minutes && m.order == typed.order;
-                EXPECT_TRUE(as_typed) << voice << " at " << snr << " dB: said \"" << commands[i]
-                                      << "\", heard \"" << heard.text << "\"";
-                same += as_typed;
-            } catch (const TextError& e) {
-                // Heard two ways: the words they differ in, and both readings.
-                if (!e.readings().empty()) {
-                    EXPECT_EQ(e.readings().size(), 2u);
-                    EXPECT_FALSE(e.phrase().empty()) << e.what();
+    // The second draw came after the warps, the beams and the number
+    // agreement were chosen; in it all three warps heard "rooms two five and
+    // four" for "rooms two and four" (command_listener.hpp).
+    for (const std::uint64_t draw : {7, 1007})
+        for (const double snr : {10.0, 20.0})
+            for (std::size_t i = 0; i < commands.size(); ++i) {
+                const UnderstoodMission typed = understand_text(commands[i], v);
+                const speech::Audio room = speech::RoomAcoustics{}.play(
+                    to_16k(synthesizer.synthesize(commands[i])), {snr}, draw + i);
+                try {
+                    const HeardCommand heard = listener.hear(room);
+                    const UnderstoodMission m = understand_text(heard.text, v);
+                    const bool as_typed =
+                        m.goals == typed.goals && m.minutes == typed.minutes && m.order == typed.order;
+                    EXPECT_TRUE(as_typed) << voice << " at " << snr << " dB (draw " << draw << "): said \""
+                                          << commands[i] << "\", heard \"" << heard.text << "\"";
+                    same += as_typed;
+                } catch (const TextError& e) {
+                    // Heard two ways: the words they differ in, and both readings.
+                    if (!e.readings().empty()) {
+                        EXPECT_EQ(e.readings().size(), 2u);
+                        EXPECT_FALSE(e.phrase().empty()) << e.what();
+                    }
+                    std::cout << voice << " at " << snr << " dB (draw " << draw << "): said \"" << commands[i]
+                              << "\", refused: " << e.what() << "\n";
                 }
-                std::cout << voice << " at " << snr << " dB: said \"" << commands[i]
-                          << "\", refused: " << e.what() << "\n";
             }
-        }
-    std::cout << voice << ": " << same << " of " << 2 * commands.size()
+    std::cout << voice << ": " << same << " of " << 4 * commands.size()
               << " spoken commands gave the typed mission\n";
     return same;
 }
 
 // The issue asks 95 % over the three voices. The bar below is a little under
 // what each voice reaches (docs/mission-text.md), so that a regression shows.
-constexpr int kAtLeast = 35;  // of 40 per voice
+constexpr int kAtLeast = 70;  // of 80 per voice
 
 TEST(SpokenCommand, AmericanVoiceHeardAsTypedOrRefused) { EXPECT_GE(heard_as_typed("en-us"), kAtLeast); }
 TEST(SpokenCommand, BritishVoiceHeardAsTypedOrRefused) { EXPECT_GE(heard_as_typed("en-gb-x-rp"), kAtLeast); }
