@@ -7,6 +7,7 @@
 
 #include "server/mission/mission_text.hpp"
 #include "sim/speech/message.hpp"
+#include "sim/speech/room_acoustics.hpp"
 #include "sim/speech/spoken_number.hpp"
 
 namespace plansim::mission {
@@ -80,8 +81,10 @@ CommandListener::CommandListener(const CommandVocabulary& vocabulary, speech::Re
     }
 }
 
-HeardCommand CommandListener::hear(const speech::Audio& audio) {
+HeardCommand CommandListener::hear(const speech::Audio& recording) {
     const auto start = std::chrono::steady_clock::now();
+    const speech::Audio audio =
+        speech::raise_noise_floor(recording, kQuietestNoise_dB, recording.samples.size());
     std::vector<std::future<speech::Transcript>> others;
     for (std::size_t i = 1; i < warps.size(); ++i)
         others.push_back(

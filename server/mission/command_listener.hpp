@@ -45,6 +45,11 @@ public:
     // Of 1,360 such words that 240 test hearings at three warps heard as
     // said, the shortest took 60 ms a phone; the six noise made up, 33 to 47.
     static constexpr double kShortestPhone_s = 0.045;
+    // Heard with less noise than this below its level, a recording gets
+    // white noise up to it (speech::raise_noise_floor): at 40 dB, another
+    // number was heard for espeak-ng's -teen and -ty ("thirteen" as
+    // "thirty") in 24 of 42 hearings, with the floor raised in 1.
+    static constexpr double kQuietestNoise_dB = 20.0;
 
     // Throws std::runtime_error when the recogniser cannot start,
     // std::invalid_argument when no place of the world can be spoken.

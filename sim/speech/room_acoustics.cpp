@@ -71,4 +71,27 @@ Audio RoomAcoustics::play(const Audio& utterance, const RoomNoise& noise, std::u
     return heard;
 }
 
+Audio raise_noise_floor(const Audio& recording, double snr_db, std::uint64_t seed) {
+    const std::size_t frame = std::max(1, recording.sample_rate / 100);
+    std::vector<double> frame_power;
+    for (std::size_t at = 0; at + frame <= recording.samples.size(); at += frame) {
+        double sum = 0.0;
+        for (std::size_t i = at; i < at + frame; ++i)
+            sum += static_cast<double>(recording.samples[i]) * recording.samples[i];
+        frame_power.push_back(sum / static_cast<double>(frame));
+    }
+    if (frame_power.empty()) return recording;
+    std::nth_element(frame_power.begin(), frame_power.begin() + frame_power.size() / 10, frame_power.end());
+    const double noise_power = frame_power[frame_power.size() / 10];
+    const double level = rms(recording.samples);
+    const double wanted_power = level * level * std::pow(10.0, -snr_db / 10.0);
+    if (noise_power >= wanted_power) return recording;
+    Audio out = recording;
+    GaussianNoise gauss(seed);
+    const double sigma = std::sqrt(wanted_power - noise_power);
+    for (std::int16_t& s : out.samples)
+        s = static_cast<std::int16_t>(std::clamp(std::lround(s + sigma * gauss.next()), -32768L, 32767L));
+    return out;
+}
+
 }  // namespace plansim::speech

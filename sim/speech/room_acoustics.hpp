@@ -24,4 +24,10 @@ struct RoomAcoustics {
     Audio play(const Audio& utterance, const RoomNoise& noise, std::uint64_t seed) const;
 };
 
+// The recording with its noise at least `snr_db` below its level: white noise
+// added where it is quieter than that (a clean WAV, a synthesised voice), none
+// where it is as noisy already. The level is the whole recording's rms, the
+// noise the quietest tenth of its 10 ms frames.
+Audio raise_noise_floor(const Audio& recording, double snr_db, std::uint64_t seed);
+
 }  // namespace plansim::speech

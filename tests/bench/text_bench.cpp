@@ -1,8 +1,8 @@
 // plansim-bench-text: issue 19's numbers. The time to read a sentence into a
 // mission on the campus (target < 5 ms each; median and p90 over a set of
-// typical sentences, each read `--repeat` times), and the time to hear a
-// spoken command (synthesised by espeak-ng, 20 dB SNR) with its number
-// checks.
+// typical sentences, each read `--repeat` times), the time to hear a spoken
+// command (synthesised by espeak-ng, 20 dB SNR), and how often the numbers
+// whose -teen and -ty forms sound alike are heard right.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -20,6 +20,7 @@
 #include "server/mission/world_vocabulary.hpp"
 #include "sim/speech/resampler.hpp"
 #include "sim/speech/room_acoustics.hpp"
+#include "sim/speech/spoken_number.hpp"
 #include "sim/speech/synthesizer.hpp"
 
 namespace {
@@ -45,6 +46,35 @@ double percentile(std::vector<double> v, double p) {
 
 double ms_since(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// The numbers whose -teen and -ty forms differ in a nasal and a stress
+// (docs/mission-text.md, "Spoken"): each said in a reminder by three voices,
+// at three SNRs, and counted as heard right, refused, or heard as another.
+void hear_teens_and_tens(plansim::mission::CommandListener& listener, const CommandVocabulary& v,
+                         const plansim::speech::Resampler& to_16k) {
+    for (const double snr : {10.0, 20.0, 40.0}) {
+        int right = 0, refused = 0, wrong = 0;
+        for (const char* name : {"en-us", "en-gb-x-rp", "en-us+m3"}) {
+            const plansim::speech::Synthesizer voice({name, 175});
+            for (const int n : {13, 14, 15, 16, 17, 18, 19, 30, 40, 50, 60, 70, 80, 90}) {
+                const std::string said =
+                    "remind room one that the exam ends in " + plansim::speech::spoken_number(n) + " minutes";
+                const auto audio =
+                    plansim::speech::RoomAcoustics{}.play(to_16k(voice.synthesize(said)), {snr}, 100 + n);
+                const auto typed = plansim::mission::understand_text(said, v);
+                try {
+                    const auto m = plansim::mission::understand_text(listener.hear(audio).text, v);
+                    ++(m.goals == typed.goals && m.minutes == typed.minutes ? right : wrong);
+                } catch (const plansim::mission::TextError&) {
+                    ++refused;
+                }
+            }
+        }
+        std::printf(
+            "numbers 13-19 and 30-90 said at %.0f dB (3 voices): %d heard right, %d refused, %d wrong\n", snr,
+            right, refused, wrong);
+    }
 }
 
 }  // namespace
@@ -90,5 +120,6 @@ int main(int argc, char** argv) {
         heard.push_back(ms_since(start));
         std::printf("spoken %.1f s \"%s\": %.0f ms\n", audio.seconds(), said, heard.back());
     }
+    hear_teens_and_tens(listener, v, to_16k);
     return 0;
 }

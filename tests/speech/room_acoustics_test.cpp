@@ -67,3 +67,20 @@ TEST(RoomAcoustics, RejectsBadInput) {
     EXPECT_THROW(room.play({16000, {0, 0, 0}}, {10.0}, 1), std::invalid_argument);
     EXPECT_THROW(room.play(tone(0.1), {std::nan("")}, 1), std::invalid_argument);
 }
+
+// A clean recording gets white noise up to the asked distance below its
+// level; one as noisy already comes back as it was.
+TEST(RoomAcoustics, RaisesOnlyANoiseFloorQuieterThanAsked) {
+    speech::Audio clean = tone(1.0);
+    clean.samples.insert(clean.samples.begin(), 8000, 0);  // half a second of silence first
+    const auto raised = speech::raise_noise_floor(clean, 20.0, 3);
+    ASSERT_EQ(raised.samples.size(), clean.samples.size());
+    std::vector<double> silence(raised.samples.begin(), raised.samples.begin() + 8000), level;
+    for (std::int16_t s : clean.samples) level.push_back(s);
+    EXPECT_NEAR(10 * std::log10(power(level) / power(silence)), 20.0, 0.5);
+    EXPECT_EQ(speech::raise_noise_floor(clean, 20.0, 3), raised);
+    EXPECT_NE(speech::raise_noise_floor(clean, 20.0, 4), raised);
+
+    const auto noisy = speech::RoomAcoustics{}.play(tone(1.0), {10.0}, 5);
+    EXPECT_EQ(speech::raise_noise_floor(noisy, 20.0, 3), noisy);
+}
