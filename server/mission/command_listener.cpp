@@ -72,8 +72,8 @@ CommandListener::CommandListener(const CommandVocabulary& vocabulary, speech::Re
     options.beam = 1e-70;
     options.word_beam = 1e-50;
     // Twice pocketsphinx's default: at 4 of 128 a codebook, noise moved the
-    // acoustic scores enough to refuse 3 more of 120 test hearings, at about
-    // 10 % more decoding time (docs/mission-text.md, "Spoken").
+    // acoustic scores enough to refuse 3 more of 120 test hearings, at 4-10 %
+    // more decoding time (docs/mission-text.md, "Spoken").
     options.gaussians = 8;
     for (std::size_t i = 0; i < warps.size(); ++i) {
         options.frequency_warp = warps[i];

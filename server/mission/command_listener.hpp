@@ -55,10 +55,11 @@ public:
     // std::invalid_argument when no place of the world can be spoken.
     explicit CommandListener(const CommandVocabulary& vocabulary, speech::RecognizerOptions options = {});
 
-    // audio: 16 kHz mono. Throws TextError when no warp hears a command, two
+    // recording: 16 kHz mono, heard with its noise floor raised to
+    // kQuietestNoise_dB. Throws TextError when no warp hears a command, two
     // hear different missions (with the words they differ in and both
     // readings), or a word that decides the mission was heard too briefly.
-    HeardCommand hear(const speech::Audio& audio);
+    HeardCommand hear(const speech::Audio& recording);
 
     const CommandGrammar& grammar() const { return grammar_; }
 
