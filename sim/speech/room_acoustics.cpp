@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -34,7 +35,7 @@ private:
     bool have_spare_ = false;
 };
 
-double rms(const std::vector<std::int16_t>& samples) {
+double rms(std::span<const std::int16_t> samples) {
     double sum = 0.0;
     for (std::int16_t s : samples) sum += static_cast<double>(s) * s;
     return samples.empty() ? 0.0 : std::sqrt(sum / samples.size());
@@ -73,12 +74,11 @@ Audio RoomAcoustics::play(const Audio& utterance, const RoomNoise& noise, std::u
 
 Audio raise_noise_floor(const Audio& recording, double snr_db, std::uint64_t seed) {
     const std::size_t frame = std::max(1, recording.sample_rate / 100);
+    const std::span<const std::int16_t> samples(recording.samples);
     std::vector<double> frame_power;
-    for (std::size_t at = 0; at + frame <= recording.samples.size(); at += frame) {
-        double sum = 0.0;
-        for (std::size_t i = at; i < at + frame; ++i)
-            sum += static_cast<double>(recording.samples[i]) * recording.samples[i];
-        frame_power.push_back(sum / static_cast<double>(frame));
+    for (std::size_t at = 0; at + frame <= samples.size(); at += frame) {
+        const double r = rms(samples.subspan(at, frame));
+        frame_power.push_back(r * r);
     }
     if (frame_power.empty()) return recording;
     std::nth_element(frame_power.begin(), frame_power.begin() + frame_power.size() / 10, frame_power.end());
