@@ -1,6 +1,7 @@
 #include "planning/search/search.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <queue>
 #include <random>
@@ -8,6 +9,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "planning/heuristic/landmarks.hpp"
 #include "planning/heuristic/relaxed_plan.hpp"
 
 namespace plansim::search {
@@ -22,15 +24,18 @@ using temporal::SnapKind;
 using temporal::TemporalState;
 using Clock = std::chrono::steady_clock;
 
-// Evaluations one hill-climbing step may spend looking for a better state.
+// Evaluations one hill-climbing step may spend looking for a better state,
+// and in a task without time, the actions and facts those evaluations may
+// walk in all (see plateau_limit).
 constexpr size_t kPlateauLimit = 50000;
+constexpr size_t kPlateauWork = 150'000'000;
 // Starts that destroy what the relaxed plan needs which an eager climb tries
 // before ending anything.
 constexpr int kEagerDestructiveStarts = 1;
 // Hill-climbs of the improvement phase, at most.
 constexpr int kMaxClimbs = 64;
-// Turns the helpful list of the deferred search gets in a row after each new
-// best value (Fast Downward's default boost).
+// Turns the helpful list of the deferred search gets after each new best
+// value (Fast Downward's default boost).
 constexpr int kBoost = 1000;
 
 struct Node {
@@ -93,7 +98,11 @@ public:
         if (!hill_climb(init, e, first_plan) && stop_ == Stop::None) {
             heuristic_.set_time_aware(false);
             const Evaluation plain = timed ? evaluate(init) : e;
-            if (!(timed && hill_climb(init, plain, first_plan)) && stop_ == Stop::None) {
+            // Without time, what FF's climb would find after a while the
+            // deferred search finds sooner: the climb gets a quarter plateau.
+            ClimbOptions second = first_plan;
+            if (!has_time()) second.evaluation_cap = result_.stats.evaluated + plateau_limit() / 4;
+            if (!(timed && hill_climb(init, plain, second)) && stop_ == Stop::None) {
                 result_.stats.used_best_first = true;
                 if (has_time())
                     best_first(init, plain);
@@ -230,7 +239,7 @@ private:
         std::unordered_set<size_t> seen{from.situation_hash()};
         queue.emplace_back(from, preferred(from, from_eval, options.eager_starts));
         // A plateau this wide is better left to best-first search.
-        const size_t give_up = std::min(result_.stats.evaluated + kPlateauLimit, options.evaluation_cap);
+        const size_t give_up = std::min(result_.stats.evaluated + plateau_limit(), options.evaluation_cap);
         // Steepest: of the improving children of `from`, the best value, then
         // the earliest finish, rather than the first found.
         std::optional<std::pair<TemporalState, Evaluation>> best;
@@ -318,53 +327,80 @@ private:
 
     // Greedy best-first search with deferred evaluation, as LAMA searches
     // classical tasks: a successor waits in the open lists at its parent's
-    // value and is generated and evaluated only when taken out, and the list
-    // of helpful successors is taken first for a while after each new best
-    // value (Fast Downward's boost). Where a state has hundreds of
-    // applicable actions and one evaluation walks tens of thousands, this
-    // evaluates a few states per step instead of all of them. Makespan means
-    // nothing to order by here: the task has no durations.
+    // values and is generated and evaluated only when taken out. Three open
+    // lists, taken in turn: all successors by FF's value, the helpful ones
+    // by FF's value, and all successors by the landmark count (ties by FF's
+    // value), which breaks FF's plateaus where goals are many and alike (in
+    // visit-all a step away from the start leaves FF's value as it was).
+    // While boosted after either value improves, the helpful list takes
+    // FF's two turns (Fast Downward's boost). Measured on the corpus at 10 s,
+    // the count's list gained visit-all, city-car and tetris (16 pairs) and
+    // lost child-snack and woodworking (8), whose FF search it drowns;
+    // LAMA's fourth list, of landmark achievers, lost maintenance as well (6
+    // pairs solved in 0.03 s), its achievers there leading to dead ends.
+    // Where a state has hundreds of applicable actions and one evaluation
+    // walks tens of thousands, this evaluates a few states per step instead
+    // of all of them. Makespan means nothing to order by here: the task has
+    // no durations.
     void lazy_best_first(const TemporalState& init, const Evaluation& init_eval) {
-        using Entry = std::tuple<int, size_t, size_t, Snap>;  // parent's h, order, parent node, snap
+        // Parent's value, a second value for ties, order, parent node, snap.
+        using Entry = std::tuple<int, int, size_t, size_t, Snap>;
         auto later = [](const Entry& a, const Entry& b) {
-            return std::pair(std::get<0>(a), std::get<1>(a)) > std::pair(std::get<0>(b), std::get<1>(b));
+            return std::tuple(std::get<0>(a), std::get<1>(a), std::get<2>(a)) >
+                   std::tuple(std::get<0>(b), std::get<1>(b), std::get<2>(b));
         };
         using Open = std::priority_queue<Entry, std::vector<Entry>, decltype(later)>;
-        Open open_all(later), open_helpful(later);
+        enum List : size_t { kAll, kHelpful, kLandmarks };
+        std::array<Open, 3> open{Open(later), Open(later), Open(later)};
+        // The count sees facts only: where conditions read fluents (fuel,
+        // capacity), states that differ in them alone look alike to it, and
+        // its list wandered among them (numeric satellite: 1.4 million
+        // states, where FF's lists alone solve it in 4,800).
+        const bool count_landmarks = !reads_fluents();
+        const heuristic::LandmarkGraph landmarks(task_);
+        const heuristic::LandmarkCount landmark_count(landmarks);
+        std::vector<heuristic::ReachedLandmarks> reached{landmark_count.initial(init)};
         SearchSpace space;
         Release release{space, stop_};
         auto& nodes = space.nodes;
         auto& by_situation = space.by_situation;
         size_t order = 0;
-        int best_h = init_eval.value, boost = 0;
-        auto expand = [&](size_t id, int h) {
+        int best_ff = init_eval.value, best_landmarks = landmark_count.value(reached[0], init), boost = 0;
+        auto expand = [&](size_t id, int ff, int landmark_value) {
             ++result_.stats.expanded;
-            const TemporalState& state = nodes[id].state;
             std::vector<Snap> helpful = std::move(nodes[id].helpful);
-            for (const auto& r : state.running) helpful.push_back({SnapKind::End, r.action});
-            for (const Snap& snap : applier_.applicable(state)) {
+            for (const Snap& snap : applier_.applicable(nodes[id].state)) {
                 ++result_.stats.generated;
-                open_all.emplace(h, order, id, snap);
+                open[kAll].emplace(ff, 0, order, id, snap);
+                if (count_landmarks) {
+                    open[kLandmarks].emplace(landmark_value, ff, order, id, snap);
+                    stored_bytes_ += sizeof(Entry);
+                }
                 stored_bytes_ += sizeof(Entry);
                 if (std::find(helpful.begin(), helpful.end(), snap) != helpful.end()) {
-                    open_helpful.emplace(h, order, id, snap);
+                    open[kHelpful].emplace(ff, 0, order, id, snap);
                     stored_bytes_ += sizeof(Entry);
                 }
                 ++order;
             }
         };
+        const size_t lists = count_landmarks ? 3 : 2;
+        auto next_list = [&](size_t turn) -> Open* {
+            if (boost > 0 && turn % lists != kLandmarks && !open[kHelpful].empty()) return &open[kHelpful];
+            for (size_t i = 0; i < lists; ++i)
+                if (auto& list = open[(turn + i) % lists]; !list.empty()) return &list;
+            return nullptr;
+        };
         nodes.push_back({init, init_eval.helpful});
         by_situation[init.situation_hash()].push_back(0);
         stored_bytes_ = state_bytes(init);
-        expand(0, init_eval.value);
-        for (size_t turn = 0; !open_all.empty() || !open_helpful.empty(); ++turn) {
+        expand(0, init_eval.value, best_landmarks);
+        for (size_t turn = 0;; ++turn) {
             if (out_of_budget()) return;
-            const bool helpful_turn = boost > 0 || turn % 2;
-            auto& open =
-                (helpful_turn && !open_helpful.empty()) || open_all.empty() ? open_helpful : open_all;
-            const size_t parent = std::get<2>(open.top());
-            const Snap snap = std::get<3>(open.top());
-            open.pop();
+            Open* list = next_list(turn);
+            if (!list) return;
+            const auto [value, tie, entry_order, parent, snap] = list->top();
+            list->pop();
             boost = std::max(0, boost - 1);
             auto next = applier_.apply(nodes[parent].state, snap);
             if (!next) continue;
@@ -375,15 +411,17 @@ private:
             if (is_duplicate(*next, nodes, by_situation, false)) continue;
             Evaluation e = evaluate(*next);
             if (e.value == kDeadEnd) continue;
-            if (e.value < best_h) {
-                best_h = e.value;
-                boost += kBoost;
-            }
+            heuristic::ReachedLandmarks now_reached = landmark_count.after(reached[parent], *next);
+            const int landmark_value = landmark_count.value(now_reached, *next);
+            if (e.value < best_ff || landmark_value < best_landmarks) boost += kBoost;
+            best_ff = std::min(best_ff, e.value);
+            best_landmarks = std::min(best_landmarks, landmark_value);
             const size_t id = nodes.size();
-            stored_bytes_ += state_bytes(*next);
+            stored_bytes_ += state_bytes(*next) + now_reached.words().size() * 8;
             by_situation[next->situation_hash()].push_back(id);
             nodes.push_back({std::move(*next), std::move(e.helpful)});
-            expand(id, e.value);
+            reached.push_back(std::move(now_reached));
+            expand(id, e.value, landmark_value);
         }
     }
 
@@ -404,6 +442,30 @@ private:
     // about time, in which case makespan cannot be used to cut.
     double best_makespan_bound() const {
         return time_metric() ? best_makespan_ - 1e-6 : grounding::kInfinity;
+    }
+
+    // Evaluations a climb spends on one plateau. In a task without time, the
+    // deferred best-first search that follows solves what wide plateaus
+    // stop, so the climb gives up after about kPlateauWork graph elements
+    // walked: 28,000 evaluations of a 5,000-element visit-all grid, where
+    // it had spent 50,000 (6 s) and two thirds of the time limit.
+    size_t plateau_limit() const {
+        if (has_time()) return kPlateauLimit;
+        const size_t elements = task_.actions.size() + task_.facts.size();
+        return std::min(kPlateauLimit, std::max<size_t>(1, kPlateauWork / std::max<size_t>(1, elements)));
+    }
+
+    bool reads_fluents() const {
+        auto reads = [](const grounding::ConditionSet& c) { return !c.numeric.empty(); };
+        auto effects_read = [&](const grounding::EffectSet& e) {
+            return std::any_of(e.conditional.begin(), e.conditional.end(),
+                               [&](const auto& c) { return reads(c.condition); });
+        };
+        return reads(task_.goal) ||
+               std::any_of(task_.actions.begin(), task_.actions.end(), [&](const auto& a) {
+                   return reads(a.at_start) || reads(a.over_all) || reads(a.at_end) ||
+                          effects_read(a.start_effects) || effects_read(a.end_effects);
+               });
     }
 
     bool time_metric() const { return !task_.has_metric || task_.metric.uses_total_time; }
