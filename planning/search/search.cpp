@@ -355,7 +355,9 @@ private:
         // The count sees facts only: where conditions read fluents (fuel,
         // capacity), states that differ in them alone look alike to it, and
         // its list wandered among them (numeric satellite: 1.4 million
-        // states, where FF's lists alone solve it in 4,800).
+        // states, where FF's lists alone solve it in 4,800). Its progress
+        // still boosts the helpful list there: a landmark reached is
+        // progress whatever the fluents say.
         const bool count_landmarks = !reads_fluents();
         const heuristic::LandmarkGraph landmarks(task_);
         const heuristic::LandmarkCount landmark_count(landmarks);
@@ -448,7 +450,7 @@ private:
     // deferred best-first search that follows solves what wide plateaus
     // stop, so the climb gives up after about kPlateauWork graph elements
     // walked: 28,000 evaluations of a 5,000-element visit-all grid, where
-    // it had spent 50,000 (6 s) and two thirds of the time limit.
+    // it had spent 50,000 (6 s of a 10 s limit) on the first plateau.
     size_t plateau_limit() const {
         if (has_time()) return kPlateauLimit;
         const size_t elements = task_.actions.size() + task_.facts.size();
