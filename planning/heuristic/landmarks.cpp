@@ -14,6 +14,13 @@ namespace {
 // the landmarks found until then are landmarks all the same.
 constexpr size_t kWorkLimit = 40'000'000;
 
+template <typename T>
+std::vector<T> sort_unique(std::vector<T> v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    return v;
+}
+
 }  // namespace
 
 LandmarkGraph::LandmarkGraph(const grounding::Task& task) : task_(task) {
@@ -69,8 +76,7 @@ std::vector<std::vector<FactId>> LandmarkGraph::disjunctions(const std::vector<i
     for (auto& [name, entry] : by_predicate) {
         auto& [count, facts] = entry;
         if (count < first.size()) continue;
-        std::sort(facts.begin(), facts.end());
-        facts.erase(std::unique(facts.begin(), facts.end()), facts.end());
+        facts = sort_unique(std::move(facts));
         if (facts.size() < 2 || facts.size() > kLargest) continue;
         if (std::any_of(facts.begin(), facts.end(), [&](FactId f) { return initial_[f]; })) continue;
         out.push_back(std::move(facts));
@@ -95,15 +101,10 @@ bool LandmarkGraph::holds(int landmark, const temporal::FactSet& facts) const {
 // actions possible, fewer facts are shared by all achievers, so what is
 // found is still a landmark.
 void LandmarkGraph::build_achievers() {
-    auto sorted = [](std::vector<FactId> v) {
-        std::sort(v.begin(), v.end());
-        v.erase(std::unique(v.begin(), v.end()), v.end());
-        return v;
-    };
     for (const auto& a : task_.actions) {
         std::vector<FactId> pre = a.at_start.positive;
         pre.insert(pre.end(), a.over_all.positive.begin(), a.over_all.positive.end());
-        Achiever base{sorted(pre), {}};
+        Achiever base{sort_unique(pre), {}};
         for (const auto* e : {&a.start_effects, &a.end_effects}) {
             base.adds.insert(base.adds.end(), e->adds.begin(), e->adds.end());
             for (const auto& c : e->conditional) {
@@ -113,10 +114,10 @@ void LandmarkGraph::build_achievers() {
                 }
                 std::vector<FactId> both = pre;
                 both.insert(both.end(), c.condition.positive.begin(), c.condition.positive.end());
-                achievers_.push_back({sorted(both), sorted(c.adds)});
+                achievers_.push_back({sort_unique(std::move(both)), sort_unique(c.adds)});
             }
         }
-        base.adds = sorted(base.adds);
+        base.adds = sort_unique(std::move(base.adds));
         achievers_.push_back(std::move(base));
     }
     achievers_of_.resize(task_.facts.size());
@@ -155,9 +156,7 @@ std::vector<int> LandmarkGraph::first_achievers(const std::vector<FactId>& landm
     for (FactId f : landmark)
         for (int a : achievers_of_[f])
             if (unmet[a] == 0) first.push_back(a);
-    std::sort(first.begin(), first.end());
-    first.erase(std::unique(first.begin(), first.end()), first.end());
-    return first;
+    return sort_unique(std::move(first));
 }
 
 int LandmarkGraph::landmark_of(const std::vector<FactId>& facts, std::vector<int>& open) {
