@@ -1,6 +1,7 @@
 #include "planning/grounding/task.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace plansim::grounding {
 
@@ -47,6 +48,45 @@ bool NumericCondition::holds(const std::vector<double>& values, double duration)
         case pddl::Comparison::Greater: return l > r;
     }
     return false;
+}
+
+std::vector<char> variables_read(const Task& task) {
+    std::vector<VarId> read;
+    auto conditions = [&](const ConditionSet& c) {
+        for (const auto& n : c.numeric) {
+            n.lhs.collect_vars(read);
+            n.rhs.collect_vars(read);
+        }
+    };
+    auto effect_conditions = [&](const EffectSet& e) {
+        for (const auto& c : e.conditional) conditions(c.condition);
+    };
+    conditions(task.goal);
+    for (const auto& a : task.actions) {
+        for (const auto* c : {&a.at_start, &a.over_all, &a.at_end}) conditions(*c);
+        for (const auto* e : {&a.start_effects, &a.end_effects}) effect_conditions(*e);
+        a.duration.min.collect_vars(read);
+        a.duration.max.collect_vars(read);
+    }
+    std::vector<char> is_read(task.variables.size(), 0);
+    for (auto v : read) is_read[v] = 1;
+    for (bool grew = true; grew;) {
+        grew = false;
+        auto effects = [&](const std::vector<NumericEffect>& list) {
+            for (const auto& n : list) {
+                if (!is_read[n.var]) continue;
+                read.clear();
+                n.value.collect_vars(read);
+                for (auto v : read) grew |= !std::exchange(is_read[v], 1);
+            }
+        };
+        for (const auto& a : task.actions)
+            for (const auto* e : {&a.start_effects, &a.end_effects}) {
+                effects(e->numeric);
+                for (const auto& c : e->conditional) effects(c.numeric);
+            }
+    }
+    return is_read;
 }
 
 std::string GroundAction::text() const {

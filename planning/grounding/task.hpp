@@ -119,6 +119,13 @@ struct Task {
     std::string fact_text(FactId f) const;
 };
 
+// The variables whose values can matter to what is reachable: those a
+// condition or a duration reads, and those an effect on one of them reads
+// (1 in the variable's place). The rest (total-cost, fuel-used) only feed
+// the metric: the relaxed graph leaves them out, and a search for any plan
+// may take two states that differ in them alone for one.
+std::vector<char> variables_read(const Task& task);
+
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 }  // namespace plansim::grounding

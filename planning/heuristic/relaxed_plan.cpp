@@ -31,49 +31,6 @@ bool has_own_action(const grounding::ConditionalEffect& c) {
     return !c.condition.positive.empty() || !c.condition.numeric.empty();
 }
 
-// The variables whose values can matter to what is reachable: those a
-// condition or a duration reads, and those an effect on one of them reads.
-// The rest (total-cost, fuel-used) only feed the metric; widening them in
-// every evaluation took over half of it on IPC's action-cost domains.
-std::vector<char> variables_read(const grounding::Task& task) {
-    std::vector<grounding::VarId> read;
-    auto conditions = [&](const grounding::ConditionSet& c) {
-        for (const auto& n : c.numeric) {
-            n.lhs.collect_vars(read);
-            n.rhs.collect_vars(read);
-        }
-    };
-    auto effect_conditions = [&](const grounding::EffectSet& e) {
-        for (const auto& c : e.conditional) conditions(c.condition);
-    };
-    conditions(task.goal);
-    for (const auto& a : task.actions) {
-        for (const auto* c : {&a.at_start, &a.over_all, &a.at_end}) conditions(*c);
-        for (const auto* e : {&a.start_effects, &a.end_effects}) effect_conditions(*e);
-        a.duration.min.collect_vars(read);
-        a.duration.max.collect_vars(read);
-    }
-    std::vector<char> is_read(task.variables.size(), 0);
-    for (auto v : read) is_read[v] = 1;
-    for (bool grew = true; grew;) {
-        grew = false;
-        auto effects = [&](const std::vector<grounding::NumericEffect>& list) {
-            for (const auto& n : list) {
-                if (!is_read[n.var]) continue;
-                read.clear();
-                n.value.collect_vars(read);
-                for (auto v : read) grew |= !std::exchange(is_read[v], 1);
-            }
-        };
-        for (const auto& a : task.actions)
-            for (const auto* e : {&a.start_effects, &a.end_effects}) {
-                effects(e->numeric);
-                for (const auto& c : e->conditional) effects(c.numeric);
-            }
-    }
-    return is_read;
-}
-
 }  // namespace
 
 RelaxedPlanHeuristic::RelaxedPlanHeuristic(const grounding::Task& task)
@@ -84,7 +41,7 @@ RelaxedPlanHeuristic::RelaxedPlanHeuristic(const grounding::Task& task)
 }
 
 void RelaxedPlanHeuristic::build() {
-    variable_read_ = variables_read(task_);
+    variable_read_ = grounding::variables_read(task_);
     auto add_effects = [this](const grounding::EffectSet& e, RelaxedAction& r) {
         r.adds.insert(r.adds.end(), e.adds.begin(), e.adds.end());
         add_numeric(e.numeric, r);

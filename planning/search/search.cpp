@@ -81,6 +81,8 @@ public:
           accept_(accept),
           applier_(task),
           heuristic_(task),
+          variables_read_(grounding::variables_read(task)),
+          all_variables_(task.variables.size(), 1),
           random_(limits.seed),
           started_(Clock::now()) {}
 
@@ -236,7 +238,7 @@ private:
                                                                      const ClimbOptions& options) {
         const int h = from_eval.value;
         std::deque<std::pair<TemporalState, std::vector<Snap>>> queue;
-        std::unordered_set<size_t> seen{from.situation_hash()};
+        std::unordered_set<size_t> seen{from.situation_hash(variables_read_)};
         queue.emplace_back(from, preferred(from, from_eval, options.eager_starts));
         // A plateau this wide is better left to best-first search.
         const size_t give_up = std::min(result_.stats.evaluated + plateau_limit(), options.evaluation_cap);
@@ -254,7 +256,8 @@ private:
             for (const Snap& snap : snaps) {
                 if (out_of_budget()) return std::nullopt;
                 auto next = applier_.apply(state, snap);
-                if (!next || next->makespan >= options.bound || !seen.insert(next->situation_hash()).second)
+                if (!next || next->makespan >= options.bound ||
+                    !seen.insert(next->situation_hash(variables_read_)).second)
                     continue;
                 ++result_.stats.generated;
                 Evaluation e = evaluate(*next);
@@ -289,7 +292,7 @@ private:
         Release release{space, stop_};
         nodes.push_back({init, init_eval.helpful});
         open_all.emplace(init_eval.value, 0.0, 0);
-        by_situation[init.situation_hash()].push_back(0);
+        by_situation[init.situation_hash(counted(improving))].push_back(0);
         stored_bytes_ = state_bytes(init);
         for (size_t turn = 0; !open_all.empty() || !open_helpful.empty(); ++turn) {
             if (out_of_budget() || result_.stats.evaluated >= evaluation_cap) return;
@@ -316,7 +319,7 @@ private:
                 if (ne.value == kDeadEnd || ne.finish >= bound) continue;
                 const size_t nid = nodes.size();
                 stored_bytes_ += state_bytes(*next);
-                by_situation[next->situation_hash()].push_back(nid);
+                by_situation[next->situation_hash(counted(improving))].push_back(nid);
                 const bool is_helpful = std::find(helpful.begin(), helpful.end(), snap) != helpful.end();
                 open_all.emplace(ne.value, next->makespan, nid);
                 if (is_helpful) open_helpful.emplace(ne.value, next->makespan, nid);
@@ -394,7 +397,7 @@ private:
             return nullptr;
         };
         nodes.push_back({init, init_eval.helpful});
-        by_situation[init.situation_hash()].push_back(0);
+        by_situation[init.situation_hash(variables_read_)].push_back(0);
         stored_bytes_ = state_bytes(init);
         expand(0, init_eval.value, best_landmarks);
         for (size_t turn = 0;; ++turn) {
@@ -420,7 +423,7 @@ private:
             best_landmarks = std::min(best_landmarks, landmark_value);
             const size_t id = nodes.size();
             stored_bytes_ += state_bytes(*next) + now_reached.words().size() * 8;
-            by_situation[next->situation_hash()].push_back(id);
+            by_situation[next->situation_hash(variables_read_)].push_back(id);
             nodes.push_back({std::move(*next), std::move(e.helpful)});
             reached.push_back(std::move(now_reached));
             expand(id, e.value, landmark_value);
@@ -432,12 +435,20 @@ private:
     bool is_duplicate(const TemporalState& s, const std::vector<Node>& nodes,
                       const std::unordered_map<size_t, std::vector<size_t>>& by_situation,
                       bool improving) const {
-        auto it = by_situation.find(s.situation_hash());
+        const std::vector<char>& compared = counted(improving);
+        auto it = by_situation.find(s.situation_hash(compared));
         if (it == by_situation.end()) return false;
         return std::any_of(it->second.begin(), it->second.end(), [&](size_t id) {
-            return nodes[id].state.same_situation(s) &&
+            return nodes[id].state.same_situation(s, compared) &&
                    (!improving || nodes[id].state.makespan <= s.makespan + 1e-9);
         });
+    }
+
+    // The variables duplicate detection compares. A search for any plan
+    // needs only those that decide what can follow; one that improves a
+    // metric all of them, or a state reached at less cost would be dropped.
+    const std::vector<char>& counted(bool improving) const {
+        return improving ? all_variables_ : variables_read_;
     }
 
     // Plans must end earlier than the best so far, unless the metric is not
@@ -504,6 +515,10 @@ private:
     const std::function<bool(const FoundPlan&)>& accept_;
     SnapApplier applier_;
     heuristic::RelaxedPlanHeuristic heuristic_;
+    // Duplicate detection without total-cost: in IPC's action-cost domains
+    // every path to a state had its own cost, so no state was ever a
+    // duplicate and a truck driving back and forth made new states forever.
+    const std::vector<char> variables_read_, all_variables_;
     std::mt19937_64 random_;
     Clock::time_point started_;
     SearchResult result_;

@@ -105,10 +105,20 @@ void StepTimes::push_back(double t) {
     ++size_;
 }
 
-size_t TemporalState::situation_hash() const {
+bool TemporalState::same_situation(const TemporalState& o, const std::vector<char>& counted) const {
+    if (facts != o.facts || running != o.running || next_timed_literal != o.next_timed_literal) return false;
+    for (size_t v = 0; v < values.size(); ++v)
+        if (counted[v] ? values[v] != o.values[v] && !(std::isnan(values[v]) && std::isnan(o.values[v]))
+                       : std::isnan(values[v]) != std::isnan(o.values[v]))
+            return false;
+    return true;
+}
+
+size_t TemporalState::situation_hash(const std::vector<char>& counted) const {
     size_t h = 1469598103934665603ull;
     for (uint64_t w : facts.words()) h = mix(h, w);
-    for (double v : values) h = mix(h, std::hash<double>{}(v));
+    for (size_t v = 0; v < values.size(); ++v)
+        h = mix(h, counted[v] ? std::hash<double>{}(values[v]) : std::isnan(values[v]));
     for (const auto& r : running) h = mix(h, static_cast<size_t>(r.action));
     return mix(h, static_cast<size_t>(next_timed_literal));
 }

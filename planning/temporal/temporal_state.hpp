@@ -119,11 +119,10 @@ struct TemporalState {
     StepTimes times;
 
     // What duplicate detection compares: the world and what is still running.
-    bool same_situation(const TemporalState& o) const {
-        return facts == o.facts && values == o.values && running == o.running &&
-               next_timed_literal == o.next_timed_literal;
-    }
-    size_t situation_hash() const;
+    // Of a variable whose place in `counted` is 0, only whether it is
+    // defined (see grounding::variables_read).
+    bool same_situation(const TemporalState& o, const std::vector<char>& counted) const;
+    size_t situation_hash(const std::vector<char>& counted) const;
     bool is_running(int action) const;
 };
 

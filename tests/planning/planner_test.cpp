@@ -1001,6 +1001,32 @@ TEST(PlannerUnsolvable, RelaxedSolvableButReallyNotIsIncomplete) {
     EXPECT_LT(seconds, 5.0) << "a handful of states should be exhausted at once";
 }
 
+// The same fork with two-way roads and a cost per drive: driving back and
+// forth gives the same two places at ever higher cost. States that differ in
+// total-cost alone are one state to the search (nothing reads it but the
+// metric), so it exhausts two of them instead of counting costs forever.
+TEST(PlannerUnsolvable, TotalCostAloneMakesNoNewState) {
+    const Model m = parse(R"(
+(define (domain paid-roads) (:requirements :typing :action-costs)
+  (:types place)
+  (:predicates (at ?p - place) (road ?from ?to - place))
+  (:functions (total-cost) - number)
+  (:action drive :parameters (?from ?to - place)
+    :precondition (and (at ?from) (road ?from ?to))
+    :effect (and (not (at ?from)) (at ?to) (increase (total-cost) 1))))
+)",
+                          R"(
+(define (problem paid-fork) (:domain paid-roads)
+  (:objects a b - place)
+  (:init (at a) (road a b) (road b a) (= (total-cost) 0))
+  (:goal (and (at a) (at b)))
+  (:metric minimize (total-cost)))
+)");
+    const PlanResult r = planner::solve(m.domain, m.problem, quick(3.0));
+    EXPECT_EQ(r.status, PlanStatus::UnsolvableIncompletely)
+        << planner::to_string(r.status) << ": " << r.message;
+}
+
 // ---------------------------------------------------------------------------
 // Controls
 // ---------------------------------------------------------------------------
