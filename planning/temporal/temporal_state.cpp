@@ -1,6 +1,7 @@
 #include "planning/temporal/temporal_state.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <unordered_map>
 
@@ -142,7 +143,9 @@ bool meets(const std::vector<int>& small, const std::vector<int>& sorted) {
 
 }  // namespace
 
-SnapApplier::SnapApplier(const grounding::Task& task) : task_(task), history_(std::make_unique<History>()) {
+SnapApplier::SnapApplier(const grounding::Task& task)
+    : task_(task), needing_(task.facts.size()), history_(std::make_unique<History>()) {
+    file_by_start_fact();
     history_->facts.resize(task.facts.size());
     history_->vars.resize(task.variables.size());
     for (const auto& a : task.actions) {
@@ -207,6 +210,18 @@ bool SnapApplier::is_goal(const TemporalState& s) const {
     return holds(task_.goal, after, s.values, 0.0);
 }
 
+void SnapApplier::file_by_start_fact() {
+    std::vector<size_t> needed_by(task_.facts.size(), 0);
+    for (const auto& a : task_.actions)
+        for (FactId f : a.at_start.positive) ++needed_by[f];
+    for (size_t i = 0; i < task_.actions.size(); ++i) {
+        const auto& positive = task_.actions[i].at_start.positive;
+        auto rarest = std::min_element(positive.begin(), positive.end(),
+                                       [&](FactId a, FactId b) { return needed_by[a] < needed_by[b]; });
+        (rarest == positive.end() ? needing_no_fact_ : needing_[*rarest]).push_back(static_cast<int>(i));
+    }
+}
+
 std::vector<Snap> SnapApplier::applicable(const TemporalState& s) {
     std::vector<Snap> out;
     if (s.next_timed_literal < static_cast<int>(task_.timed_literals.size()))
@@ -214,11 +229,19 @@ std::vector<Snap> SnapApplier::applicable(const TemporalState& s) {
     for (const auto& r : s.running)
         if (holds(task_.actions[r.action].at_end, s.facts, s.values, r.min_duration))
             out.push_back({SnapKind::End, r.action});
-    for (size_t i = 0; i < task_.actions.size(); ++i) {
+    std::vector<int> candidates = needing_no_fact_;
+    const auto& words = s.facts.words();
+    for (size_t w = 0; w < words.size(); ++w)
+        for (uint64_t bits = words[w]; bits != 0; bits &= bits - 1) {
+            const auto& filed = needing_[w * 64 + static_cast<size_t>(std::countr_zero(bits))];
+            candidates.insert(candidates.end(), filed.begin(), filed.end());
+        }
+    std::sort(candidates.begin(), candidates.end());
+    for (int i : candidates) {
         const GroundAction& a = task_.actions[i];
         if (!holds(a.at_start, s.facts, s.values, 0.0)) continue;
-        if (a.durative && s.is_running(static_cast<int>(i))) continue;
-        out.push_back({a.durative ? SnapKind::Start : SnapKind::Instant, static_cast<int>(i)});
+        if (a.durative && s.is_running(i)) continue;
+        out.push_back({a.durative ? SnapKind::Start : SnapKind::Instant, i});
     }
     return out;
 }

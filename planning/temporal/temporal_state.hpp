@@ -157,6 +157,7 @@ public:
     struct History;  // per-fact and per-variable ordering bookkeeping of a state
 
 private:
+    void file_by_start_fact();
     bool conditions_hold(const TemporalState& s, const Snap& snap, double duration) const;
     bool invariants_hold(const TemporalState& s) const;
     void apply_effects(const grounding::EffectSet& e, const TemporalState& pre, double duration,
@@ -180,6 +181,12 @@ private:
     bool start_duration(const TemporalState& s, int action, RunningAction& r, double& fixed) const;
 
     const grounding::Task& task_;
+    // Each action filed under one fact of its start condition, the fact the
+    // fewest actions need, so that `applicable` tests only the actions whose
+    // fact holds: a truck is at one place, not at all forty. (Fast
+    // Downward's successor generator is a deeper tree of the same idea.)
+    std::vector<std::vector<int>> needing_;  // fact -> actions filed under it
+    std::vector<int> needing_no_fact_;
     // The bookkeeping of the state expanded last: all its successors need it.
     // Holding the happening keeps its address from being reused by another.
     std::unique_ptr<History> history_;
