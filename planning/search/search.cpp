@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
+#include <optional>
 #include <queue>
 #include <random>
 #include <thread>
@@ -37,6 +39,47 @@ constexpr int kMaxClimbs = 64;
 // Turns the helpful list of the deferred search gets after each new best
 // value (Fast Downward's default boost).
 constexpr int kBoost = 1000;
+
+// Type-based exploration (Xie, Müller and Holte 2014): successors wait in
+// buckets by their parent's type (FF value and depth), and each pop takes a
+// bucket at random, then an entry in it at random. Where FF's value leads
+// into a region it cannot tell from the way out, this list keeps drawing
+// from the other values and depths the search has seen.
+class TypeBuckets {
+public:
+    using Type = std::pair<int, int>;
+    using Entry = std::pair<size_t, Snap>;  // parent node, snap
+
+    void push(Type type, Entry entry) {
+        auto [it, added] = index_.try_emplace(type, buckets_.size());
+        if (added) buckets_.emplace_back(type, std::vector<Entry>{});
+        buckets_[it->second].second.push_back(entry);
+    }
+
+    bool empty() const { return buckets_.empty(); }
+
+    Entry pop(std::mt19937_64& random) {
+        const size_t b = std::uniform_int_distribution<size_t>(0, buckets_.size() - 1)(random);
+        auto& entries = buckets_[b].second;
+        const size_t e = std::uniform_int_distribution<size_t>(0, entries.size() - 1)(random);
+        std::swap(entries[e], entries.back());
+        const Entry out = entries.back();
+        entries.pop_back();
+        if (entries.empty()) {
+            index_.erase(buckets_[b].first);
+            if (b + 1 != buckets_.size()) {
+                buckets_[b] = std::move(buckets_.back());
+                index_[buckets_[b].first] = b;
+            }
+            buckets_.pop_back();
+        }
+        return out;
+    }
+
+private:
+    std::map<Type, size_t> index_;  // type -> its bucket
+    std::vector<std::pair<Type, std::vector<Entry>>> buckets_;
+};
 
 struct Node {
     TemporalState state;
@@ -93,26 +136,10 @@ public:
         heuristic_.set_time_aware(timed);
         const Evaluation e = evaluate(init);
         if (e.value == kDeadEnd) return finish(SearchOutcome::ProvenUnsolvable);
-        // The time-aware heuristic gives more parallel plans; where its
-        // hill-climbing gets stuck, FF's plain one sometimes does not (and
-        // where the first climb was FF's already, it is not tried again).
-        const ClimbOptions first_plan;
-        if (!hill_climb(init, e, first_plan) && stop_ == Stop::None) {
-            heuristic_.set_time_aware(false);
-            const Evaluation plain = timed ? evaluate(init) : e;
-            // Without time, what FF's climb would find after a while the
-            // deferred search finds sooner: the climb gets a quarter plateau.
-            ClimbOptions second = first_plan;
-            if (!has_time()) second.evaluation_cap = result_.stats.evaluated + plateau_limit() / 4;
-            if (!(timed && hill_climb(init, plain, second)) && stop_ == Stop::None) {
-                result_.stats.used_best_first = true;
-                if (has_time())
-                    best_first(init, plain);
-                else
-                    lazy_best_first(init, plain);
-            }
-            heuristic_.set_time_aware(timed);
-        }
+        if (has_time())
+            climb_then_search(init, e, timed);
+        else
+            deferred_search(init, e, timed);
         if (!result_.plans.empty() && limits_.improve && stop_ == Stop::None) improve(init, e);
         if (!result_.plans.empty()) return finish(SearchOutcome::Solved);
         switch (stop_) {
@@ -125,6 +152,43 @@ public:
     }
 
 private:
+    // With time: hill-climbing on the time-aware heuristic, which gives more
+    // parallel plans; where it gets stuck, FF's plain one sometimes does not
+    // (and where the first climb was FF's already, it is not tried again);
+    // then best-first search.
+    void climb_then_search(const TemporalState& init, const Evaluation& e, bool timed) {
+        if (hill_climb(init, e, {}) || stop_ != Stop::None) return;
+        heuristic_.set_time_aware(false);
+        const Evaluation plain = timed ? evaluate(init) : e;
+        if (!(timed && hill_climb(init, plain, {})) && stop_ == Stop::None) {
+            result_.stats.used_best_first = true;
+            best_first(init, plain);
+        }
+        heuristic_.set_time_aware(timed);
+    }
+
+    // Without time, LAMA's way: deferred best-first search and no
+    // hill-climbing. FF's two lists alone first, for a quarter plateau
+    // (see plateau_limit); then, from the start again, with the landmark
+    // count and the type buckets as well. Exploring leads FF's lists into
+    // the dead ends the relaxation cannot see: in child-snack, a gluten-free
+    // sandwich made for a child who did not need one leaves an allergic one
+    // hungry, and FF's lists alone solve it in 6,000 states where all four
+    // lists searched 300,000. Measured on the corpus at 10 s, climbing first
+    // solved barman 2014 p02 (3 pairs, 5.6 s) and satellite numeric p01, and
+    // left floor-tile (7 pairs) and parking 2014 (6) too little time.
+    void deferred_search(const TemporalState& init, const Evaluation& e, bool timed) {
+        heuristic_.set_time_aware(false);
+        const Evaluation plain = timed ? evaluate(init) : e;
+        result_.stats.used_best_first = true;
+        const heuristic::LandmarkGraph landmarks(task_);
+        const heuristic::LandmarkCount landmark_count(landmarks);
+        const size_t ff_alone = result_.stats.evaluated + plateau_limit() / 4;
+        if (!lazy_best_first(init, plain, landmark_count, false, ff_alone) && stop_ == Stop::None)
+            lazy_best_first(init, plain, landmark_count, true, SIZE_MAX);
+        heuristic_.set_time_aware(timed);
+    }
+
     SearchResult finish(SearchOutcome outcome) {
         result_.outcome = outcome;
         return std::move(result_);
@@ -330,22 +394,27 @@ private:
 
     // Greedy best-first search with deferred evaluation, as LAMA searches
     // classical tasks: a successor waits in the open lists at its parent's
-    // values and is generated and evaluated only when taken out. Three open
-    // lists, taken in turn: all successors by FF's value, the helpful ones
-    // by FF's value, and all successors by the landmark count (ties by FF's
-    // value), which breaks FF's plateaus where goals are many and alike (in
-    // visit-all a step away from the start leaves FF's value as it was).
-    // While boosted after either value improves, the helpful list takes
-    // FF's two turns (Fast Downward's boost). Measured on the corpus at 10 s,
-    // the count's list gained visit-all, city-car and tetris (16 pairs) and
-    // lost child-snack and woodworking (8), whose FF search it drowns;
-    // LAMA's fourth list, of landmark achievers, lost maintenance as well (6
-    // pairs solved in 0.03 s), its achievers there leading to dead ends.
-    // Where a state has hundreds of applicable actions and one evaluation
-    // walks tens of thousands, this evaluates a few states per step instead
-    // of all of them. Makespan means nothing to order by here: the task has
-    // no durations.
-    void lazy_best_first(const TemporalState& init, const Evaluation& init_eval) {
+    // values and is generated and evaluated only when taken out. Where a
+    // state has hundreds of applicable actions and one evaluation walks tens
+    // of thousands, this evaluates a few states per step instead of all of
+    // them. Makespan means nothing to order by here: the task has no
+    // durations.
+    //
+    // FF's lists: all successors by FF's value, and the helpful ones. With
+    // `explore`, two more: all successors by the landmark count (ties by
+    // FF's value), which breaks FF's plateaus where goals are many and alike
+    // (in visit-all a step away from the start leaves FF's value as it
+    // was), and the type buckets. Turns rotate over the lists; while boosted
+    // after FF's value or the count improves, FF's turns go to the helpful
+    // list (Fast Downward's boost). LAMA's list of landmark achievers lost
+    // maintenance on the corpus (6 pairs solved in 0.03 s), its achievers
+    // there leading to dead ends; it is not among them.
+    //
+    // Returns whether it found a plan; it gives up once the search has
+    // evaluated `evaluation_cap` states.
+    bool lazy_best_first(const TemporalState& init, const Evaluation& init_eval,
+                         const heuristic::LandmarkCount& landmark_count, bool explore,
+                         size_t evaluation_cap) {
         // Parent's value, a second value for ties, order, parent node, snap.
         using Entry = std::tuple<int, int, size_t, size_t, Snap>;
         auto later = [](const Entry& a, const Entry& b) {
@@ -361,14 +430,14 @@ private:
         // states, where FF's lists alone solve it in 4,800). Its progress
         // still boosts the helpful list there: a landmark reached is
         // progress whatever the fluents say.
-        const bool count_landmarks = !reads_fluents();
-        const heuristic::LandmarkGraph landmarks(task_);
-        const heuristic::LandmarkCount landmark_count(landmarks);
+        const bool count_landmarks = explore && !reads_fluents();
         std::vector<heuristic::ReachedLandmarks> reached{landmark_count.initial(init)};
         SearchSpace space;
         Release release{space, stop_};
         auto& nodes = space.nodes;
         auto& by_situation = space.by_situation;
+        std::vector<int> depth{0};
+        TypeBuckets types;
         size_t order = 0;
         int best_ff = init_eval.value, best_landmarks = landmark_count.value(reached[0], init), boost = 0;
         auto expand = [&](size_t id, int ff, int landmark_value) {
@@ -377,11 +446,15 @@ private:
             for (const Snap& snap : applier_.applicable(nodes[id].state)) {
                 ++result_.stats.generated;
                 open[kAll].emplace(ff, 0, order, id, snap);
+                stored_bytes_ += sizeof(Entry);
                 if (count_landmarks) {
                     open[kLandmarks].emplace(landmark_value, ff, order, id, snap);
                     stored_bytes_ += sizeof(Entry);
                 }
-                stored_bytes_ += sizeof(Entry);
+                if (explore) {
+                    types.push({ff, depth[id]}, {id, snap});
+                    stored_bytes_ += sizeof(TypeBuckets::Entry);
+                }
                 if (std::find(helpful.begin(), helpful.end(), snap) != helpful.end()) {
                     open[kHelpful].emplace(ff, 0, order, id, snap);
                     stored_bytes_ += sizeof(Entry);
@@ -390,27 +463,34 @@ private:
             }
         };
         const size_t lists = count_landmarks ? 3 : 2;
-        auto next_list = [&](size_t turn) -> Open* {
-            if (boost > 0 && turn % lists != kLandmarks && !open[kHelpful].empty()) return &open[kHelpful];
-            for (size_t i = 0; i < lists; ++i)
-                if (auto& list = open[(turn + i) % lists]; !list.empty()) return &list;
-            return nullptr;
+        const size_t turns = lists + (explore ? 1 : 0);  // the last turn is the buckets'
+        // The next parent and snap, or none when every list is empty.
+        auto take = [&](size_t turn) -> std::optional<TypeBuckets::Entry> {
+            const size_t t = turn % turns;
+            if (t == lists && !types.empty()) return types.pop(random_);
+            Open* list = nullptr;
+            if (boost > 0 && (t == kAll || t == kHelpful) && !open[kHelpful].empty()) list = &open[kHelpful];
+            for (size_t i = 0; !list && i < lists; ++i)
+                if (auto& l = open[(t + i) % lists]; !l.empty()) list = &l;
+            if (!list) return types.empty() ? std::nullopt : std::optional(types.pop(random_));
+            const auto [value, tie, entry_order, parent, snap] = list->top();
+            list->pop();
+            return TypeBuckets::Entry{parent, snap};
         };
         nodes.push_back({init, init_eval.helpful});
         by_situation[init.situation_hash(variables_read_)].push_back(0);
         stored_bytes_ = state_bytes(init);
         expand(0, init_eval.value, best_landmarks);
         for (size_t turn = 0;; ++turn) {
-            if (out_of_budget()) return;
-            Open* list = next_list(turn);
-            if (!list) return;
-            const auto [value, tie, entry_order, parent, snap] = list->top();
-            list->pop();
+            if (out_of_budget() || result_.stats.evaluated >= evaluation_cap) return false;
+            const auto entry = take(turn);
+            if (!entry) return false;
+            const auto [parent, snap] = *entry;
             boost = std::max(0, boost - 1);
             auto next = applier_.apply(nodes[parent].state, snap);
             if (!next) continue;
             if (applier_.is_goal(*next)) {
-                if (record(*next)) return;
+                if (record(*next)) return true;
                 continue;
             }
             if (is_duplicate(*next, nodes, by_situation, false)) continue;
@@ -422,10 +502,11 @@ private:
             best_ff = std::min(best_ff, e.value);
             best_landmarks = std::min(best_landmarks, landmark_value);
             const size_t id = nodes.size();
-            stored_bytes_ += state_bytes(*next) + now_reached.words().size() * 8;
+            stored_bytes_ += state_bytes(*next) + now_reached.words().size() * 8 + sizeof(int);
             by_situation[next->situation_hash(variables_read_)].push_back(id);
             nodes.push_back({std::move(*next), std::move(e.helpful)});
             reached.push_back(std::move(now_reached));
+            depth.push_back(depth[parent] + 1);
             expand(id, e.value, landmark_value);
         }
     }
@@ -457,11 +538,12 @@ private:
         return time_metric() ? best_makespan_ - 1e-6 : grounding::kInfinity;
     }
 
-    // Evaluations a climb spends on one plateau. In a task without time, the
-    // deferred best-first search that follows solves what wide plateaus
-    // stop, so the climb gives up after about kPlateauWork graph elements
-    // walked: 28,000 evaluations of a 5,000-element visit-all grid, where
-    // it had spent 50,000 (6 s of a 10 s limit) on the first plateau.
+    // Evaluations a climb spends on one plateau. In a task without time
+    // (whose climbs only improve a plan), the climb gives up after about
+    // kPlateauWork graph elements walked: 28,000 evaluations of a
+    // 5,000-element visit-all grid, where it had spent 50,000 (6 s of a
+    // 10 s limit) on the first plateau. A quarter of it is what FF's lists
+    // get alone there (see deferred_search).
     size_t plateau_limit() const {
         if (has_time()) return kPlateauLimit;
         const size_t elements = task_.actions.size() + task_.facts.size();

@@ -11,6 +11,8 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -1125,6 +1127,44 @@ TEST(PlannerControls, SameSeedSameInputSamePlan) {
     options.seed = 42;
     const Solution first = solve_valid(m, options);
     const Solution second = solve_valid(m, options);
+    ASSERT_TRUE(first.ok && second.ok);
+    EXPECT_EQ(plan::to_text(first.plan()), plan::to_text(second.plan()));
+}
+
+// ---------------------------------------------------------------------------
+// Classical IPC problems of ../shared/pddl-corpus (skipped without it)
+// ---------------------------------------------------------------------------
+
+// The pair's model, or nothing when the corpus is not there.
+std::optional<Model> read_corpus(const std::string& domain, const std::string& problem) {
+    const std::filesystem::path dir = std::filesystem::path(PLANSIM_SHARED_DIR) / "pddl-corpus" / domain;
+    if (!std::filesystem::exists(dir)) return std::nullopt;
+    return pddl::load_model_files((dir / "domain.pddl").string(), (dir / (problem + ".pddl")).string());
+}
+
+// A gluten-free sandwich made for a child who could eat any leaves an
+// allergic child hungry: a dead end the relaxation cannot see. FF's lists
+// alone avoid it; the exploring lists led the search into it (300,000
+// states and no plan in 10 s), so they only join after FF's lists alone.
+TEST(PlannerCorpus, ChildSnackIsSolvedBeforeTheSearchExplores) {
+    const auto m = read_corpus("ipc-2014-child-snack-sequential-satisficing", "p01");
+    if (!m) GTEST_SKIP() << "no " << PLANSIM_SHARED_DIR << "/pddl-corpus";
+    PlannerOptions options = quick();
+    options.anytime = false;
+    EXPECT_TRUE(solve_valid(*m, options).ok);
+}
+
+// Tetris 2014 p01 takes FF's lists longer than they get alone, and is
+// solved once the type buckets' seeded random draws join them: the same
+// seed gives the same plan.
+TEST(PlannerCorpus, SameSeedSamePlanWhenTheSearchExplores) {
+    const auto m = read_corpus("ipc-2014-tetris-sequential-satisficing", "p01");
+    if (!m) GTEST_SKIP() << "no " << PLANSIM_SHARED_DIR << "/pddl-corpus";
+    PlannerOptions options = quick(20.0);
+    options.anytime = false;
+    options.seed = 3;
+    const Solution first = solve_valid(*m, options);
+    const Solution second = solve_valid(*m, options);
     ASSERT_TRUE(first.ok && second.ok);
     EXPECT_EQ(plan::to_text(first.plan()), plan::to_text(second.plan()));
 }
