@@ -407,8 +407,8 @@ private:
     // was), and the type buckets. Turns rotate over the lists; while boosted
     // after FF's value or the count improves, FF's turns go to the helpful
     // list (Fast Downward's boost). LAMA's list of landmark achievers lost
-    // maintenance on the corpus (6 pairs solved in 0.03 s), its achievers
-    // there leading to dead ends; it is not among them.
+    // maintenance on the corpus (6 pairs, measured when climbs came first),
+    // its achievers there leading to dead ends; it is not among them.
     //
     // Returns whether it found a plan; it gives up once the search has
     // evaluated `evaluation_cap` states.
