@@ -550,17 +550,13 @@ private:
         return std::min(kPlateauLimit, std::max<size_t>(1, kPlateauWork / std::max<size_t>(1, elements)));
     }
 
+    // Whether any condition reads a fluent, in a task without time (the one
+    // that asks). Grounding folds numeric conditions of constants away, so
+    // one that is left reads a fluent, and variables_read_ has it; a duration
+    // that reads one, which would count too, needs a durative action.
     bool reads_fluents() const {
-        auto reads = [](const grounding::ConditionSet& c) { return !c.numeric.empty(); };
-        auto effects_read = [&](const grounding::EffectSet& e) {
-            return std::any_of(e.conditional.begin(), e.conditional.end(),
-                               [&](const auto& c) { return reads(c.condition); });
-        };
-        return reads(task_.goal) ||
-               std::any_of(task_.actions.begin(), task_.actions.end(), [&](const auto& a) {
-                   return reads(a.at_start) || reads(a.over_all) || reads(a.at_end) ||
-                          effects_read(a.start_effects) || effects_read(a.end_effects);
-               });
+        return std::any_of(variables_read_.begin(), variables_read_.end(),
+                           [](char read) { return read != 0; });
     }
 
     bool time_metric() const { return !task_.has_metric || task_.metric.uses_total_time; }
