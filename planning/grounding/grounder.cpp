@@ -5,12 +5,12 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
 
 #include "planning/grounding/constraint_compilation.hpp"
-#include "planning/grounding/derived_unfolding.hpp"
 
 namespace plansim::grounding {
 namespace {
@@ -28,9 +28,6 @@ std::string pddl_feature(const Condition& c) {
 // What the parser reads but this planner cannot plan for is refused by name
 // before any work: planning around it would give plans that are wrong.
 void reject_unplannable(const pddl::Domain& d, const pddl::Problem& p) {
-    if (!d.derived.empty())
-        throw UnsupportedFeature("derived predicates (:derived (" + d.derived[0].predicate +
-                                 " ...)): this planner does not plan with axioms");
     auto refuse = [](const Condition& c, const std::string& where) {
         const std::string what = pddl::first_pddl3_construct(c);
         if (!what.empty()) throw UnsupportedFeature("PDDL 3 " + what + " in " + where);
@@ -39,6 +36,7 @@ void reject_unplannable(const pddl::Domain& d, const pddl::Problem& p) {
     for (const pddl::Action& a : d.actions) refuse(a.precondition, "the precondition of " + a.name);
     for (const pddl::DurativeAction& a : d.durative_actions)
         refuse(a.condition, "the condition of " + a.name);
+    for (const pddl::DerivedPredicate& r : d.derived) refuse(r.body, "the rule of " + r.predicate);
     refuse(p.goal, "the goal");
     refuse(p.constraints, "the problem's :constraints");
 }
@@ -55,13 +53,15 @@ struct TupleHash {
 };
 using TupleSet = std::unordered_set<Tuple, TupleHash>;
 
-// A lifted schema, durative or not, seen uniformly.
+// A lifted schema, durative or not, seen uniformly; a derived predicate's
+// rule is one too, whose only effect is its head.
 struct Schema {
     const Name* name;
     const std::vector<pddl::TypedName>* parameters;
     const Condition* condition;
-    const Effect* effect;
+    const Effect* effect;                                   // null for a rule
     const std::vector<pddl::DurationConstraint>* duration;  // null: instantaneous
+    std::optional<pddl::Atom> head;                         // a rule's: (p ?x ?y)
 };
 
 // A positive atom of a schema's conjunctive condition, used to prune bindings
@@ -168,6 +168,7 @@ public:
         index_initial_state();
         compute_reachability();
         assign_fact_ids();
+        instantiate_axioms();
         instantiate_actions();
         ground_initial_state();
         ground_goal();
@@ -211,9 +212,14 @@ private:
 
     void collect_schemas() {
         for (const auto& a : domain_.actions)
-            schemas_.push_back({&a.name, &a.parameters, &a.precondition, &a.effect, nullptr});
+            schemas_.push_back({&a.name, &a.parameters, &a.precondition, &a.effect, nullptr, {}});
         for (const auto& a : domain_.durative_actions)
-            schemas_.push_back({&a.name, &a.parameters, &a.condition, &a.effect, &a.duration});
+            schemas_.push_back({&a.name, &a.parameters, &a.condition, &a.effect, &a.duration, {}});
+        for (const auto& r : domain_.derived) {
+            pddl::Atom head{r.predicate, {}};
+            for (const auto& p : r.parameters) head.args.push_back({p.name});
+            schemas_.push_back({&r.predicate, &r.parameters, &r.body, nullptr, nullptr, std::move(head)});
+        }
     }
 
     void find_static_symbols() {
@@ -225,7 +231,10 @@ private:
             if (e.kind == Effect::Kind::Numeric) fluent_functions_[function_index_.at(e.target.name)] = true;
             for (const auto& c : e.children) visit(c);
         };
-        for (const auto& s : schemas_) visit(*s.effect);
+        for (const auto& s : schemas_) {
+            if (s.head) fluent_predicates_[predicate_index_.at(s.head->name)] = true;
+            if (s.effect) visit(*s.effect);
+        }
         for (const auto& til : problem_.timed_literals)
             fluent_predicates_[predicate_index_.at(til.atom.name)] = true;
     }
@@ -425,7 +434,11 @@ private:
                     if (!seen[i].insert(b).second) return;
                     bindings_[i].push_back(b);
                     Scope scope = scope_of(schemas_[i], b);
-                    grew |= add_relaxed_effects(*schemas_[i].effect, scope);
+                    const Schema& s = schemas_[i];
+                    grew |=
+                        s.head ? reachable_.insert(ground_tuple(*s.head, predicate_index_.at(*s.name), scope))
+                                     .second
+                               : add_relaxed_effects(*s.effect, scope);
                 });
         }
     }
@@ -668,7 +681,37 @@ private:
 
     void instantiate_actions() {
         for (size_t i = 0; i < schemas_.size(); ++i)
-            for (const auto& b : bindings_[i]) instantiate(schemas_[i], b);
+            if (!schemas_[i].head)
+                for (const auto& b : bindings_[i]) instantiate(schemas_[i], b);
+    }
+
+    // ---- axioms ------------------------------------------------------------
+
+    // One axiom per disjunct of each reachable rule instance's body, in
+    // layer order: what the evaluator and the relaxed graph read.
+    void instantiate_axioms() {
+        if (domain_.derived.empty()) return;
+        std::map<Name, size_t> layer;
+        try {
+            layer = pddl::derived_strata(domain_);
+        } catch (const std::invalid_argument& e) {
+            throw UnsupportedFeature(e.what());
+        }
+        for (size_t i = 0; i < schemas_.size(); ++i) {
+            const Schema& s = schemas_[i];
+            if (!s.head) continue;
+            for (const auto& b : bindings_[i]) {
+                Scope scope = scope_of(s, b);
+                const FactId head = fact_ids_.at(ground_tuple(*s.head, predicate_index_.at(*s.name), scope));
+                for (const Clause& clause : ground_condition(*s.condition, scope, false, kNone)) {
+                    Axiom axiom{head, {}, static_cast<int>(layer.at(*s.name))};
+                    for (const Literal& l : clause) add_literal(axiom.body, l);
+                    task_.axioms.push_back(std::move(axiom));
+                }
+            }
+        }
+        std::stable_sort(task_.axioms.begin(), task_.axioms.end(),
+                         [](const Axiom& a, const Axiom& b) { return a.layer < b.layer; });
     }
 
     void instantiate(const Schema& s, const std::vector<int>& binding) {
@@ -818,16 +861,11 @@ private:
 
 Task ground(const pddl::Domain& domain, const pddl::Problem& problem, GroundingStats* stats) {
     const bool constrained = !domain.constraints.is_true() || !problem.constraints.is_true();
-    if (domain.derived.empty() && !constrained) {
+    if (!constrained) {
         reject_unplannable(domain, problem);
         return Grounder(domain, problem, {}).run(stats);
     }
-    CompiledConstraints c =
-        constrained ? compile_constraints(domain, problem) : CompiledConstraints{domain, problem, {}};
-    if (!c.domain.derived.empty()) {
-        c.problem.goal = unfold_derived(c.domain, c.problem.goal);
-        c.domain = unfold_derived(c.domain);
-    }
+    CompiledConstraints c = compile_constraints(domain, problem);
     reject_unplannable(c.domain, c.problem);
     return Grounder(c.domain, c.problem, c.internal_actions).run(stats);
 }

@@ -62,6 +62,7 @@ std::vector<char> variables_read(const Task& task) {
         for (const auto& c : e.conditional) conditions(c.condition);
     };
     conditions(task.goal);
+    for (const auto& a : task.axioms) conditions(a.body);
     for (const auto& a : task.actions) {
         for (const auto* c : {&a.at_start, &a.over_all, &a.at_end}) conditions(*c);
         for (const auto* e : {&a.start_effects, &a.end_effects}) effect_conditions(*e);

@@ -2,7 +2,8 @@
 // spirit of Fast Downward's SAS+ output. Facts and numeric variables are dense
 // integer ids; static facts and static fluents are already compiled away;
 // quantifiers are expanded and disjunctive conditions split into one ground
-// action per disjunct. Search and heuristics read only this.
+// action per disjunct; derived predicates stay derived, as ground axioms that
+// each search state is closed under. Search and heuristics read only this.
 #pragma once
 
 #include <limits>
@@ -92,6 +93,15 @@ struct GroundAction {
     std::string text() const;  // "(schema arg1 arg2)"
 };
 
+// A ground PDDL 2.2 rule: `head` holds in a state where `body` does. No
+// effect touches a derived fact; a state's derived facts are exactly what
+// its axioms give, least fixpoint layer by layer (temporal::AxiomEvaluator).
+struct Axiom {
+    FactId head = -1;
+    ConditionSet body;
+    int layer = 0;  // a derived fact the body reads negated is of a lower layer
+};
+
 struct TimedLiteral {
     double time = 0.0;
     FactId fact = -1;
@@ -105,11 +115,12 @@ struct Metric {
 };
 
 struct Task {
-    std::vector<pddl::Atom> facts;      // FactId -> atom
-    std::vector<pddl::Atom> variables;  // VarId -> fluent head
-    std::vector<FactId> initial_facts;
+    std::vector<pddl::Atom> facts;       // FactId -> atom
+    std::vector<pddl::Atom> variables;   // VarId -> fluent head
+    std::vector<FactId> initial_facts;   // derived facts not among them: axioms give those
     std::vector<double> initial_values;  // VarId -> value (NaN: undefined)
     std::vector<GroundAction> actions;
+    std::vector<Axiom> axioms;                 // sorted by layer
     std::vector<TimedLiteral> timed_literals;  // sorted by time
     ConditionSet goal;
     Metric metric;
@@ -120,7 +131,7 @@ struct Task {
 };
 
 // The variables whose values can matter to what is reachable: those a
-// condition or a duration reads, and those an effect on one of them reads
+// condition, a rule or a duration reads, and those an effect on one of them reads
 // (1 in the variable's place). The rest (total-cost, fuel-used) only feed
 // the metric: the relaxed graph leaves them out, and a search for any plan
 // may take two states that differ in them alone for one.

@@ -120,6 +120,8 @@ void LandmarkGraph::build_achievers() {
         base.adds = sort_unique(std::move(base.adds));
         achievers_.push_back(std::move(base));
     }
+    // A derived fact's rules achieve it: every plan makes their bodies true.
+    for (const auto& a : task_.axioms) achievers_.push_back({sort_unique(a.body.positive), {a.head}});
     achievers_of_.resize(task_.facts.size());
     consumers_.resize(task_.facts.size());
     for (int a = 0; a < static_cast<int>(achievers_.size()); ++a) {

@@ -85,6 +85,7 @@ void RelaxedPlanHeuristic::build() {
         relaxed_.push_back(std::move(end));
         add_conditional(a.end_effects, static_cast<int>(relaxed_.size()) - 1);
     }
+    add_axioms();
     const int synthetic = add_long_supports();
     std::vector<std::vector<int>> consumer_lists(facts_ + 2 * actions_ + synthetic);
     for (size_t r = 0; r < relaxed_.size(); ++r) {
@@ -139,6 +140,21 @@ void RelaxedPlanHeuristic::add_conditional(const grounding::EffectSet& e, int ow
         r.numeric_c = &c.condition.numeric;
         r.adds = c.adds;
         add_numeric(c.numeric, r);
+        relaxed_.push_back(std::move(r));
+    }
+}
+
+// An axiom is a relaxed action that costs nothing: a relaxed plan counts
+// the snaps that make its body true, not the rule that then holds.
+void RelaxedPlanHeuristic::add_axioms() {
+    static const std::vector<grounding::FactId> kNone;
+    for (const auto& a : task_.axioms) {
+        RelaxedAction r;
+        r.axiom = true;
+        r.deletes = &kNone;
+        r.preconditions = a.body.positive;
+        r.numeric_a = &a.body.numeric;
+        r.adds = {a.head};
         relaxed_.push_back(std::move(r));
     }
 }
@@ -514,10 +530,10 @@ void RelaxedPlanHeuristic::fire(int r) {
     action_layer_[r] = readiness_[r].layer;
     const double start = readiness_[r].time;
     const bool starts = a.snap.kind == SnapKind::Start;
+    const double delay = a.axiom ? 0.0 : temporal::kEpsilon;  // a derived fact holds with its body
     for (int f : adds_.of(r)) {
         const bool ends_later = starts && f == started(a.snap.index);
-        reach_fact(f, action_layer_[r] + 1, r,
-                   start + (ends_later ? min_duration_[a.snap.index] : temporal::kEpsilon));
+        reach_fact(f, action_layer_[r] + 1, r, start + (ends_later ? min_duration_[a.snap.index] : delay));
     }
     if (a.numeric_effects.empty()) return;
     const bool widened = apply_numeric(a, r);
@@ -572,7 +588,7 @@ Evaluation RelaxedPlanHeuristic::extract(const temporal::TemporalState& s) {
     // A snap counts once, however many of its conditional effects serve.
     out.value = 0;
     for (int r : plan_)
-        if (!std::exchange(snap_seen_[relaxed_[r].owner], 1)) ++out.value;
+        if (!relaxed_[r].axiom && !std::exchange(snap_seen_[relaxed_[r].owner], 1)) ++out.value;
     forget_snaps_seen();
     out.conflicts.assign(out.helpful.size(), 0);
     rank_helpful(out);
@@ -584,7 +600,8 @@ void RelaxedPlanHeuristic::rank_helpful(Evaluation& out) {
     for (int r : plan_)
         for (int f : relaxed_[r].preconditions) ++needed_by_[f];
     for (int r : plan_) {
-        if (action_layer_[r] != 0 || std::exchange(snap_seen_[relaxed_[r].owner], 1)) continue;
+        if (relaxed_[r].axiom || action_layer_[r] != 0 || std::exchange(snap_seen_[relaxed_[r].owner], 1))
+            continue;
         const RelaxedAction& a = relaxed_[r];
         int conflicts = 0;
         for (int f : *a.deletes) {

@@ -57,7 +57,8 @@ private:
         const std::vector<grounding::FactId>* deletes = nullptr;
         bool has_numeric = false;             // any numeric condition
         bool effects_read_variables = false;  // a numeric effect's value is not a constant
-        int owner = -1;  // the relaxed action of the snap itself (this one, or it is an effect's)
+        int owner = -1;      // the relaxed action of the snap itself (this one, or it is an effect's)
+        bool axiom = false;  // a derived fact's rule: free, no snap, never helpful
         std::array<const std::vector<grounding::NumericCondition>*, 3> numeric_lists() const {
             return {numeric_a, numeric_b, numeric_c};
         }
@@ -76,6 +77,7 @@ private:
 
     void build();
     void add_conditional(const grounding::EffectSet& e, int owner);
+    void add_axioms();
     void add_numeric(const std::vector<grounding::NumericEffect>& effects, RelaxedAction& r);
     int add_long_supports();
     void reach_long_support(const LongSupport& support, const temporal::TemporalState& s, int layer);

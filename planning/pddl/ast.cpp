@@ -1,6 +1,8 @@
 #include "planning/pddl/ast.hpp"
 
 #include <algorithm>
+#include <functional>
+#include <stdexcept>
 
 namespace plansim::pddl {
 namespace {
@@ -11,7 +13,46 @@ const T* find_named(const std::vector<T>& items, const Name& n) {
     return it == items.end() ? nullptr : &*it;
 }
 
+// Calls `use(predicate, negated)` for each atom of `c`; an implication's
+// antecedent is read negated, as (or (not a) b).
+void each_use(const Condition& c, bool negated, const std::function<void(const Name&, bool)>& use) {
+    switch (c.kind) {
+        case Condition::Kind::Atom: use(c.atom.name, negated); return;
+        case Condition::Kind::Not: each_use(c.children.at(0), !negated, use); return;
+        case Condition::Kind::Imply:
+            each_use(c.children.at(0), !negated, use);
+            each_use(c.children.at(1), negated, use);
+            return;
+        default:
+            for (const Condition& child : c.children) each_use(child, negated, use);
+    }
+}
+
 }  // namespace
+
+std::map<Name, size_t> derived_strata(const Domain& d) {
+    std::map<Name, size_t> level;
+    for (const auto& r : d.derived) level[r.predicate] = 0;
+    // Past one level per predicate, there is a negative cycle.
+    const size_t limit = level.size();
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (const auto& r : d.derived)
+            each_use(r.body, false, [&](const Name& used, bool negated) {
+                auto it = level.find(used);
+                if (it == level.end()) return;
+                const size_t need = it->second + (negated ? 1 : 0);
+                if (level[r.predicate] >= need) return;
+                if (need > limit)
+                    throw std::invalid_argument(
+                        "derived predicate " + r.predicate +
+                        " depends on its own negation (the rules are not stratified)");
+                level[r.predicate] = need;
+                changed = true;
+            });
+    }
+    return level;
+}
 
 const char* modal_keyword(Condition::Kind k) {
     switch (k) {

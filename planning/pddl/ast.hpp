@@ -9,6 +9,7 @@
 // downstream compares names case-blind.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -256,6 +257,13 @@ struct Domain {
                constraints == o.constraints;
     }
 };
+
+// The stratum of each derived predicate (PDDL 2.2): a rule's head sits at
+// least as high as what its body reads, and above what it reads negated, so
+// that a predicate read under a negation is complete before any rule reads
+// it. Throws std::invalid_argument when the rules are not stratifiable (a
+// derived predicate depends on its own negation).
+std::map<Name, size_t> derived_strata(const Domain& d);
 
 // (= (f o1 o2) 3.5) in :init.
 struct FluentValue {

@@ -10,7 +10,8 @@ namespace {
 
 // The facts some sequence of actions can make true, ignoring deletes, a
 // durative action's end counted once its start's conditions and its own
-// over-all and end conditions are reached.
+// over-all and end conditions are reached, a derived fact once a body of its
+// rules is.
 std::vector<char> reachable_facts(const grounding::Task& task) {
     std::vector<char> reached(task.facts.size(), 0);
     for (grounding::FactId f : task.initial_facts) reached[f] = 1;
@@ -47,6 +48,11 @@ std::vector<char> reachable_facts(const grounding::Task& task) {
             }
             if (ended[i] && !a.end_effects.conditional.empty()) grew |= add(a.end_effects);
         }
+        for (const grounding::Axiom& a : task.axioms)
+            if (!reached[a.head] && holds(a.body.positive)) {
+                reached[a.head] = 1;
+                grew = true;
+            }
     }
     return reached;
 }

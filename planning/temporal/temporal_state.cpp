@@ -144,7 +144,7 @@ bool meets(const std::vector<int>& small, const std::vector<int>& sorted) {
 }  // namespace
 
 SnapApplier::SnapApplier(const grounding::Task& task)
-    : task_(task), needing_(task.facts.size()), history_(std::make_unique<History>()) {
+    : task_(task), axioms_(task), needing_(task.facts.size()), history_(std::make_unique<History>()) {
     file_by_start_fact();
     history_->facts.resize(task.facts.size());
     history_->vars.resize(task.variables.size());
@@ -172,6 +172,8 @@ SnapApplier::SnapApplier(const grounding::Task& task)
             for (const auto& n : c.numeric) p.written_vars.push_back(n.var);
         }
         p.invariants = a.over_all.positive;
+        through_axioms(p.reads, p.read_vars);
+        through_axioms(p.invariants, p.read_vars);
         for (auto* v : {&p.reads, &p.adds, &p.deletes, &p.invariants, &p.read_vars, &p.written_vars})
             sort_unique(*v);
         end_profiles_.push_back(std::move(p));
@@ -185,6 +187,7 @@ TemporalState SnapApplier::initial_state() const {
     s.facts = FactSet(task_.facts.size());
     for (FactId f : task_.initial_facts) s.facts.set(f);
     s.values = task_.initial_values;
+    axioms_.close(s.facts, s.values);
     return s;
 }
 
@@ -207,6 +210,7 @@ bool SnapApplier::is_goal(const TemporalState& s) const {
         for (; i < j; ++i)
             if (tils[i].positive) after.set(tils[i].fact);
     }
+    axioms_.close(after, s.values);
     return holds(task_.goal, after, s.values, 0.0);
 }
 
@@ -311,6 +315,40 @@ bool SnapApplier::start_duration(const TemporalState& s, int action, RunningActi
         r.min_duration = r.max_duration = fixed;
     }
     return true;
+}
+
+// No happening changes a derived fact itself, so to order it among the
+// others, reading one is reading what decides it, each with its value then.
+void SnapApplier::read_through_axioms(Interactions& touch, const FactSet& now) const {
+    auto expand = [&](std::vector<FactId>& read_true, std::vector<FactId>& read_false) {
+        std::vector<FactId> derived;
+        for (auto* list : {&read_true, &read_false})
+            std::erase_if(*list,
+                          [&](FactId f) { return axioms_.is_derived(f) && (derived.push_back(f), true); });
+        for (FactId d : derived) {
+            const auto& support = axioms_.support(d);
+            record_reads(support.facts, now, read_true, read_false);
+            touch.read_vars.insert(touch.read_vars.end(), support.vars.begin(), support.vars.end());
+        }
+    };
+    expand(touch.read_true, touch.read_false);
+    expand(touch.invariant_true, touch.invariant_false);
+}
+
+// A derived fact in an end's profile stands for what decides it.
+void SnapApplier::through_axioms(std::vector<FactId>& facts, std::vector<VarId>& vars) const {
+    if (axioms_.empty()) return;
+    std::vector<FactId> base;
+    for (FactId f : facts) {
+        if (!axioms_.is_derived(f)) {
+            base.push_back(f);
+            continue;
+        }
+        const auto& support = axioms_.support(f);
+        base.insert(base.end(), support.facts.begin(), support.facts.end());
+        vars.insert(vars.end(), support.vars.begin(), support.vars.end());
+    }
+    facts = std::move(base);
 }
 
 std::vector<const Happening*> SnapApplier::chain(const TemporalState& s) const {
@@ -612,7 +650,9 @@ std::optional<TemporalState> SnapApplier::apply(const TemporalState& s, const Sn
     }
     for (double v : next.values)
         if (std::isinf(v)) return std::nullopt;
+    axioms_.close(next.facts, next.values);
     if (!invariants_hold(next)) return std::nullopt;
+    if (!axioms_.empty()) read_through_axioms(touch, s.facts);
 
     happening->constraints = ordering(history_of(s), touch, step);
     happening->constraints.insert(happening->constraints.end(), timing.begin(), timing.end());

@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "planning/grounding/task.hpp"
+#include "planning/temporal/axiom_evaluator.hpp"
+#include "planning/temporal/fact_set.hpp"
 #include "planning/temporal/schedule.hpp"
 
 namespace plansim::temporal {
@@ -73,20 +75,6 @@ struct RunningAction {
     std::vector<int> ends_before_end;  // actions
     // Situations compare the world and which actions run, not their history.
     bool operator==(const RunningAction& o) const { return action == o.action; }
-};
-
-class FactSet {
-public:
-    FactSet() = default;
-    explicit FactSet(size_t n) : words_((n + 63) / 64, 0) {}
-    bool test(FactId f) const { return (words_[f >> 6] >> (f & 63)) & 1u; }
-    void set(FactId f) { words_[f >> 6] |= uint64_t{1} << (f & 63); }
-    void reset(FactId f) { words_[f >> 6] &= ~(uint64_t{1} << (f & 63)); }
-    const std::vector<uint64_t>& words() const { return words_; }
-    bool operator==(const FactSet&) const = default;
-
-private:
-    std::vector<uint64_t> words_;
 };
 
 // The earliest time of every step of a partial plan (index 0: the origin).
@@ -160,6 +148,8 @@ private:
     void file_by_start_fact();
     bool conditions_hold(const TemporalState& s, const Snap& snap, double duration) const;
     bool invariants_hold(const TemporalState& s) const;
+    void read_through_axioms(Interactions& touch, const FactSet& now) const;
+    void through_axioms(std::vector<FactId>& facts, std::vector<grounding::VarId>& vars) const;
     void apply_effects(const grounding::EffectSet& e, const TemporalState& pre, double duration,
                        TemporalState& post, Interactions& touch) const;
     const History& history_of(const TemporalState& s);
@@ -181,6 +171,7 @@ private:
     bool start_duration(const TemporalState& s, int action, RunningAction& r, double& fixed) const;
 
     const grounding::Task& task_;
+    AxiomEvaluator axioms_;
     // Each action filed under one fact of its start condition, the fact the
     // fewest actions need, so that `applicable` tests only the actions whose
     // fact holds: a truck is at one place, not at all forty. (Fast

@@ -21,7 +21,7 @@ PlanResult plan_for(const std::string& domain, const std::string& problem, bool 
 }
 
 // `ready` is derived, from a base fact and the negation of another derived
-// predicate: the planner unfolds both into the conditions.
+// predicate (a higher layer of the rules).
 const char* kDerived = R"(
 (define (domain lab) (:requirements :derived-predicates :negative-preconditions)
   (:predicates (charged) (door-open) (blocked) (ready) (done))
@@ -40,19 +40,73 @@ TEST(PlannerDerived, NonRecursiveDerivedPredicatesArePlannedThrough) {
     EXPECT_EQ(r.plan->steps.back().action.name, "work");
 }
 
-TEST(PlannerDerived, RecursiveDerivedPredicatesAreRefusedByName) {
-    const PlanResult r = plan_for(R"(
+// Rooms reachable through doors, a transitive closure: no unfolding is
+// finite, so the planner evaluates the rules in each state.
+const char* kDoors = R"(
 (define (domain g) (:predicates (door ?a ?b) (reachable ?a ?b) (at ?a))
   (:derived (reachable ?a ?b) (door ?a ?b))
   (:derived (reachable ?a ?b) (exists (?c) (and (door ?a ?c) (reachable ?c ?b))))
-  (:action go :parameters (?a ?b) :precondition (and (at ?a) (reachable ?a ?b))
-    :effect (and (not (at ?a)) (at ?b))))
+  (:action teleport :parameters (?a ?b) :precondition (and (at ?a) (reachable ?a ?b))
+    :effect (and (not (at ?a)) (at ?b)))
+  (:action build :parameters (?a ?b) :precondition (at ?a) :effect (door ?a ?b)))
+)";
+
+TEST(PlannerDerived, RecursiveDerivedPredicatesArePlannedThroughAxioms) {
+    const PlanResult r =
+        plan_for(kDoors,
+                 "(define (problem p) (:domain g) (:objects a b c d) (:init (at a) (door a b) "
+                 "(door b c) (door c d)) (:goal (at d)))");
+    ASSERT_EQ(r.status, PlanStatus::SolvedSatisficing) << r.message;
+    ASSERT_EQ(r.plan->steps.size(), 1u);
+    EXPECT_EQ(r.plan->steps[0].action.name, "teleport");
+    EXPECT_EQ(r.plan->steps[0].action.args[1].name, "d");
+}
+
+// The relaxed graph runs through the rules: a goal that is a derived fact
+// is reached by building what its body needs.
+TEST(PlannerDerived, ADerivedGoalIsReachedThroughItsBody) {
+    const PlanResult r =
+        plan_for(kDoors,
+                 "(define (problem p) (:domain g) (:objects a b c) (:init (at a) (door b c)) "
+                 "(:goal (reachable a c)))");
+    ASSERT_EQ(r.status, PlanStatus::SolvedSatisficing) << r.message;
+    ASSERT_EQ(r.plan->steps.size(), 1u);  // a door from a to b or to c
+    EXPECT_EQ(r.plan->steps[0].action.name, "build");
+}
+
+TEST(PlannerDerived, RulesThatNegateThemselvesAreRefusedByName) {
+    const PlanResult r = plan_for(R"(
+(define (domain liar) (:requirements :derived-predicates :negative-preconditions)
+  (:predicates (p) (q))
+  (:derived (p) (not (p)))
+  (:action a :parameters () :precondition (p) :effect (q)))
 )",
-                                  "(define (problem p) (:domain g) (:objects a b c) (:init (at a) (door a b) "
-                                  "(door b c)) (:goal (at c)))");
+                                  "(define (problem x) (:domain liar) (:init) (:goal (q)))");
     EXPECT_EQ(r.status, PlanStatus::UnsupportedProblem);
-    EXPECT_NE(r.message.find("recursive derived predicate reachable"), std::string::npos) << r.message;
-    EXPECT_FALSE(r.plan);
+    EXPECT_NE(r.message.find("not stratified"), std::string::npos) << r.message;
+}
+
+// A durative action needs the room lit throughout, and the goal wants lamp 1
+// off. Lamp 1's switch-off reads no derived fact, but it changes what
+// decides `lit`: it must be ordered after the inspection ends, which the
+// validator checks of the schedule.
+TEST(PlannerDerived, ADerivedInvariantOrdersWhatDecidesIt) {
+    const PlanResult r = plan_for(R"(
+(define (domain lamps) (:requirements :durative-actions :derived-predicates :negative-preconditions)
+  (:predicates (lamp1-on) (lamp2-on) (lit) (inspected))
+  (:derived (lit) (or (lamp1-on) (lamp2-on)))
+  (:durative-action inspect :parameters () :duration (= ?duration 10)
+    :condition (over all (lit)) :effect (at end (inspected)))
+  (:durative-action switch-off :parameters () :duration (= ?duration 1)
+    :condition (at start (lamp1-on)) :effect (at end (not (lamp1-on)))))
+)",
+                                  "(define (problem p) (:domain lamps) (:init (lamp1-on)) "
+                                  "(:goal (and (inspected) (not (lamp1-on)))))");
+    ASSERT_EQ(r.status, PlanStatus::SolvedSatisficing) << r.message;
+    ASSERT_EQ(r.plan->steps.size(), 2u);
+    const auto& inspect = r.plan->steps[r.plan->steps[0].action.name == "inspect" ? 0 : 1];
+    const auto& off = r.plan->steps[r.plan->steps[0].action.name == "inspect" ? 1 : 0];
+    EXPECT_GE(off.time + *off.duration, inspect.time + *inspect.duration - 1e-6);
 }
 
 const char* kNotify = R"(
