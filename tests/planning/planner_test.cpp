@@ -1169,6 +1169,29 @@ TEST(PlannerCorpus, SameSeedSamePlanWhenTheSearchExplores) {
     EXPECT_EQ(plan::to_text(first.plan()), plan::to_text(second.plan()));
 }
 
+// Power supply restoration (IPC 2004): which lines are fed is derived
+// through `upstream`, a recursive closure over the network's closed
+// breakers, and what a wait opens depends on `affected`, a higher layer.
+TEST(PlannerCorpus, PsrPlansThroughRecursiveDerivedPredicates) {
+    for (const char* problem : {"p01", "p02"}) {
+        const auto m = read_corpus("ipc-2004-psr-middle-derived-predicates-adl", problem);
+        if (!m) GTEST_SKIP() << "no " << PLANSIM_SHARED_DIR << "/pddl-corpus";
+        PlannerOptions options = quick(10.0);
+        options.anytime = false;
+        EXPECT_TRUE(solve_valid(*m, options).ok) << problem;
+    }
+}
+
+// Promela's `blocked` rules compare queue sizes (numeric comparisons in a
+// rule), and the goal is a deadlock: every process blocked.
+TEST(PlannerCorpus, PromelaDeadlockIsFoundThroughNumericRules) {
+    const auto m = read_corpus("ipc-2004-promela-optical-telegraph-fluents-derived-predicates-adl", "p01");
+    if (!m) GTEST_SKIP() << "no " << PLANSIM_SHARED_DIR << "/pddl-corpus";
+    PlannerOptions options = quick(10.0);
+    options.anytime = false;
+    EXPECT_TRUE(solve_valid(*m, options).ok);
+}
+
 // ---------------------------------------------------------------------------
 // The exam-reminder scenario
 // ---------------------------------------------------------------------------
