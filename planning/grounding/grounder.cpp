@@ -89,6 +89,9 @@ struct Literal {
 using Clause = std::vector<Literal>;  // a conjunction
 using Dnf = std::vector<Clause>;      // empty: false; one empty clause: true
 
+// Up to this many, the disjuncts of a condition are split into ground
+// actions of their own, which the relaxed graph sees one by one; a
+// disjunction that would take a condition past it becomes a derived fact.
 constexpr size_t kMaxDisjuncts = 256;
 
 int to_time(pddl::TimeSpec t) {
@@ -122,9 +125,6 @@ Dnf dnf_or(Dnf a, const Dnf& b) {
     // only multiply ground actions.
     if (is_true(a) || is_true(b)) return dnf_true();
     a.insert(a.end(), b.begin(), b.end());
-    if (a.size() > kMaxDisjuncts)
-        throw UnsupportedFeature("disjunctive condition with more than " + std::to_string(kMaxDisjuncts) +
-                                 " disjuncts after grounding");
     return a;
 }
 
@@ -135,9 +135,6 @@ Dnf dnf_and(const Dnf& a, const Dnf& b) {
             Clause c = x;
             c.insert(c.end(), y.begin(), y.end());
             out.push_back(std::move(c));
-            if (out.size() > kMaxDisjuncts)
-                throw UnsupportedFeature("disjunctive condition with more than " +
-                                         std::to_string(kMaxDisjuncts) + " disjuncts after grounding");
         }
     return out;
 }
@@ -173,6 +170,8 @@ public:
         ground_initial_state();
         ground_goal();
         ground_metric();
+        std::stable_sort(task_.axioms.begin(), task_.axioms.end(),
+                         [](const Axiom& a, const Axiom& b) { return a.layer < b.layer; });
         if (stats) {
             stats->reachable_facts = task_.facts.size();
             stats->actions = task_.actions.size();
@@ -532,7 +531,7 @@ private:
                 Dnf acc = conjunction ? dnf_true() : Dnf{};
                 for (const auto& x : c.children) {
                     Dnf d = ground_condition(x, scope, negated, time);
-                    acc = conjunction ? drop_contradictions(dnf_and(acc, d)) : dnf_or(acc, d);
+                    acc = conjunction ? conjoin(std::move(acc), std::move(d)) : disjoin(std::move(acc), d);
                 }
                 return acc;
             }
@@ -541,7 +540,7 @@ private:
                 // a -> b is (not a) or b; its negation is a and (not b).
                 Dnf a = ground_condition(c.children[0], scope, !negated, time);
                 Dnf b = ground_condition(c.children[1], scope, negated, time);
-                return negated ? drop_contradictions(dnf_and(a, b)) : dnf_or(a, b);
+                return negated ? conjoin(std::move(a), std::move(b)) : disjoin(std::move(a), b);
             }
             case K::Exists:
             case K::Forall: return ground_quantified(c, scope, negated, time);
@@ -557,12 +556,84 @@ private:
         throw UnsupportedFeature(pddl_feature(c));
     }
 
+    // A conjunction, with the larger side made one derived literal while the
+    // product would have more than kMaxDisjuncts disjuncts.
+    Dnf conjoin(Dnf a, Dnf b) {
+        for (int pass = 0; pass < 2 && a.size() * b.size() > kMaxDisjuncts; ++pass) {
+            Dnf& larger = a.size() >= b.size() ? a : b;
+            larger = as_derived(larger);
+        }
+        return at_most_max(drop_contradictions(dnf_and(a, b)));
+    }
+
+    Dnf disjoin(Dnf a, const Dnf& b) {
+        Dnf out = dnf_or(std::move(a), b);
+        return out.size() > kMaxDisjuncts ? at_most_max(as_derived(out)) : out;
+    }
+
+    static Dnf at_most_max(Dnf d) {
+        if (d.size() > kMaxDisjuncts)
+            throw UnsupportedFeature("disjunctive condition with more than " + std::to_string(kMaxDisjuncts) +
+                                     " disjuncts after grounding");
+        return d;
+    }
+
+    // The disjunction as one literal of a derived fact of its own, with an
+    // axiom per disjunct (as Fast Downward's translator does): a condition
+    // then reads one literal where it would have multiplied into thousands
+    // of actions ("no parcel in the truck is in transit" over every parcel).
+    // Its layer is above every derived fact the disjuncts read.
+    Dnf as_derived(const Dnf& d) {
+        if (d.size() <= 1 || d[0].empty()) return d;
+        const int time = d[0][0].time;
+        std::string key;  // the disjuncts' facts: the same disjunction is one fact
+        bool shared = true;
+        int layer = 0;
+        for (const Clause& c : d) {
+            for (const Literal& l : c) {
+                if (l.time != time)
+                    throw UnsupportedFeature("a disjunctive condition of more than " +
+                                             std::to_string(kMaxDisjuncts) +
+                                             " disjuncts whose parts are at different times");
+                if (l.numeric) {
+                    shared = false;  // comparisons have no key
+                    continue;
+                }
+                if (const int below = derived_layer(l.fact); below >= 0)
+                    layer = std::max(layer, below + (l.positive ? 0 : 1));
+                key += std::to_string(l.fact) + (l.positive ? "+ " : "- ");
+            }
+            key += "| ";
+        }
+        auto known = shared ? compiled_.find(key) : compiled_.end();
+        FactId head = known != compiled_.end() ? known->second : -1;
+        if (head < 0) {
+            head = synthetic_fact("plansim-condition-" + std::to_string(compiled_count_++));
+            derived_layer_.resize(task_.facts.size(), -1);
+            derived_layer_[head] = layer;
+            for (const Clause& c : d) {
+                Axiom axiom{head, {}, layer};
+                for (const Literal& l : c) add_literal(axiom.body, l);
+                task_.axioms.push_back(std::move(axiom));
+            }
+            if (shared) compiled_.emplace(std::move(key), head);
+        }
+        Literal l;
+        l.time = time;
+        l.fact = head;
+        return Dnf{Clause{l}};
+    }
+
+    int derived_layer(FactId f) const {
+        return f < static_cast<FactId>(derived_layer_.size()) ? derived_layer_[f] : -1;
+    }
+
     Dnf ground_quantified(const Condition& c, Scope& scope, bool negated, int time) {
         const bool conjunction = (c.kind == Condition::Kind::Forall) != negated;
         Dnf acc = conjunction ? dnf_true() : Dnf{};
         for_each_quantified(c.variables, scope, [&] {
             Dnf d = ground_condition(c.children[0], scope, negated, time);
-            acc = conjunction ? drop_contradictions(dnf_and(acc, d)) : dnf_or(acc, d);
+            acc = conjunction ? conjoin(std::move(acc), std::move(d)) : disjoin(std::move(acc), d);
         });
         return acc;
     }
@@ -697,6 +768,10 @@ private:
         } catch (const std::invalid_argument& e) {
             throw UnsupportedFeature(e.what());
         }
+        derived_layer_.assign(task_.facts.size(), -1);
+        for (size_t f = 0; f < task_.facts.size(); ++f)
+            if (auto it = layer.find(task_.facts[f].name); it != layer.end())
+                derived_layer_[f] = static_cast<int>(it->second);
         for (size_t i = 0; i < schemas_.size(); ++i) {
             const Schema& s = schemas_[i];
             if (!s.head) continue;
@@ -704,14 +779,12 @@ private:
                 Scope scope = scope_of(s, b);
                 const FactId head = fact_ids_.at(ground_tuple(*s.head, predicate_index_.at(*s.name), scope));
                 for (const Clause& clause : ground_condition(*s.condition, scope, false, kNone)) {
-                    Axiom axiom{head, {}, static_cast<int>(layer.at(*s.name))};
+                    Axiom axiom{head, {}, derived_layer_[head]};
                     for (const Literal& l : clause) add_literal(axiom.body, l);
                     task_.axioms.push_back(std::move(axiom));
                 }
             }
         }
-        std::stable_sort(task_.axioms.begin(), task_.axioms.end(),
-                         [](const Axiom& a, const Axiom& b) { return a.layer < b.layer; });
     }
 
     void instantiate(const Schema& s, const std::vector<int>& binding) {
@@ -853,6 +926,9 @@ private:
     std::unordered_map<Tuple, FactId, TupleHash> fact_ids_;
     std::map<Tuple, VarId> var_ids_;
     std::vector<std::pair<int, FactId>> mentioned_;  // (time, fact) of the condition being ground
+    std::vector<int> derived_layer_;                 // fact -> its axioms' layer, -1 when not derived
+    std::map<std::string, FactId> compiled_;         // a disjunction made a derived fact (as_derived)
+    int compiled_count_ = 0;
     size_t pruned_ = 0;
     int rounds_ = 0;
 };

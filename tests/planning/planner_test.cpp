@@ -697,6 +697,36 @@ TEST(PlannerConditions, DisjunctivePrecondition) {
     EXPECT_NEAR(s.result.makespan, 2.0 + kEps + 1.0, 1e-6);
 }
 
+// "Every parcel in the truck is packed", over twelve parcels, is 2^12
+// disjuncts once the quantifier is expanded: far past what splitting into
+// ground actions allows. It becomes one derived fact with an axiom per
+// parcel's disjunct, and the truck waits for the one unpacked parcel.
+TEST(PlannerConditions, AQuantifiedDisjunctionPastTheSplitLimitBecomesOneDerivedFact) {
+    std::string parcels, init;
+    for (int i = 1; i <= 12; ++i) {
+        parcels += " p" + std::to_string(i);
+        init += " (in p" + std::to_string(i) + ")" + (i == 3 ? "" : " (packed p" + std::to_string(i) + ")");
+    }
+    const Model m = parse(R"(
+(define (domain truck)
+  (:requirements :adl :durative-actions)
+  (:types parcel)
+  (:predicates (in ?p - parcel) (packed ?p - parcel) (arrived))
+  (:action pack :parameters (?p - parcel) :precondition (in ?p) :effect (packed ?p))
+  (:durative-action drive
+    :parameters ()
+    :duration (= ?duration 4)
+    :condition (at start (forall (?p - parcel) (or (not (in ?p)) (packed ?p))))
+    :effect (at end (arrived))))
+)",
+                          "(define (problem go) (:domain truck) (:objects" + parcels + " - parcel) (:init" +
+                              init + ") (:goal (arrived)))");
+    const Solution s = solve_valid(m);
+    ASSERT_TRUE(s.ok);
+    EXPECT_EQ(count_named(s.plan(), "pack"), 1u) << plan::to_text(s.plan());
+    EXPECT_GT(only(s.plan(), "(drive)").time, only(s.plan(), "(pack p3)").time);
+}
+
 // Work needs the robot not busy and leaves it dirty; the goal wants it clean.
 TEST(PlannerConditions, NegativePreconditionsAndGoal) {
     const Model m = parse(R"(
