@@ -258,13 +258,16 @@ private:
 
     Tuple atom_tuple(const pddl::Atom& a) const { return ground_tuple(a, predicate_index_.at(a.name), {}); }
 
+    // A derived atom written in :init or as a timed literal is left out: its
+    // rules alone decide it, as the validator has it.
     void index_initial_state() {
         for (const auto& a : problem_.init) {
+            if (domain_.is_derived(a.name)) continue;
             Tuple t = atom_tuple(a);
             (fluent_predicates_[t[0]] ? reachable_ : static_true_).insert(t);
         }
         for (const auto& til : problem_.timed_literals)
-            if (til.positive) reachable_.insert(atom_tuple(til.atom));
+            if (til.positive && !domain_.is_derived(til.atom.name)) reachable_.insert(atom_tuple(til.atom));
         for (const auto& f : problem_.init_fluents)
             initial_values_[ground_tuple(f.head, function_index_.at(f.head.name), {})] = f.value;
     }
@@ -853,14 +856,16 @@ private:
     void ground_initial_state() {
         for (const auto& a : problem_.init) {
             auto it = fact_ids_.find(atom_tuple(a));
-            if (it != fact_ids_.end()) task_.initial_facts.push_back(it->second);
+            if (it != fact_ids_.end() && !domain_.is_derived(a.name))
+                task_.initial_facts.push_back(it->second);
         }
         std::sort(task_.initial_facts.begin(), task_.initial_facts.end());
         task_.initial_facts.erase(std::unique(task_.initial_facts.begin(), task_.initial_facts.end()),
                                   task_.initial_facts.end());
         for (const auto& til : problem_.timed_literals) {
             auto it = fact_ids_.find(atom_tuple(til.atom));
-            if (it == fact_ids_.end()) continue;  // deleting what never holds
+            if (it == fact_ids_.end() || domain_.is_derived(til.atom.name))
+                continue;  // never holds, or derived
             task_.timed_literals.push_back({til.time, it->second, til.positive});
         }
         std::stable_sort(task_.timed_literals.begin(), task_.timed_literals.end(),

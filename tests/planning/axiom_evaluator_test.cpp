@@ -85,6 +85,18 @@ TEST(AxiomEvaluator, AHappeningTakesBackWhatNoLongerFollows) {
     EXPECT_TRUE(applier.is_goal(*next));
 }
 
+// The validator drops derived atoms a problem writes in :init; so does the
+// planner, whether or not a rule could give them.
+TEST(AxiomEvaluator, ADerivedAtomWrittenInTheInitialStateIsLeftToTheRules) {
+    std::string problem = kChain;
+    problem.replace(problem.find("(door r0 r1)"), 0, "(reachable r4 r0) (cut-off r4) ");
+    const Ground g = ground(kDoors, problem);
+    temporal::SnapApplier applier(g.task);
+    const temporal::TemporalState s = applier.initial_state();
+    EXPECT_FALSE(holds(g.task, s, "(reachable r4 r0)"));
+    EXPECT_FALSE(holds(g.task, s, "(cut-off r4)"));  // the rules say r4 is reached
+}
+
 TEST(AxiomEvaluator, ANegatedDerivedFactSitsInAHigherLayer) {
     const Ground g = ground(kDoors, kChain);
     int reachable_layer = -1, cut_off_layer = -1;
