@@ -530,20 +530,16 @@ private:
         switch (c.kind) {
             case K::And:
             case K::Or: {
-                const bool conjunction = (c.kind == K::And) != negated;
-                Dnf acc = conjunction ? dnf_true() : Dnf{};
-                for (const auto& x : c.children) {
-                    Dnf d = ground_condition(x, scope, negated, time);
-                    acc = conjunction ? conjoin(std::move(acc), std::move(d)) : disjoin(std::move(acc), d);
-                }
-                return acc;
+                std::vector<Dnf> parts;
+                for (const auto& x : c.children) parts.push_back(ground_condition(x, scope, negated, time));
+                return combine(std::move(parts), (c.kind == K::And) != negated);
             }
             case K::Not: return ground_condition(c.children[0], scope, !negated, time);
             case K::Imply: {
                 // a -> b is (not a) or b; its negation is a and (not b).
                 Dnf a = ground_condition(c.children[0], scope, !negated, time);
                 Dnf b = ground_condition(c.children[1], scope, negated, time);
-                return negated ? conjoin(std::move(a), std::move(b)) : disjoin(std::move(a), b);
+                return combine({std::move(a), std::move(b)}, negated);
             }
             case K::Exists:
             case K::Forall: return ground_quantified(c, scope, negated, time);
@@ -559,26 +555,29 @@ private:
         throw UnsupportedFeature(pddl_feature(c));
     }
 
-    // A conjunction, with the larger side made one derived literal while the
-    // product would have more than kMaxDisjuncts disjuncts.
-    Dnf conjoin(Dnf a, Dnf b) {
-        for (int pass = 0; pass < 2 && a.size() * b.size() > kMaxDisjuncts; ++pass) {
-            Dnf& larger = a.size() >= b.size() ? a : b;
-            larger = as_derived(larger);
+    // The parts' conjunction or disjunction, split into disjuncts. Past
+    // kMaxDisjuncts, the disjunction, or each part of the conjunction that
+    // has several disjuncts, becomes a derived fact of its own (as_derived):
+    // "every parcel in the truck is packed" is then one fact a parcel.
+    Dnf combine(std::vector<Dnf> parts, bool conjunction) {
+        if (!conjunction) {
+            Dnf any;
+            for (const Dnf& p : parts) any = dnf_or(std::move(any), p);
+            return any.size() > kMaxDisjuncts ? as_derived(any) : any;
         }
-        return at_most_max(drop_contradictions(dnf_and(a, b)));
+        if (std::optional<Dnf> all = conjoin(parts)) return *all;
+        for (Dnf& p : parts) p = as_derived(p);
+        return *conjoin(parts);  // one disjunct at most a part now
     }
 
-    Dnf disjoin(Dnf a, const Dnf& b) {
-        Dnf out = dnf_or(std::move(a), b);
-        return out.size() > kMaxDisjuncts ? at_most_max(as_derived(out)) : out;
-    }
-
-    static Dnf at_most_max(Dnf d) {
-        if (d.size() > kMaxDisjuncts)
-            throw UnsupportedFeature("disjunctive condition with more than " + std::to_string(kMaxDisjuncts) +
-                                     " disjuncts after grounding");
-        return d;
+    // nullopt when the product would have more than kMaxDisjuncts disjuncts.
+    static std::optional<Dnf> conjoin(const std::vector<Dnf>& parts) {
+        Dnf all = dnf_true();
+        for (const Dnf& p : parts) {
+            if (all.size() * p.size() > kMaxDisjuncts) return std::nullopt;
+            all = drop_contradictions(dnf_and(all, p));
+        }
+        return all;
     }
 
     // The disjunction as one literal of a derived fact of its own, with an
@@ -589,8 +588,7 @@ private:
     Dnf as_derived(const Dnf& d) {
         if (d.size() <= 1 || d[0].empty()) return d;
         const int time = d[0][0].time;
-        std::string key;  // the disjuncts' facts: the same disjunction is one fact
-        bool shared = true;
+        std::string key;  // the disjuncts: the same disjunction is one fact
         int layer = 0;
         for (const Clause& c : d) {
             for (const Literal& l : c) {
@@ -599,7 +597,8 @@ private:
                                              std::to_string(kMaxDisjuncts) +
                                              " disjuncts whose parts are at different times");
                 if (l.numeric) {
-                    shared = false;  // comparisons have no key
+                    key += std::to_string(static_cast<int>(l.condition.comparison)) +
+                           expr_key(l.condition.lhs) + expr_key(l.condition.rhs) + " ";
                     continue;
                 }
                 if (const int below = derived_layer(l.fact); below >= 0)
@@ -608,7 +607,7 @@ private:
             }
             key += "| ";
         }
-        auto known = shared ? compiled_.find(key) : compiled_.end();
+        auto known = compiled_.find(key);
         FactId head = known != compiled_.end() ? known->second : -1;
         if (head < 0) {
             head = synthetic_fact("plansim-condition-" + std::to_string(compiled_count_++));
@@ -619,7 +618,7 @@ private:
                 for (const Literal& l : c) add_literal(axiom.body, l);
                 task_.axioms.push_back(std::move(axiom));
             }
-            if (shared) compiled_.emplace(std::move(key), head);
+            compiled_.emplace(std::move(key), head);
         }
         Literal l;
         l.time = time;
@@ -627,18 +626,22 @@ private:
         return Dnf{Clause{l}};
     }
 
+    static std::string expr_key(const Expr& e) {
+        std::string k = "(" + std::to_string(static_cast<int>(e.kind)) + " " +
+                        (e.kind == Expr::Kind::Var ? std::to_string(e.var) : std::to_string(e.value));
+        for (const Expr& c : e.children) k += expr_key(c);
+        return k + ")";
+    }
+
     int derived_layer(FactId f) const {
         return f < static_cast<FactId>(derived_layer_.size()) ? derived_layer_[f] : -1;
     }
 
     Dnf ground_quantified(const Condition& c, Scope& scope, bool negated, int time) {
-        const bool conjunction = (c.kind == Condition::Kind::Forall) != negated;
-        Dnf acc = conjunction ? dnf_true() : Dnf{};
-        for_each_quantified(c.variables, scope, [&] {
-            Dnf d = ground_condition(c.children[0], scope, negated, time);
-            acc = conjunction ? conjoin(std::move(acc), std::move(d)) : disjoin(std::move(acc), d);
-        });
-        return acc;
+        std::vector<Dnf> parts;
+        for_each_quantified(c.variables, scope,
+                            [&] { parts.push_back(ground_condition(c.children[0], scope, negated, time)); });
+        return combine(std::move(parts), (c.kind == Condition::Kind::Forall) != negated);
     }
 
     Dnf ground_atom_condition(const pddl::Atom& a, const Scope& scope, bool negated, int time) {

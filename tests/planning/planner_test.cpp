@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -17,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "planning/grounding/grounder.hpp"
 #include "planning/pddl/model.hpp"
 #include "planning/plan/plan.hpp"
 #include "planning/validation/validator.hpp"
@@ -58,6 +60,33 @@ struct Solution {
     bool ok = false;                     // solved, non-empty, and valid
     const plan::Plan& plan() const { return *result.plan; }
 };
+
+// A truck that may leave only when every parcel in it is packed.
+constexpr const char* kTruckDomain = R"(
+(define (domain truck)
+  (:requirements :adl :durative-actions)
+  (:types parcel)
+  (:predicates (in ?p - parcel) (packed ?p - parcel) (arrived))
+  (:action pack :parameters (?p - parcel) :precondition (in ?p) :effect (packed ?p))
+  (:action unload :parameters (?p - parcel) :precondition (in ?p) :effect (not (in ?p)))
+  (:durative-action drive
+    :parameters ()
+    :duration (= ?duration 4)
+    :condition (at start (forall (?p - parcel) (or (not (in ?p)) (packed ?p))))
+    :effect (at end (arrived))))
+)";
+
+// `parcels` parcels in the truck, all packed but p3.
+std::string truck_problem(int parcels) {
+    std::string objects, init;
+    for (int i = 1; i <= parcels; ++i) {
+        const std::string p = "p" + std::to_string(i);
+        objects += " " + p;
+        init += " (in " + p + ")" + (i == 3 ? "" : " (packed " + p + ")");
+    }
+    return "(define (problem go) (:domain truck) (:objects" + objects + " - parcel) (:init" + init +
+           ") (:goal (arrived)))";
+}
 
 // Solves and checks what every solved result must satisfy. The validator is
 // run here again, on purpose: the test must not trust the planner's own check.
@@ -697,34 +726,23 @@ TEST(PlannerConditions, DisjunctivePrecondition) {
     EXPECT_NEAR(s.result.makespan, 2.0 + kEps + 1.0, 1e-6);
 }
 
-// "Every parcel in the truck is packed", over twelve parcels, is 2^12
-// disjuncts once the quantifier is expanded: far past what splitting into
-// ground actions allows. It becomes one derived fact with an axiom per
-// parcel's disjunct, and the truck waits for the one unpacked parcel.
-TEST(PlannerConditions, AQuantifiedDisjunctionPastTheSplitLimitBecomesOneDerivedFact) {
-    std::string parcels, init;
-    for (int i = 1; i <= 12; ++i) {
-        parcels += " p" + std::to_string(i);
-        init += " (in p" + std::to_string(i) + ")" + (i == 3 ? "" : " (packed p" + std::to_string(i) + ")");
-    }
-    const Model m = parse(R"(
-(define (domain truck)
-  (:requirements :adl :durative-actions)
-  (:types parcel)
-  (:predicates (in ?p - parcel) (packed ?p - parcel) (arrived))
-  (:action pack :parameters (?p - parcel) :precondition (in ?p) :effect (packed ?p))
-  (:durative-action drive
-    :parameters ()
-    :duration (= ?duration 4)
-    :condition (at start (forall (?p - parcel) (or (not (in ?p)) (packed ?p))))
-    :effect (at end (arrived))))
-)",
-                          "(define (problem go) (:domain truck) (:objects" + parcels + " - parcel) (:init" +
-                              init + ") (:goal (arrived)))");
+// "Every parcel in the truck is packed", over twelve parcels that may be
+// unloaded, is 2^12 disjuncts once the quantifier is expanded: far past
+// what splitting into ground actions allows. Each parcel's disjunction
+// becomes a derived fact, and the truck waits for the unpacked parcel.
+TEST(PlannerConditions, AQuantifiedDisjunctionPastTheSplitLimitIsPlannedThroughDerivedFacts) {
+    const Model m = parse(kTruckDomain, truck_problem(12));
+    const grounding::Task task = grounding::ground(m.domain, m.problem);
+    EXPECT_EQ(std::count_if(task.actions.begin(), task.actions.end(),
+                            [](const grounding::GroundAction& a) { return a.schema == "drive"; }),
+              1);
+    EXPECT_EQ(task.axioms.size(), 24u);  // (not (in p)) or (packed p), a fact a parcel
     const Solution s = solve_valid(m);
     ASSERT_TRUE(s.ok);
-    EXPECT_EQ(count_named(s.plan(), "pack"), 1u) << plan::to_text(s.plan());
-    EXPECT_GT(only(s.plan(), "(drive)").time, only(s.plan(), "(pack p3)").time);
+    ASSERT_EQ(s.plan().steps.size(), 2u) << plan::to_text(s.plan());
+    EXPECT_EQ(s.plan().steps[0].action.args.at(0).name, "p3");  // packed or unloaded
+    EXPECT_EQ(s.plan().steps[1].action.name, "drive");
+    EXPECT_GT(s.plan().steps[1].time, s.plan().steps[0].time);
 }
 
 // Work needs the robot not busy and leaves it dirty; the goal wants it clean.
