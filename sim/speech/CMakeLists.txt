@@ -5,7 +5,9 @@ add_library(plansim_speech STATIC
   message_check.cpp
   recognizer.cpp
   resampler.cpp
+  noise_floor.cpp
   room_acoustics.cpp
+  sibilance.cpp
   speech_channel.cpp
   spoken_number.cpp
   synthesizer.cpp

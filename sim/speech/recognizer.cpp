@@ -25,8 +25,11 @@ void require_file(const std::filesystem::path& path, const char* what) {
 
 // What ps_set_jsgf_string does, without its leak: this pocketsphinx never
 // frees the parsed grammar.
-bool set_grammar(ps_decoder_t* decoder, const std::string& jsgf_text) {
-    constexpr const char* search = "grammar";  // a decoder has one
+constexpr const char* kGrammarSearch = "grammar";      // the grammar recognize() listens with
+constexpr const char* kAlignmentSearch = "alignment";  // align()'s, replaced each call
+constexpr const char* kPhoneWordPrefix = "ph-";
+
+bool set_grammar(ps_decoder_t* decoder, const std::string& jsgf_text, const char* search) {
     jsgf_t* jsgf = jsgf_parse_string(jsgf_text.c_str(), nullptr);
     if (jsgf == nullptr) return false;
     jsgf_rule_t* rule = jsgf_get_public_rule(jsgf);
@@ -121,7 +124,7 @@ Recognizer::Recognizer(const std::string& jsgf, const std::vector<std::string>& 
     cmd_ln_free_r(config);  // the decoder holds its own reference
     if (decoder_ == nullptr)
         throw std::runtime_error("recognizer: pocketsphinx did not start; see " + options_.log_file.string());
-    if (!set_grammar(decoder_, jsgf)) {
+    if (!set_grammar(decoder_, jsgf, kGrammarSearch)) {
         ps_free(decoder_);
         throw std::runtime_error("recognizer: pocketsphinx rejected the grammar; see " +
                                  options_.log_file.string());
@@ -130,18 +133,53 @@ Recognizer::Recognizer(const std::string& jsgf, const std::vector<std::string>& 
 
 Recognizer::~Recognizer() { ps_free(decoder_); }
 
-int Recognizer::phones_of(const std::string& pronunciation) const {
+std::vector<std::string> Recognizer::phones_of(const std::string& pronunciation) const {
     char* phones = ps_lookup_word(decoder_, pronunciation.c_str());
-    if (phones == nullptr) return 0;
+    if (phones == nullptr) return {};
     std::istringstream in(phones);
     ckd_free(phones);
-    int n = 0;
-    for (std::string phone; in >> phone;) ++n;
-    return n;
+    std::vector<std::string> out;
+    for (std::string phone; in >> phone;) out.push_back(std::move(phone));
+    return out;
 }
 
 Transcript Recognizer::recognize(const Audio& audio) {
     std::lock_guard guard(lock_);
+    if (ps_set_search(decoder_, kGrammarSearch) < 0)
+        throw std::runtime_error("recognizer: the grammar search is gone; see " + options_.log_file.string());
+    return decode(audio);
+}
+
+std::vector<WordTiming> Recognizer::align(const Audio& audio, const std::vector<AlignmentUnit>& sequence) {
+    std::lock_guard guard(lock_);
+    std::string rule;
+    for (const AlignmentUnit& unit : sequence) {
+        if (!unit.is_phone && ps_lookup_word(decoder_, unit.text.c_str()) == nullptr)
+            throw std::invalid_argument("recognizer: cannot align '" + unit.text +
+                                        "', not in the dictionary");
+        rule += " " + (unit.is_phone ? phone_word(unit.text) : unit.text);
+    }
+    if (!set_grammar(decoder_, "#JSGF V1.0;\ngrammar alignment;\npublic <sequence> =" + rule + ";\n",
+                     kAlignmentSearch))
+        throw std::runtime_error("recognizer: pocketsphinx rejected the alignment; see " +
+                                 options_.log_file.string());
+    std::vector<WordTiming> out = decode(audio).words;
+    for (WordTiming& w : out)
+        if (w.word.starts_with(kPhoneWordPrefix)) w.word = w.phones.front();
+    return out;
+}
+
+std::string Recognizer::phone_word(const std::string& phone) {
+    std::string word = kPhoneWordPrefix;
+    for (const char c : phone) word += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (phone_words_.count(word)) return word;
+    if (ps_add_word(decoder_, word.c_str(), phone.c_str(), FALSE) < 0)
+        throw std::invalid_argument("recognizer: the acoustic model has no phone '" + phone + "'");
+    phone_words_.insert(word);
+    return word;
+}
+
+Transcript Recognizer::decode(const Audio& audio) {
     if (audio.sample_rate != sample_rate)
         throw std::invalid_argument("recognizer: audio at " + std::to_string(audio.sample_rate) +
                                     " Hz, needs " + std::to_string(sample_rate) + " Hz");

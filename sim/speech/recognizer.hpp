@@ -26,7 +26,9 @@ namespace plansim::speech {
 struct WordTiming {
     std::string word;
     double start_s = 0, end_s = 0;
-    int phones = 0;  // of the pronunciation heard; a phone takes the model 30 ms at the least
+    // The pronunciation heard, in the dictionary's phones ("F AY V"); a phone
+    // takes the model 30 ms at the least.
+    std::vector<std::string> phones;
 };
 
 struct Transcript {
@@ -35,6 +37,13 @@ struct Transcript {
     int score = 0;                  // pocketsphinx's path score (log domain)
     double decode_ms = 0.0;         // wall-clock time of the decoding
     std::vector<WordTiming> words;  // the words heard, silences and fillers left out
+};
+
+// One unit of a sequence to align: a word of the grammar, or a phone of the
+// acoustic model ("M") aligned as a word of its own.
+struct AlignmentUnit {
+    std::string text;
+    bool is_phone = false;
 };
 
 struct RecognizerOptions {
@@ -78,14 +87,29 @@ public:
     // std::runtime_error when the decoder fails.
     Transcript recognize(const Audio& audio);
 
+    // Where each unit of `sequence` lies in `audio` (16 kHz mono): the audio
+    // decoded under a grammar of the sequence alone, each phone unit a word
+    // of one phone, so that the segmentation gives its boundaries (this
+    // pocketsphinx has no public phone aligner). A phone unit comes back as
+    // its phone ("M"). Empty when no path through the sequence survives the
+    // beams. Throws std::invalid_argument for a word the dictionary lacks or
+    // a phone the model lacks, std::runtime_error when the decoder fails.
+    std::vector<WordTiming> align(const Audio& audio, const std::vector<AlignmentUnit>& sequence);
+
     const std::filesystem::path& log_file() const { return options_.log_file; }
 
 private:
-    // The phones of a dictionary entry ("two(2)"), 0 when it has none.
-    int phones_of(const std::string& pronunciation) const;
+    // The current search over the whole utterance; the lock held.
+    Transcript decode(const Audio& audio);
+    // The decoder's word for a phone unit ("ph-m"), added on first use.
+    std::string phone_word(const std::string& phone);
+
+    // The phones of a dictionary entry ("two(2)"), none when it has none.
+    std::vector<std::string> phones_of(const std::string& pronunciation) const;
 
     RecognizerOptions options_;
     ps_decoder_s* decoder_ = nullptr;
+    std::set<std::string> phone_words_;
     std::mutex lock_;
 };
 

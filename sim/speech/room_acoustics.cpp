@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "sim/speech/noise_floor.hpp"
+
 namespace plansim::speech {
 namespace {
 
@@ -74,15 +76,9 @@ Audio RoomAcoustics::play(const Audio& utterance, const RoomNoise& noise, std::u
 
 Audio raise_noise_floor(const Audio& recording, double snr_db, std::uint64_t seed) {
     const std::size_t frame = std::max(1, recording.sample_rate / 100);
-    const std::span<const std::int16_t> samples(recording.samples);
-    std::vector<double> frame_power;
-    for (std::size_t at = 0; at + frame <= samples.size(); at += frame) {
-        const double r = rms(samples.subspan(at, frame));
-        frame_power.push_back(r * r);
-    }
-    if (frame_power.empty()) return recording;
-    std::nth_element(frame_power.begin(), frame_power.begin() + frame_power.size() / 10, frame_power.end());
-    const double noise_power = frame_power[frame_power.size() / 10];
+    const std::vector<double> powers = frame_powers(recording.samples, frame);
+    if (powers.empty()) return recording;
+    const double noise_power = quantile(powers, 0.1);
     const double level = rms(recording.samples);
     const double wanted_power = level * level * std::pow(10.0, -snr_db / 10.0);
     if (noise_power >= wanted_power) return recording;

@@ -89,13 +89,42 @@ TEST(SpeechChannel, WordsHeardComeWithTheirPhones) {
     ASSERT_TRUE(u.check.matched) << u.transcript.text;
     int fives = 0;
     for (const speech::WordTiming& w : u.transcript.words) {
-        EXPECT_GT(w.phones, 0) << w.word;
-        EXPECT_GE(w.end_s - w.start_s, w.phones * 0.03 - 1e-9) << w.word;
+        EXPECT_FALSE(w.phones.empty()) << w.word;
+        EXPECT_GE(w.end_s - w.start_s, w.phones.size() * 0.03 - 1e-9) << w.word;
         if (w.word != "five") continue;
-        EXPECT_EQ(w.phones, 3) << "F AY V";
+        EXPECT_EQ(w.phones, (std::vector<std::string>{"F", "AY", "V"}));
         ++fives;
     }
     EXPECT_EQ(fives, 1) << u.transcript.text;
+}
+
+// A sentence heard, aligned again with one word spelled in phones: every unit
+// comes back in order, each at least the model's 30 ms, and the recogniser
+// listens with its own grammar afterwards.
+TEST(SpeechChannel, AlignsWhatWasHeardWithAWordSpelledInPhones) {
+    const auto& t = channel().message_template();
+    speech::Recognizer recognizer(t.jsgf(), t.vocabulary());
+    const auto u = channel().say(mission[4], {30.0}, 6);  // "... room five ... ten minutes"
+    ASSERT_TRUE(u.check.matched) << u.transcript.text;
+    std::vector<speech::AlignmentUnit> sequence;
+    for (const speech::WordTiming& w : u.transcript.words) {
+        if (w.word != "five") {
+            sequence.push_back({w.word, false});
+            continue;
+        }
+        for (const std::string& phone : w.phones) sequence.push_back({phone, true});
+    }
+    const std::vector<speech::WordTiming> aligned = recognizer.align(u.heard, sequence);
+    ASSERT_EQ(aligned.size(), sequence.size());
+    for (std::size_t i = 0; i < aligned.size(); ++i) {
+        EXPECT_EQ(aligned[i].word, sequence[i].text);
+        EXPECT_GE(aligned[i].end_s - aligned[i].start_s, 0.03 - 1e-9) << aligned[i].word;
+        if (i == 0) continue;
+        EXPECT_GE(aligned[i].start_s, aligned[i - 1].end_s - 1e-9) << aligned[i].word;
+    }
+    EXPECT_EQ(recognizer.recognize(u.heard).text, u.transcript.text);
+    EXPECT_THROW(recognizer.align(u.heard, {{"zyxxyq", false}}), std::invalid_argument);
+    EXPECT_THROW(recognizer.align(u.heard, {{"QQ", true}}), std::invalid_argument);
 }
 
 TEST(SpeechChannel, ResultDoesNotDependOnWhatWasDecodedBefore) {
