@@ -1,8 +1,10 @@
 #include "server/mission/command_listener.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <future>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "server/mission/mission_text.hpp"
@@ -59,6 +61,27 @@ std::set<std::string> deciding_words(const CommandVocabulary& vocabulary) {
     return out;
 }
 
+// The -teen number said with the same start as a -ty one: "fifteen" for
+// "fifty"; none for the others ("twenty" has no twin).
+std::optional<std::string> teen_twin(const std::string& word) {
+    const std::optional<int> n = speech::parse_spoken_number(word);
+    if (!n || *n < 30 || *n % 10 != 0) return std::nullopt;
+    return speech::spoken_number(*n / 10 + 10);
+}
+
+bool is_nasal(const std::string& phone) { return phone == "M" || phone == "N" || phone == "NG"; }
+
+double duration(const speech::WordTiming& unit) { return unit.end_s - unit.start_s; }
+
+// The speaker's pace: the mean length of the aligned phones but the one at
+// `except`.
+double pace(const std::vector<speech::WordTiming>& phones, std::size_t except) {
+    double total = 0.0;
+    for (std::size_t i = 0; i < phones.size(); ++i)
+        if (i != except) total += duration(phones[i]);
+    return phones.size() > 1 ? total / static_cast<double>(phones.size() - 1) : 0.0;
+}
+
 }  // namespace
 
 CommandListener::CommandListener(const CommandVocabulary& vocabulary, speech::RecognizerOptions options)
@@ -103,7 +126,16 @@ HeardCommand CommandListener::hear(const speech::Audio& recording) {
     }
     if (out.text.empty())
         throw TextError("", "nothing was heard that is a command: speak it again, or type it");
-    for (const speech::Transcript& r : readings) require_deciding_words_said(r);
+    const speech::HighBand band(audio);
+    for (const speech::Transcript& r : readings) {
+        require_deciding_words_said(r);
+        require_onsets_heard(r, band);
+    }
+    for (const speech::Transcript& r : readings)
+        if (r.text == out.text) {
+            require_no_nasal_left_over(audio, r);
+            break;
+        }
     out.decode_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return out;
@@ -111,8 +143,43 @@ HeardCommand CommandListener::hear(const speech::Audio& recording) {
 
 void CommandListener::require_deciding_words_said(const speech::Transcript& heard) const {
     for (const speech::WordTiming& w : heard.words)
-        if (deciding_words_.count(w.word) && w.end_s - w.start_s < w.phones * kShortestPhone_s)
+        if (deciding_words_.count(w.word) &&
+            w.end_s - w.start_s < static_cast<double>(w.phones.size()) * kShortestPhone_s)
             throw TextError(w.word, "heard too briefly to be sure it was said: say it again, or type it");
+}
+
+void CommandListener::require_onsets_heard(const speech::Transcript& heard,
+                                           const speech::HighBand& band) const {
+    for (const speech::WordTiming& w : heard.words) {
+        if (!deciding_words_.count(w.word) || w.phones.empty()) continue;
+        const bool sibilant = speech::is_sibilant(w.phones.front());
+        if (!sibilant && !speech::is_weak_fricative(w.phones.front())) continue;
+        const double onset_end = w.start_s + kOnsetShare * (w.end_s - w.start_s);
+        const bool hissed = band.peak_db(w.start_s, onset_end) > band.speech_db() - kSibilantUnderSpeech_dB;
+        if (hissed != sibilant)
+            throw TextError(w.word, std::string(hissed ? "began with a hiss like an 's'"
+                                                       : "began without the hiss of its 's'") +
+                                        ": say it again, or type it");
+    }
+}
+
+void CommandListener::require_no_nasal_left_over(const speech::Audio& audio,
+                                                 const speech::Transcript& heard) {
+    const std::vector<speech::WordTiming>& words = heard.words;
+    std::vector<speech::AlignmentUnit> sequence;  // the reading heard, in phones
+    for (const speech::WordTiming& w : words)
+        for (const std::string& phone : w.phones) sequence.push_back({phone, true});
+    std::vector<speech::WordTiming> aligned;  // aligned once, for the first -ty number before a nasal
+    std::size_t begins = 0;                   // the unit words[i] begins at
+    for (std::size_t i = 0; i + 1 < words.size(); begins += words[i++].phones.size()) {
+        const std::optional<std::string> twin = teen_twin(words[i].word);
+        if (!twin || words[i + 1].phones.empty() || !is_nasal(words[i + 1].phones.front())) continue;
+        if (aligned.empty()) aligned = recognizers_[0]->align(audio, sequence);
+        const std::size_t at = begins + words[i].phones.size();  // the nasal's unit
+        if (aligned.size() != sequence.size() || duration(aligned[at]) > kLeftOverNasal * pace(aligned, at))
+            throw TextError(words[i].word, "may have been \"" + *twin + "\", its /n/ run into \"" +
+                                               words[i + 1].word + "\": say it again, or type it");
+    }
 }
 
 }  // namespace plansim::mission

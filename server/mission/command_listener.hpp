@@ -11,6 +11,18 @@
 // near the least time the model can give it, so a word that tells places or
 // numbers apart, heard in under kShortestPhone_s a phone, refuses the command.
 //
+// Warps also agree on "sixty" heard as "fifty": the cepstra blur /s/ and /f/
+// in white noise. The recording does not: above 4 kHz an /s/ stands over the
+// noise within a few dB of the vowels, an /f/ or /th/ 10 dB further under
+// (sim/speech/sibilance.hpp). A deciding word that begins with one of them
+// is refused when its first sound is the other.
+//
+// And they agree on "fifteen minutes" heard as "fifty minutes": the -teen's
+// final /n/ runs into the /m/ after it, and the stress that tells the two
+// apart is nothing the model scores. The /n/ is still there: aligned phone by
+// phone under the reading heard, that /m/ takes the time of two nasals. A -ty
+// number heard before a nasal that long is refused.
+//
 // Why not a score margin (the rival reading decoded without the number
 // heard, as before): pocketsphinx normalises each frame's senone scores by
 // the best of those its search evaluated, so the path scores of decodings
@@ -27,6 +39,7 @@
 #include "server/mission/command_vocabulary.hpp"
 #include "sim/speech/audio.hpp"
 #include "sim/speech/recognizer.hpp"
+#include "sim/speech/sibilance.hpp"
 
 namespace plansim::mission {
 
@@ -50,6 +63,18 @@ public:
     // number was heard for espeak-ng's -teen and -ty ("thirteen" as
     // "thirty") in 24 of 42 hearings, with the floor raised in 1.
     static constexpr double kQuietestNoise_dB = 20.0;
+    // A word's first sound is the first 30 % of its span (the /s/ of "sixty"
+    // takes 20 %), and it is sibilant when its peak above 4 kHz stands less
+    // than this under the recording's vowels (speech::HighBand::speech_db).
+    // Of 170 numbers said at 10 and 20 dB, /s/ peaked 3.3-6.6 dB under them,
+    // /f/ and /th/ 10.7 or more (docs/mission-text.md, "Spoken").
+    static constexpr double kOnsetShare = 0.3;
+    static constexpr double kSibilantUnderSpeech_dB = 8.5;
+    // The nasal after a -ty number, the command aligned phone by phone,
+    // against the mean of its other phones: after a -teen said and a -ty
+    // heard it took 1.2-1.9 of it, after a -ty said 0.4-1.1 (79 hearings at
+    // 10 dB in two sentences, docs/mission-text.md).
+    static constexpr double kLeftOverNasal = 1.15;
 
     // Throws std::runtime_error when the recogniser cannot start,
     // std::invalid_argument when no place of the world can be spoken.
@@ -58,7 +83,8 @@ public:
     // recording: 16 kHz mono, heard with its noise floor raised to
     // kQuietestNoise_dB. Throws TextError when no warp hears a command, two
     // hear different missions (with the words they differ in and both
-    // readings), or a word that decides the mission was heard too briefly.
+    // readings), or a word that decides the mission was heard too briefly or
+    // begins with a sound it does not have.
     HeardCommand hear(const speech::Audio& recording);
 
     const CommandGrammar& grammar() const { return grammar_; }
@@ -66,6 +92,12 @@ public:
 private:
     // Throws TextError naming the first deciding word heard too briefly.
     void require_deciding_words_said(const speech::Transcript& heard) const;
+    // Throws TextError naming the first deciding word whose first sound, a
+    // fricative, is sibilant where the word's is not, or the other way round.
+    void require_onsets_heard(const speech::Transcript& heard, const speech::HighBand& band) const;
+    // Throws TextError naming the first -ty number whose nasal after it is
+    // long enough to hold its -teen twin's /n/ too.
+    void require_no_nasal_left_over(const speech::Audio& audio, const speech::Transcript& heard);
 
     CommandVocabulary vocabulary_;
     CommandGrammar grammar_;

@@ -2,7 +2,7 @@
 // mission on the campus (target < 5 ms each; median and p90 over a set of
 // typical sentences, each read `--repeat` times), the time to hear a spoken
 // command (synthesised by espeak-ng, 20 dB SNR), and how often the numbers
-// whose -teen and -ty forms sound alike are heard right.
+// whose -teen and -ty forms sound alike are heard right, refused or wrong.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -49,40 +49,48 @@ double ms_since(Clock::time_point start) {
 }
 
 // The numbers whose -teen and -ty forms differ in a nasal and a stress
-// (docs/mission-text.md, "Spoken"): each said in a reminder by three voices,
-// at three SNRs, and counted as heard right, refused, or heard as another.
+// (docs/mission-text.md, "Spoken"): each said by three voices in two
+// sentences, at three SNRs and in `draws` draws of the room's noise, and
+// counted as heard right, refused, or heard as another number.
 void hear_teens_and_tens(plansim::mission::CommandListener& listener, const CommandVocabulary& v,
-                         const plansim::speech::Resampler& to_16k) {
-    for (const double snr : {10.0, 20.0, 40.0}) {
-        int right = 0, refused = 0, wrong = 0;
-        for (const char* name : {"en-us", "en-gb-x-rp", "en-us+m3"}) {
-            const plansim::speech::Synthesizer voice({name, 175});
-            for (const int n : {13, 14, 15, 16, 17, 18, 19, 30, 40, 50, 60, 70, 80, 90}) {
-                const std::string said =
-                    "remind room one that the exam ends in " + plansim::speech::spoken_number(n) + " minutes";
-                const auto audio =
-                    plansim::speech::RoomAcoustics{}.play(to_16k(voice.synthesize(said)), {snr}, 100 + n);
-                const auto typed = plansim::mission::understand_text(said, v);
-                try {
-                    const auto m = plansim::mission::understand_text(listener.hear(audio).text, v);
-                    ++(m.goals == typed.goals && m.minutes == typed.minutes ? right : wrong);
-                } catch (const plansim::mission::TextError&) {
-                    ++refused;
-                }
+                         const plansim::speech::Resampler& to_16k, int draws) {
+    const std::vector<std::pair<std::string, std::string>> sentences = {
+        {"remind room one that the exam ends in ", " minutes"},
+        {"tell room one that there are ", " minutes left"}};
+    for (const auto& [before, after] : sentences)
+        for (const double snr : {10.0, 20.0, 40.0}) {
+            int right = 0, refused = 0, wrong = 0;
+            for (const char* name : {"en-us", "en-gb-x-rp", "en-us+m3"}) {
+                const plansim::speech::Synthesizer voice({name, 175});
+                for (int draw = 0; draw < draws; ++draw)
+                    for (const int n : {13, 14, 15, 16, 17, 18, 19, 30, 40, 50, 60, 70, 80, 90}) {
+                        const std::string said = before + plansim::speech::spoken_number(n) + after;
+                        const auto audio = plansim::speech::RoomAcoustics{}.play(
+                            to_16k(voice.synthesize(said)), {snr}, 100 + 400 * draw + n);
+                        const auto typed = plansim::mission::understand_text(said, v);
+                        try {
+                            const auto m = plansim::mission::understand_text(listener.hear(audio).text, v);
+                            ++(m.goals == typed.goals && m.minutes == typed.minutes ? right : wrong);
+                        } catch (const plansim::mission::TextError&) {
+                            ++refused;
+                        }
+                    }
             }
+            std::printf(
+                "\"%s N%s\", N in 13-19 and 30-90, %.0f dB (3 voices, %d draws): %d heard right, "
+                "%d refused, %d wrong\n",
+                before.c_str(), after.c_str(), snr, draws, right, refused, wrong);
         }
-        std::printf(
-            "numbers 13-19 and 30-90 said at %.0f dB (3 voices): %d heard right, %d refused, %d wrong\n", snr,
-            right, refused, wrong);
-    }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"plansim-bench-text: reading missions from sentences, typed and spoken"};
-    int repeat = 200;
+    int repeat = 200, draws = 1;
     app.add_option("--repeat", repeat, "times each sentence is read")->check(CLI::PositiveNumber);
+    app.add_option("--draws", draws, "draws of the room's noise for the -teen/-ty sweep")
+        ->check(CLI::PositiveNumber);
     CLI11_PARSE(app, argc, argv);
 
     const auto world =
@@ -120,6 +128,6 @@ int main(int argc, char** argv) {
         heard.push_back(ms_since(start));
         std::printf("spoken %.1f s \"%s\": %.0f ms\n", audio.seconds(), said, heard.back());
     }
-    hear_teens_and_tens(listener, v, to_16k);
+    hear_teens_and_tens(listener, v, to_16k, draws);
     return 0;
 }

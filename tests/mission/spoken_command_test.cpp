@@ -101,6 +101,50 @@ TEST(SpokenCommand, AmericanVoiceHeardAsTypedOrRefused) { EXPECT_GE(heard_as_typ
 TEST(SpokenCommand, BritishVoiceHeardAsTypedOrRefused) { EXPECT_GE(heard_as_typed("en-gb-x-rp"), kAtLeast); }
 TEST(SpokenCommand, DeeperVoiceHeardAsTypedOrRefused) { EXPECT_GE(heard_as_typed("en-us+m3"), kAtLeast); }
 
+std::string reminder(const std::string& minutes) {
+    return "remind room one that the exam ends in " + minutes + " minutes";
+}
+
+// The reminder said by en-us into the room; thrown when the listener refuses.
+std::string hear_reminder(CommandListener& listener, const std::string& minutes, double snr,
+                          std::uint64_t seed) {
+    const speech::Resampler to_16k(22050, speech::Recognizer::sample_rate);
+    return listener
+        .hear(speech::RoomAcoustics{}.play(to_16k(speech::Synthesizer{}.synthesize(reminder(minutes))), {snr},
+                                           seed))
+        .text;
+}
+
+// Refused at 10 dB, naming the word every warp heard and saying why.
+void expect_refused(CommandListener& listener, const std::string& minutes, std::uint64_t seed,
+                    const std::string& heard, const std::string& why) {
+    try {
+        ADD_FAILURE() << minutes << " heard as \"" << hear_reminder(listener, minutes, 10.0, seed) << "\"";
+    } catch (const TextError& e) {
+        EXPECT_EQ(e.phrase(), heard) << e.what();
+        EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+}
+
+// All three warps hear this "sixty" as "fifty" (before the check, the
+// mission reminded of 50 minutes); above 4 kHz its /s/ stands where an /f/
+// cannot, so it is refused. Heard as said, "sixty" and "fifty" stand.
+TEST(SpokenCommand, AnSHeardAsAnFIsRefusedByItsHiss) {
+    CommandListener listener(campus());
+    expect_refused(listener, "sixty", 160, "fifty", "hiss");
+    EXPECT_EQ(hear_reminder(listener, "sixty", 20.0, 560), reminder("sixty"));
+    EXPECT_EQ(hear_reminder(listener, "fifty", 10.0, 550), reminder("fifty"));
+}
+
+// All three warps hear this "fifteen" as "fifty" (before the check, a
+// 50-minute reminder); aligned phone by phone, the /m/ of "minutes" holds its
+// /n/ as well, so it is refused with the number it may have been.
+TEST(SpokenCommand, ATeenHeardAsItsTyIsRefusedByTheNasalLeftOver) {
+    CommandListener listener(campus());
+    expect_refused(listener, "fifteen", 115, "fifty", "may have been \"fifteen\"");
+    EXPECT_EQ(hear_reminder(listener, "thirty", 10.0, 130), reminder("thirty"));
+}
+
 TEST(SpokenCommand, GrammarLeavesOutWordsTheDictionaryLacks) {
     const CommandGrammar grammar = command_grammar(campus(), speech::RecognizerOptions{}.dictionary);
     EXPECT_EQ(grammar.jsgf.find(" wp "), std::string::npos);
