@@ -77,7 +77,7 @@ void hear_teens_and_tens(plansim::mission::CommandListener& listener, const Comm
                     }
             }
             std::printf(
-                "\"%s N%s\", N in 13-19 and 30-90, %.0f dB (3 voices, %d draws): %d heard right, "
+                "\"%sN%s\", N in 13-19 and 30-90, %.0f dB (3 voices, %d draws): %d heard right, "
                 "%d refused, %d wrong\n",
                 before.c_str(), after.c_str(), snr, draws, right, refused, wrong);
         }
