@@ -117,7 +117,9 @@ int main(int argc, char** argv) {
     const plansim::speech::Resampler to_16k(22050, plansim::speech::Recognizer::sample_rate);
     std::vector<double> heard;
     for (const char* said : {"go to the lobby", "visit every room except room four",
-                             "tell exam room two that there are ten minutes left then go back to the dock"}) {
+                             "tell exam room two that there are ten minutes left then go back to the dock",
+                             // a -ty number before "minutes": aligned again, phone by phone
+                             "remind exam room one that the exam ends in forty minutes"}) {
         const auto audio = plansim::speech::RoomAcoustics{}.play(to_16k(voice.synthesize(said)), {20.0}, 1);
         start = Clock::now();
         try {
