@@ -1,6 +1,5 @@
 #include "server/mission/command_listener.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <future>
 #include <map>
