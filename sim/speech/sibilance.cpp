@@ -68,7 +68,6 @@ HighBand::HighBand(const Audio& recording) {
     std::transform(recording.samples.begin(), recording.samples.end(), band.begin(),
                    [&](std::int16_t s) { return second(first(s)); });
     const std::size_t frame = static_cast<std::size_t>(recording.sample_rate / 100);
-    const std::vector<double> powers = frame_powers(band, frame);
     band_db_ = over_noise_db(frame_powers(band, frame));
     const std::vector<double> whole = frame_powers(recording.samples, frame);
     speech_db_ = db(quantile(whole, 0.9) / quantile(whole, 0.1));
