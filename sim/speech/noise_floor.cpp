@@ -1,6 +1,7 @@
 #include "sim/speech/noise_floor.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace plansim::speech {
 namespace {
@@ -31,6 +32,25 @@ double quantile(std::vector<double> values, double q) {
     const auto at = values.begin() + static_cast<std::ptrdiff_t>(q * static_cast<double>(values.size() - 1));
     std::nth_element(values.begin(), at, values.end());
     return *at;
+}
+
+std::vector<double> over_noise_db(const std::vector<double>& powers) {
+    const double noise = quantile(powers, 0.1);
+    std::vector<double> out;
+    for (const double p : powers) out.push_back(to_db(p / noise));
+    return out;
+}
+
+double to_db(double power_ratio) { return 10.0 * std::log10(std::max(power_ratio, 1e-12)); }
+
+std::span<const double> frames_between(const std::vector<double>& frames, double start_s, double end_s) {
+    if (frames.empty()) return {};
+    const auto frame_at = [&](double s) {
+        return std::clamp<std::ptrdiff_t>(std::lround(s * 100.0), 0, std::ssize(frames) - 1);
+    };
+    const std::ptrdiff_t first = frame_at(start_s);
+    const std::ptrdiff_t last = std::clamp<std::ptrdiff_t>(frame_at(end_s), first + 1, std::ssize(frames));
+    return std::span<const double>(frames).subspan(first, last - first);
 }
 
 }  // namespace plansim::speech

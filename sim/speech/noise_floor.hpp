@@ -16,4 +16,15 @@ std::vector<double> frame_powers(std::span<const std::int16_t> samples, std::siz
 // tenth's, the noise); 0 for none.
 double quantile(std::vector<double> values, double q);
 
+// Each of `powers` over their quietest tenth (the noise), in dB.
+std::vector<double> over_noise_db(const std::vector<double>& powers);
+
+// A power ratio in dB; -120 for none.
+double to_db(double power_ratio);
+
+// The part of `frames`, 10 ms each from the recording's start, that
+// [start_s, end_s) covers: at least the frame at start_s; empty when there
+// are no frames.
+std::span<const double> frames_between(const std::vector<double>& frames, double start_s, double end_s);
+
 }  // namespace plansim::speech
