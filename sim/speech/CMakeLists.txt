@@ -11,6 +11,7 @@ add_library(plansim_speech STATIC
   speech_channel.cpp
   spoken_number.cpp
   synthesizer.cpp
+  voicing.cpp
   wav.cpp)
 target_compile_features(plansim_speech PUBLIC cxx_std_20)
 target_link_libraries(plansim_speech PUBLIC Threads::Threads PRIVATE plansim::espeak plansim::sphinx)

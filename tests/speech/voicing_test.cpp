@@ -1,0 +1,76 @@
+#include "sim/speech/voicing.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "sim/speech/room_acoustics.hpp"
+
+namespace speech = plansim::speech;
+
+namespace {
+
+// `seconds` of a tone at `hz` (0: silence), appended to `audio`.
+void append_tone(speech::Audio& audio, double hz, double seconds) {
+    for (int i = 0; i < static_cast<int>(16000 * seconds); ++i)
+        audio.samples.push_back(
+            static_cast<std::int16_t>(std::lround(5000 * std::sin(2 * std::numbers::pi * hz * i / 16000))));
+}
+
+constexpr double kPad_s = 0.4;  // RoomAcoustics' room tone before the utterance
+
+// A hum at 200 Hz (a voice's pitch), broken by `gap_s` of something else at
+// `gap_hz`, in the room at 10 dB.
+speech::VoicingBand hum_broken_by(double gap_hz, double gap_s, std::uint64_t seed) {
+    speech::Audio utterance{16000, {}};
+    append_tone(utterance, 200.0, 0.4);
+    append_tone(utterance, gap_hz, gap_s);
+    append_tone(utterance, 200.0, 0.4);
+    return speech::VoicingBand(speech::RoomAcoustics{}.play(utterance, {10.0}, seed));
+}
+
+}  // namespace
+
+// A stop's closure: the hum stops, and the band falls to the noise for as
+// long as the closure lasts, give or take a frame.
+TEST(VoicingBand, ASilentClosureInAHumIsMeasured) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        const speech::VoicingBand band = hum_broken_by(0.0, 0.06, seed);
+        EXPECT_NEAR(band.longest_silence_s(kPad_s + 0.3, kPad_s + 0.56), 0.06, 0.015) << seed;
+        EXPECT_EQ(band.longest_silence_s(kPad_s, kPad_s + 0.38), 0.0) << seed;
+        EXPECT_EQ(band.longest_silence_s(kPad_s + 0.48, kPad_s + 0.85), 0.0) << seed;
+    }
+}
+
+// A fricative's noise lies above the band: an /s/-like tone at 5 kHz is as
+// silent there as a closure.
+TEST(VoicingBand, EnergyAboveTheBandIsSilentInIt) {
+    const speech::VoicingBand band = hum_broken_by(5000.0, 0.1, 4);
+    EXPECT_NEAR(band.longest_silence_s(kPad_s + 0.3, kPad_s + 0.6), 0.1, 0.015);
+}
+
+// A nasal hums on: a second tone inside the band is no silence at all.
+TEST(VoicingBand, AHumInTheBandIsNoSilence) {
+    const speech::VoicingBand band = hum_broken_by(300.0, 0.1, 5);
+    EXPECT_EQ(band.longest_silence_s(kPad_s, kPad_s + 0.9), 0.0);
+}
+
+TEST(VoicingBand, NeedsTheBandInTheRecording) {
+    speech::Audio narrow{800, std::vector<std::int16_t>(800, 0)};
+    EXPECT_THROW(speech::VoicingBand{narrow}, std::invalid_argument);
+}
+
+TEST(Voicing, TellsTheVoicelessConsonantsFromTheVoiced) {
+    for (const char* p : {"P", "T", "K"}) {
+        EXPECT_TRUE(speech::is_voiceless_stop(p)) << p;
+        EXPECT_TRUE(speech::is_voiceless(p)) << p;
+    }
+    for (const char* p : {"CH", "F", "TH", "S", "SH", "HH"}) {
+        EXPECT_TRUE(speech::is_voiceless(p)) << p;
+        EXPECT_FALSE(speech::is_voiceless_stop(p)) << p;
+    }
+    for (const char* p : {"B", "D", "G", "V", "DH", "Z", "N", "M", "AY", "W"})
+        EXPECT_FALSE(speech::is_voiceless(p)) << p;
+}
