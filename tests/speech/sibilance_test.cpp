@@ -2,28 +2,17 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <numbers>
 #include <stdexcept>
 
 #include "sim/speech/resampler.hpp"
 #include "sim/speech/room_acoustics.hpp"
 #include "sim/speech/synthesizer.hpp"
+#include "tests/speech/tones.hpp"
 
 namespace speech = plansim::speech;
 
-namespace {
-
-// `seconds` of a tone at `hz`, appended to `audio`.
-void append_tone(speech::Audio& audio, double hz, double seconds) {
-    for (int i = 0; i < static_cast<int>(16000 * seconds); ++i)
-        audio.samples.push_back(
-            static_cast<std::int16_t>(std::lround(5000 * std::sin(2 * std::numbers::pi * hz * i / 16000))));
-}
-
-constexpr double kPad_s = 0.4;  // RoomAcoustics' room tone before the utterance
-
-}  // namespace
+using speech::testing::append_tone;
+using speech::testing::kPad_s;
 
 // A vowel-like tone is 70 dB down above 4 kHz: the band holds only the room's
 // noise, whose loudest frame is a dB or two over its quietest tenth.

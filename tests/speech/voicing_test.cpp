@@ -2,24 +2,17 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <numbers>
 #include <stdexcept>
 
 #include "sim/speech/room_acoustics.hpp"
+#include "tests/speech/tones.hpp"
 
 namespace speech = plansim::speech;
 
 namespace {
 
-// `seconds` of a tone at `hz` (0: silence), appended to `audio`.
-void append_tone(speech::Audio& audio, double hz, double seconds) {
-    for (int i = 0; i < static_cast<int>(16000 * seconds); ++i)
-        audio.samples.push_back(
-            static_cast<std::int16_t>(std::lround(5000 * std::sin(2 * std::numbers::pi * hz * i / 16000))));
-}
-
-constexpr double kPad_s = 0.4;  // RoomAcoustics' room tone before the utterance
+using speech::testing::append_tone;
+using speech::testing::kPad_s;
 
 // A hum at 200 Hz (a voice's pitch), broken by `gap_s` of something else at
 // `gap_hz`, in the room at 10 dB.
