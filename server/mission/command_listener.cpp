@@ -1,5 +1,6 @@
 #include "server/mission/command_listener.hpp"
 
+#include <cctype>
 #include <chrono>
 #include <future>
 #include <map>
@@ -70,6 +71,11 @@ std::optional<std::string> teen_twin(const std::string& word) {
 
 bool is_nasal(const std::string& phone) { return phone == "M" || phone == "N" || phone == "NG"; }
 
+std::string lower_case(std::string phone) {
+    for (char& c : phone) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return phone;
+}
+
 double duration(const speech::WordTiming& unit) { return unit.end_s - unit.start_s; }
 
 // The speaker's pace: the mean length of the aligned phones but the one at
@@ -132,6 +138,7 @@ HeardCommand CommandListener::hear(const speech::Audio& recording) {
     }
     for (const speech::Transcript& r : readings)
         if (r.text == out.text) {
+            require_voiceless_onsets(r, speech::VoicingBand(audio));
             require_no_nasal_left_over(audio, r);
             break;
         }
@@ -159,6 +166,28 @@ void CommandListener::require_onsets_heard(const speech::Transcript& heard,
             throw TextError(w.word, std::string(hissed ? "began with a hiss like an 's'"
                                                        : "began without the hiss of its 's'") +
                                         ": say it again, or type it");
+    }
+}
+
+void CommandListener::require_voiceless_onsets(const speech::Transcript& heard,
+                                               const speech::VoicingBand& band) const {
+    const std::vector<speech::WordTiming>& words = heard.words;
+    for (std::size_t i = 0; i < words.size(); ++i) {
+        const speech::WordTiming& w = words[i];
+        if (!deciding_words_.count(w.word) || w.phones.empty()) continue;
+        const std::string& first = w.phones.front();
+        // The dictionary's second "one" begins with /hh/, which the
+        // recogniser picks where noise comes before the /w/.
+        if (!speech::is_voiceless(first) || first == "HH") continue;
+        // After a nasal a stop's closure is the nasal's own, humming on
+        // until the release ("room two").
+        const bool after_nasal =
+            i > 0 && !words[i - 1].phones.empty() && is_nasal(words[i - 1].phones.back());
+        if (speech::is_voiceless_stop(first) && after_nasal) continue;
+        const double onset_end = w.start_s + kOnsetShare * (w.end_s - w.start_s);
+        if (band.longest_silence_s(w.start_s - kClosureLead_s, onset_end) + 1e-9 < kLeastSilence_s)
+            throw TextError(w.word, "began humming where its /" + lower_case(first) +
+                                        "/ is silent: say it again, or type it");
     }
 }
 

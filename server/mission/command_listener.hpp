@@ -17,6 +17,11 @@
 // (sim/speech/sibilance.hpp). A deciding word that begins with one of them
 // is refused when its first sound is the other.
 //
+// They agree on "ninety" heard as "twenty" and "nine" as "five" after
+// "there are": the voice hums through the /n/ where a /t/'s closure or an
+// /f/ would fall silent (sim/speech/voicing.hpp). A deciding word that
+// begins with a voiceless consonant the voice does not stop for is refused.
+//
 // And they agree on "fifteen minutes" heard as "fifty minutes": the -teen's
 // final /n/ runs into the /m/ after it, and the stress that tells the two
 // apart is nothing the model scores. The /n/ is still there: aligned phone by
@@ -40,6 +45,7 @@
 #include "sim/speech/audio.hpp"
 #include "sim/speech/recognizer.hpp"
 #include "sim/speech/sibilance.hpp"
+#include "sim/speech/voicing.hpp"
 
 namespace plansim::mission {
 
@@ -75,6 +81,16 @@ public:
     // heard it took 1.2-1.9 of it, after a -ty said 0.4-1.1 (79 hearings at
     // 10 dB in two sentences, docs/mission-text.md).
     static constexpr double kLeftOverNasal = 1.15;
+    // A deciding word beginning with a voiceless consonant has the voice
+    // stop for at least kLeastSilence_s (two 10 ms frames) from
+    // kClosureLead_s before it (a /t/'s closure is given to the word before
+    // as often as not) to the end of its first sound. After "there are",
+    // heard as "twenty" for "ninety" or "five" for "nine", the /n/ hummed
+    // on: no frame or one; said, the /t/ of "ten" and "twenty" and the /f/
+    // of "five" were silent for 20 ms or more, 30 ms but for one "ten"
+    // (1,200 hearings at 10 and 20 dB, docs/mission-text.md).
+    static constexpr double kClosureLead_s = 0.05;
+    static constexpr double kLeastSilence_s = 0.02;
 
     // Throws std::runtime_error when the recogniser cannot start,
     // std::invalid_argument when no place of the world can be spoken.
@@ -83,8 +99,8 @@ public:
     // recording: 16 kHz mono, heard with its noise floor raised to
     // kQuietestNoise_dB. Throws TextError when no warp hears a command, two
     // hear different missions (with the words they differ in and both
-    // readings), or a word that decides the mission was heard too briefly or
-    // begins with a sound it does not have.
+    // readings), or a word that decides the mission was heard too briefly,
+    // begins with a sound it does not have, or may have been its -teen twin.
     HeardCommand hear(const speech::Audio& recording);
 
     const CommandGrammar& grammar() const { return grammar_; }
@@ -95,6 +111,9 @@ private:
     // Throws TextError naming the first deciding word whose first sound, a
     // fricative, is sibilant where the word's is not, or the other way round.
     void require_onsets_heard(const speech::Transcript& heard, const speech::HighBand& band) const;
+    // Throws TextError naming the first deciding word that begins with a
+    // voiceless consonant the voice hums through.
+    void require_voiceless_onsets(const speech::Transcript& heard, const speech::VoicingBand& band) const;
     // Throws TextError naming the first -ty number whose nasal after it is
     // long enough to hold its -teen twin's /n/ too.
     void require_no_nasal_left_over(const speech::Audio& audio, const speech::Transcript& heard);

@@ -105,25 +105,43 @@ std::string reminder(const std::string& minutes) {
     return "remind room one that the exam ends in " + minutes + " minutes";
 }
 
-// The reminder said by en-us into the room; thrown when the listener refuses.
-std::string hear_reminder(CommandListener& listener, const std::string& minutes, double snr,
-                          std::uint64_t seed) {
+std::string time_left(const std::string& minutes) {
+    return "tell room one that there are " + minutes + " minutes left";
+}
+
+// A command said into the room: by whom, how loud over its noise, and the
+// noise's draw.
+struct Said {
+    std::string sentence;
+    std::uint64_t seed = 0;
+    double snr = 10.0;
+    std::string voice = "en-us";
+};
+
+// What the listener heard; thrown when it refuses.
+std::string hear(CommandListener& listener, const Said& said) {
     const speech::Resampler to_16k(22050, speech::Recognizer::sample_rate);
+    const speech::Synthesizer voice({said.voice, 175});
     return listener
-        .hear(speech::RoomAcoustics{}.play(to_16k(speech::Synthesizer{}.synthesize(reminder(minutes))), {snr},
-                                           seed))
+        .hear(speech::RoomAcoustics{}.play(to_16k(voice.synthesize(said.sentence)), {said.snr}, said.seed))
         .text;
 }
 
-// Refused at 10 dB, naming the word every warp heard and saying why.
-void expect_refused(CommandListener& listener, const std::string& minutes, std::uint64_t seed,
-                    const std::string& heard, const std::string& why) {
+// Refused, naming the word every warp heard and saying why.
+void expect_refused(CommandListener& listener, const Said& said, const std::string& heard,
+                    const std::string& why) {
     try {
-        ADD_FAILURE() << minutes << " heard as \"" << hear_reminder(listener, minutes, 10.0, seed) << "\"";
+        ADD_FAILURE() << said.voice << " said \"" << said.sentence << "\", heard \"" << hear(listener, said)
+                      << "\"";
     } catch (const TextError& e) {
         EXPECT_EQ(e.phrase(), heard) << e.what();
         EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
     }
+}
+
+// Heard as said.
+void expect_heard(CommandListener& listener, const Said& said) {
+    EXPECT_EQ(hear(listener, said), said.sentence) << said.voice << " at " << said.snr << " dB";
 }
 
 // All three warps hear this "sixty" as "fifty" (before the check, the
@@ -131,9 +149,9 @@ void expect_refused(CommandListener& listener, const std::string& minutes, std::
 // cannot, so it is refused. Heard as said, "sixty" and "fifty" stand.
 TEST(SpokenCommand, AnSHeardAsAnFIsRefusedByItsHiss) {
     CommandListener listener(campus());
-    expect_refused(listener, "sixty", 160, "fifty", "hiss");
-    EXPECT_EQ(hear_reminder(listener, "sixty", 20.0, 560), reminder("sixty"));
-    EXPECT_EQ(hear_reminder(listener, "fifty", 10.0, 550), reminder("fifty"));
+    expect_refused(listener, {reminder("sixty"), 160}, "fifty", "hiss");
+    expect_heard(listener, {reminder("sixty"), 560, 20.0});
+    expect_heard(listener, {reminder("fifty"), 550});
 }
 
 // All three warps hear this "fifteen" as "fifty" (before the check, a
@@ -141,8 +159,22 @@ TEST(SpokenCommand, AnSHeardAsAnFIsRefusedByItsHiss) {
 // /n/ as well, so it is refused with the number it may have been.
 TEST(SpokenCommand, ATeenHeardAsItsTyIsRefusedByTheNasalLeftOver) {
     CommandListener listener(campus());
-    expect_refused(listener, "fifteen", 115, "fifty", "may have been \"fifteen\"");
-    EXPECT_EQ(hear_reminder(listener, "thirty", 10.0, 130), reminder("thirty"));
+    expect_refused(listener, {reminder("fifteen"), 115}, "fifty", "may have been \"fifteen\"");
+    expect_heard(listener, {reminder("thirty"), 130});
+}
+
+// All three warps hear this "ninety" as "twenty" and this "nine" as "five"
+// (before the check, 20 and 5 minutes); the voice hums through their /n/
+// where a /t/ or an /f/ is silent, so they are refused. Said, "twenty" and
+// "five" stand, as does "room two", whose /t/ is silent only inside the /m/.
+TEST(SpokenCommand, ANasalHeardAsAVoicelessSoundIsRefusedByItsHum) {
+    CommandListener listener(campus());
+    expect_refused(listener, {time_left("ninety"), 2190, 20.0, "en-gb-x-rp"}, "twenty",
+                   "humming where its /t/");
+    expect_refused(listener, {time_left("nine"), 2109}, "five", "humming where its /f/");
+    expect_heard(listener, {time_left("twenty"), 2120, 20.0, "en-gb-x-rp"});
+    expect_heard(listener, {time_left("five"), 2105});
+    expect_heard(listener, {"visit room one then room two then room three", 1013, 10.0, "en-gb-x-rp"});
 }
 
 TEST(SpokenCommand, GrammarLeavesOutWordsTheDictionaryLacks) {
