@@ -88,7 +88,9 @@ public:
     // heard as "twenty" for "ninety" or "five" for "nine", the /n/ hummed
     // on: no frame or one; said, the /t/ of "ten" and "twenty" and the /f/
     // of "five" were silent for 20 ms or more, 30 ms but for one "ten"
-    // (600 hearings at 10 and 20 dB, docs/mission-text.md).
+    // (600 hearings at 10 and 20 dB, docs/mission-text.md). After a
+    // voiceless sound ("that ninety") that sound's own silence fills the
+    // window, and the check passes what it cannot judge.
     static constexpr double kClosureLead_s = 0.05;
     static constexpr double kLeastSilence_s = 0.02;
 
