@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sim/speech/audio.hpp"
+#include "sim/speech/noise_floor.hpp"
 
 namespace plansim::speech {
 
@@ -41,15 +42,17 @@ private:
     double b0_, b1_, a1_, a2_, z1_ = 0.0, z2_ = 0.0;
 };
 
-// `recording` through each of `sections` in turn.
-inline std::vector<double> filtered(const Audio& recording, std::vector<Biquad> sections) {
-    std::vector<double> out;
-    out.reserve(recording.samples.size());
+// `recording` through each of `sections` in turn, as the power of each 10 ms
+// frame over the band's noise (its quietest tenth), in dB: the frames both
+// band measures compare.
+inline std::vector<double> band_frames_db(const Audio& recording, std::vector<Biquad> sections) {
+    std::vector<double> band;
+    band.reserve(recording.samples.size());
     for (double x : recording.samples) {
         for (Biquad& section : sections) x = section(x);
-        out.push_back(x);
+        band.push_back(x);
     }
-    return out;
+    return over_noise_db(frame_powers(band, static_cast<std::size_t>(recording.sample_rate / 100)));
 }
 
 }  // namespace plansim::speech

@@ -14,12 +14,10 @@ HighBand::HighBand(const Audio& recording) {
                                     " Hz has nothing above " + std::to_string(cutoff_hz) + " Hz");
     // Fourth order (two sections, Q of a Butterworth's poles): the vowels'
     // harmonics below 4 kHz are 40-60 dB louder than a fricative above it.
-    const std::vector<double> band =
-        filtered(recording, {Biquad::high_pass(cutoff_hz, recording.sample_rate, 0.5412),
-                             Biquad::high_pass(cutoff_hz, recording.sample_rate, 1.3066)});
-    const std::size_t frame = static_cast<std::size_t>(recording.sample_rate / 100);
-    band_db_ = over_noise_db(frame_powers(band, frame));
-    const std::vector<double> whole = frame_powers(recording.samples, frame);
+    band_db_ = band_frames_db(recording, {Biquad::high_pass(cutoff_hz, recording.sample_rate, 0.5412),
+                                          Biquad::high_pass(cutoff_hz, recording.sample_rate, 1.3066)});
+    const std::vector<double> whole =
+        frame_powers(recording.samples, static_cast<std::size_t>(recording.sample_rate / 100));
     speech_db_ = to_db(quantile(whole, 0.9) / quantile(whole, 0.1));
 }
 

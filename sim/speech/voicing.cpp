@@ -16,10 +16,9 @@ VoicingBand::VoicingBand(const Audio& recording) {
     // Fourth order above (two sections, Q of a Butterworth's poles): the
     // second formant and a fricative's noise lie just above 500 Hz.
     const double rate = recording.sample_rate;
-    const std::vector<double> band =
-        filtered(recording, {Biquad::high_pass(low_hz, rate, 0.7071), Biquad::low_pass(high_hz, rate, 0.5412),
-                             Biquad::low_pass(high_hz, rate, 1.3066)});
-    band_db_ = over_noise_db(frame_powers(band, static_cast<std::size_t>(rate / 100)));
+    band_db_ = band_frames_db(
+        recording, {Biquad::high_pass(low_hz, rate, 0.7071), Biquad::low_pass(high_hz, rate, 0.5412),
+                    Biquad::low_pass(high_hz, rate, 1.3066)});
     silent_under_db_ = kSilentShare * quantile(band_db_, 0.9);
 }
 
