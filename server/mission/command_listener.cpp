@@ -185,7 +185,7 @@ void CommandListener::require_voiceless_onsets(const speech::Transcript& heard,
             i > 0 && !words[i - 1].phones.empty() && is_nasal(words[i - 1].phones.back());
         if (speech::is_voiceless_stop(first) && after_nasal) continue;
         const double onset_end = w.start_s + kOnsetShare * (w.end_s - w.start_s);
-        if (band.longest_silence_s(w.start_s - kClosureLead_s, onset_end) + 1e-9 < kLeastSilence_s)
+        if (band.silence_at_s(w.start_s - kClosureLead_s, onset_end) + 1e-9 < kLeastSilence_s)
             throw TextError(w.word, "began humming where its /" + lower_case(first) +
                                         "/ is silent: say it again, or type it");
     }

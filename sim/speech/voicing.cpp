@@ -1,6 +1,7 @@
 #include "sim/speech/voicing.hpp"
 
 #include <algorithm>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -22,13 +23,25 @@ VoicingBand::VoicingBand(const Audio& recording) {
     silent_under_db_ = kSilentShare * quantile(band_db_, 0.9);
 }
 
-double VoicingBand::longest_silence_s(double start_s, double end_s) const {
-    int longest = 0, run = 0;
-    for (const double level : frames_between(band_db_, start_s, end_s)) {
-        run = level < silent_under_db_ ? run + 1 : 0;
-        longest = std::max(longest, run);
+double VoicingBand::silence_at_s(double start_s, double end_s) const {
+    const std::span<const double> window = frames_between(band_db_, start_s, end_s);
+    const std::ptrdiff_t first = window.data() - band_db_.data(), last = first + std::ssize(window);
+    const std::ptrdiff_t frames = std::ssize(band_db_);
+    const auto under = [&](std::ptrdiff_t f) {
+        return f >= 0 && f < frames && band_db_[f] < silent_under_db_;
+    };
+    // A stop's release bursts across the band for a frame: a single frame
+    // between silent ones is part of the silence.
+    const auto silent = [&](std::ptrdiff_t f) { return under(f) || (under(f - 1) && under(f + 1)); };
+    std::ptrdiff_t longest = 0;
+    for (std::ptrdiff_t f = first; f < last; ++f) {
+        if (!silent(f)) continue;
+        std::ptrdiff_t begin = f;
+        while (begin > 0 && silent(begin - 1)) --begin;
+        while (f < frames && silent(f)) ++f;
+        longest = std::max(longest, f - begin);
     }
-    return 0.01 * longest;
+    return 0.01 * static_cast<double>(longest);
 }
 
 bool is_voiceless_stop(std::string_view phone) { return phone == "P" || phone == "T" || phone == "K"; }

@@ -25,9 +25,11 @@ public:
     // lower one.
     explicit VoicingBand(const Audio& recording);
 
-    // The longest run of 10 ms frames in [start_s, end_s) that are silent in
-    // the band, in seconds.
-    double longest_silence_s(double start_s, double end_s) const;
+    // The longest run of 10 ms frames silent in the band that reaches into
+    // [start_s, end_s), counted whole (a closure that began before start_s
+    // too), in seconds. A single frame between silent ones (a stop's
+    // release) is part of the run.
+    double silence_at_s(double start_s, double end_s) const;
 
 private:
     std::vector<double> band_db_;  // each frame over the band's noise
