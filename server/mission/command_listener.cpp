@@ -184,8 +184,13 @@ void CommandListener::require_voiceless_onsets(const speech::Transcript& heard,
         const bool after_nasal =
             i > 0 && !words[i - 1].phones.empty() && is_nasal(words[i - 1].phones.back());
         if (speech::is_voiceless_stop(first) && after_nasal) continue;
+        // After a voiceless sound ("that") its own silence runs into the
+        // word's: only a run longer than that one sound's shows the word's.
+        const bool after_voiceless =
+            i > 0 && !words[i - 1].phones.empty() && speech::is_voiceless(words[i - 1].phones.back());
+        const double least = after_voiceless ? kLeastSilenceAfterVoiceless_s : kLeastSilence_s;
         const double onset_end = w.start_s + kOnsetShare * (w.end_s - w.start_s);
-        if (band.silence_at_s(w.start_s - kClosureLead_s, onset_end) + 1e-9 < kLeastSilence_s)
+        if (band.silence_at_s(w.start_s - kClosureLead_s, onset_end) + 1e-9 < least)
             throw TextError(w.word, "began humming where its /" + lower_case(first) +
                                         "/ is silent: say it again, or type it");
     }

@@ -21,6 +21,8 @@
 // "there are": the voice hums through the /n/ where a /t/'s closure or an
 // /f/ would fall silent (sim/speech/voicing.hpp). A deciding word that
 // begins with a voiceless consonant the voice does not stop for is refused.
+// After "that" the /t/'s own silence runs into the word, so there the
+// silence must outlast that one sound's.
 //
 // And they agree on "fifteen minutes" heard as "fifty minutes": the -teen's
 // final /n/ runs into the /m/ after it, and the stress that tells the two
@@ -88,11 +90,16 @@ public:
     // heard as "twenty" for "ninety" or "five" for "nine", the /n/ hummed
     // on: no frame or one; said, the /t/ of "ten" and "twenty" and the /f/
     // of "five" were silent for 20 ms or more, 30 ms but for one "ten"
-    // (600 hearings at 10 and 20 dB, docs/mission-text.md). After a
-    // voiceless sound ("that ninety") that sound's own silence fills the
-    // window, and the check passes what it cannot judge.
+    // (600 hearings at 10 and 20 dB, docs/mission-text.md). A silence is
+    // counted whole, from wherever it began.
     static constexpr double kClosureLead_s = 0.05;
     static constexpr double kLeastSilence_s = 0.02;
+    // After a voiceless sound its silence runs into the word's. The /t/ of
+    // "that" alone, before "ninety" heard as "twenty" or "nine" as "five",
+    // was silent 70-100 ms; with a said /t/, /f/ or /s/ after it 160-190 ms,
+    // counting the frame where the /t/'s release sounds (276 hearings of
+    // "warn room three that N minutes remain", 10 and 20 dB).
+    static constexpr double kLeastSilenceAfterVoiceless_s = 0.11;
 
     // Throws std::runtime_error when the recogniser cannot start,
     // std::invalid_argument when no place of the world can be spoken.

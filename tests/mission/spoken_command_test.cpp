@@ -177,6 +177,23 @@ TEST(SpokenCommand, ANasalHeardAsAVoicelessSoundIsRefusedByItsHum) {
     expect_heard(listener, {"visit room one then room two then room three", 1013, 10.0, "en-gb-x-rp"});
 }
 
+std::string remaining(const std::string& minutes) {
+    return "warn room three that " + minutes + " minutes remain";
+}
+
+// After "that" all three warps hear these "ninety" and "nine" as "twenty"
+// and "five" (before the check, 20 and 5 minutes): the /t/ of "that" is
+// silent, but no longer than a /t/ alone, so they are refused. Said, "five"
+// stands, here with the /t/'s release sounding for a frame in the silence.
+TEST(SpokenCommand, AfterAVoicelessSoundOnlyALongerSilenceShowsAVoicelessOnset) {
+    CommandListener listener(campus());
+    expect_refused(listener, {remaining("ninety"), 5390, 20.0, "en-gb-x-rp"}, "twenty",
+                   "humming where its /t/");
+    expect_refused(listener, {remaining("nine"), 5309}, "five", "humming where its /f/");
+    expect_heard(listener, {remaining("five"), 5705, 20.0});
+    expect_heard(listener, {remaining("twenty"), 5320, 20.0, "en-gb-x-rp"});
+}
+
 TEST(SpokenCommand, GrammarLeavesOutWordsTheDictionaryLacks) {
     const CommandGrammar grammar = command_grammar(campus(), speech::RecognizerOptions{}.dictionary);
     EXPECT_EQ(grammar.jsgf.find(" wp "), std::string::npos);
