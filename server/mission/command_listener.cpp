@@ -138,6 +138,7 @@ HeardCommand CommandListener::hear(const speech::Audio& recording) {
     }
     for (const speech::Transcript& r : readings)
         if (r.text == out.text) {
+            require_no_plural_hiss(r, band);
             require_voiceless_onsets(r, speech::VoicingBand(audio));
             require_no_nasal_left_over(audio, r);
             break;
@@ -166,6 +167,22 @@ void CommandListener::require_onsets_heard(const speech::Transcript& heard,
             throw TextError(w.word, std::string(hissed ? "began with a hiss like an 's'"
                                                        : "began without the hiss of its 's'") +
                                         ": say it again, or type it");
+    }
+}
+
+void CommandListener::require_no_plural_hiss(const speech::Transcript& heard,
+                                             const speech::HighBand& band) const {
+    const std::vector<speech::WordTiming>& words = heard.words;
+    for (std::size_t i = 0; i < words.size(); ++i) {
+        const speech::WordTiming& w = words[i];
+        if (w.word != "minute") continue;
+        const double tail_end = i + 1 < words.size()
+                                    ? words[i + 1].start_s + kOnsetShare * duration(words[i + 1])
+                                    : w.end_s + kPluralTail_s;
+        if (band.peak_db(w.end_s - kOnsetShare * duration(w), tail_end) >
+            band.speech_db() - kSibilantUnderSpeech_dB)
+            throw TextError(i > 0 ? words[i - 1].word + " minute" : "minute",
+                            "ended in a hiss like the 's' of \"minutes\": say it again, or type it");
     }
 }
 

@@ -24,6 +24,10 @@
 // After "that" the /t/'s own silence runs into the word, so there the
 // silence must outlast that one sound's.
 //
+// They agree on en-gb-x-rp's "there are nine minutes left" heard as "one
+// minute remains", the number's agreement taking noun and verb along; the
+// /s/ of "minutes" still hisses where that "minute" ends, and refuses it.
+//
 // And they agree on "fifteen minutes" heard as "fifty minutes": the -teen's
 // final /n/ runs into the /m/ after it, and the stress that tells the two
 // apart is nothing the model scores. The /n/ is still there: aligned phone by
@@ -78,6 +82,13 @@ public:
     // /f/ and /th/ 10.7 or more (docs/mission-text.md, "Spoken").
     static constexpr double kOnsetShare = 0.3;
     static constexpr double kSibilantUnderSpeech_dB = 8.5;
+    // The same hiss ends "minutes": from the last 30 % of a "minute" heard to
+    // the first 30 % of the word after (or kPluralTail_s after it, last), a
+    // "minute" heard for en-gb-x-rp's "nine minutes left" peaked 4.4-5.5 dB
+    // under the vowels, a "minute" said 9.4 or more (2026-12-24, 10 and
+    // 20 dB, three sentences). Sentence-final, en-gb-x-rp says "minutes"
+    // with no /s/ above 4 kHz, and that mistake is not caught.
+    static constexpr double kPluralTail_s = 0.15;
     // The nasal after a -ty number, the command aligned phone by phone,
     // against the mean of its other phones: after a -teen said and a -ty
     // heard it took 1.2-1.9 of it, after a -ty said 0.4-1.1 (79 hearings at
@@ -109,7 +120,8 @@ public:
     // kQuietestNoise_dB. Throws TextError when no warp hears a command, two
     // hear different missions (with the words they differ in and both
     // readings), or a word that decides the mission was heard too briefly,
-    // begins with a sound it does not have, or may have been its -teen twin.
+    // begins with a sound it does not have, may have been its -teen twin, or
+    // "one minute" ends with the plural's hiss.
     HeardCommand hear(const speech::Audio& recording);
 
     const CommandGrammar& grammar() const { return grammar_; }
@@ -120,6 +132,9 @@ private:
     // Throws TextError naming the first deciding word whose first sound, a
     // fricative, is sibilant where the word's is not, or the other way round.
     void require_onsets_heard(const speech::Transcript& heard, const speech::HighBand& band) const;
+    // Throws TextError naming "one minute" where the recording hisses at its
+    // end like the plural's /s/.
+    void require_no_plural_hiss(const speech::Transcript& heard, const speech::HighBand& band) const;
     // Throws TextError naming the first deciding word that begins with a
     // voiceless consonant the voice hums through.
     void require_voiceless_onsets(const speech::Transcript& heard, const speech::VoicingBand& band) const;

@@ -194,6 +194,19 @@ TEST(SpokenCommand, AfterAVoicelessSoundOnlyALongerSilenceShowsAVoicelessOnset) 
     expect_heard(listener, {remaining("twenty"), 5320, 20.0, "en-gb-x-rp"});
 }
 
+// All three warps hear en-gb-x-rp's "there are nine minutes left" as "one
+// minute remains" (before the check, a 1-minute message): the grammar's
+// number agreement takes the noun and verb along. The plural's /s/ still
+// hisses where the "minute" heard ends, so it is refused. Said, "one minute"
+// stands before "left" and "remains".
+TEST(SpokenCommand, OneMinuteHeardWhereMinutesHissesIsRefused) {
+    CommandListener listener(campus());
+    expect_refused(listener, {time_left("nine"), 509, 10.0, "en-gb-x-rp"}, "one minute",
+                   "hiss like the 's' of \"minutes\"");
+    expect_heard(listener, {"tell room one that there is one minute left", 501, 10.0, "en-gb-x-rp"});
+    expect_heard(listener, {"warn room three that one minute remains", 501, 10.0, "en-gb-x-rp"});
+}
+
 TEST(SpokenCommand, GrammarLeavesOutWordsTheDictionaryLacks) {
     const CommandGrammar grammar = command_grammar(campus(), speech::RecognizerOptions{}.dictionary);
     EXPECT_EQ(grammar.jsgf.find(" wp "), std::string::npos);
