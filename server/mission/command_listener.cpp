@@ -139,7 +139,7 @@ HeardCommand CommandListener::hear(const speech::Audio& recording) {
     for (const speech::Transcript& r : readings)
         if (r.text == out.text) {
             require_no_plural_hiss(r, band);
-            require_voiceless_onsets(r, speech::VoicingBand(audio));
+            require_voicing_at_onsets(r, speech::VoicingBand(audio));
             require_no_nasal_left_over(audio, r);
             break;
         }
@@ -186,27 +186,32 @@ void CommandListener::require_no_plural_hiss(const speech::Transcript& heard,
     }
 }
 
-void CommandListener::require_voiceless_onsets(const speech::Transcript& heard,
-                                               const speech::VoicingBand& band) const {
+void CommandListener::require_voicing_at_onsets(const speech::Transcript& heard,
+                                                const speech::VoicingBand& band) const {
     const std::vector<speech::WordTiming>& words = heard.words;
     for (std::size_t i = 0; i < words.size(); ++i) {
         const speech::WordTiming& w = words[i];
         if (!deciding_words_.count(w.word) || w.phones.empty()) continue;
-        const std::string& first = w.phones.front();
         // The dictionary's second "one" begins with /hh/, which the
-        // recogniser picks where noise comes before the /w/.
-        if (!speech::is_voiceless(first) || first == "HH") continue;
-        // After a nasal a stop's closure is the nasal's own, humming on
-        // until the release ("room two").
-        const bool after_nasal =
-            i > 0 && !words[i - 1].phones.empty() && is_nasal(words[i - 1].phones.back());
-        if (speech::is_voiceless_stop(first) && after_nasal) continue;
+        // recogniser picks where noise comes before the /w/: judged by the /w/.
+        const std::string& first =
+            w.phones.front() == "HH" && w.phones.size() > 1 ? w.phones[1] : w.phones.front();
+        const speech::WordTiming* before = i > 0 && !words[i - 1].phones.empty() ? &words[i - 1] : nullptr;
         // After a voiceless sound ("that") its own silence runs into the
         // word's: only a run longer than that one sound's shows the word's.
-        const bool after_voiceless =
-            i > 0 && !words[i - 1].phones.empty() && speech::is_voiceless(words[i - 1].phones.back());
+        const bool after_voiceless = before && speech::is_voiceless(before->phones.back());
         const double least = after_voiceless ? kLeastSilenceAfterVoiceless_s : kLeastSilence_s;
-        const double onset_end = w.start_s + kOnsetShare * (w.end_s - w.start_s);
+        const double onset_end = w.start_s + kOnsetShare * duration(w);
+        if (speech::is_sonorant(first)) {
+            if (band.silence_at_s(w.start_s, onset_end) + 1e-9 >= std::max(least, kSonorantSilence_s))
+                throw TextError(w.word, "began silent where its /" + lower_case(first) +
+                                            "/ hums: say it again, or type it");
+            continue;
+        }
+        if (!speech::is_voiceless(first)) continue;
+        // After a nasal a stop's closure is the nasal's own, humming on
+        // until the release ("room two").
+        if (speech::is_voiceless_stop(first) && before && is_nasal(before->phones.back())) continue;
         if (band.silence_at_s(w.start_s - kClosureLead_s, onset_end) + 1e-9 < least)
             throw TextError(w.word, "began humming where its /" + lower_case(first) +
                                         "/ is silent: say it again, or type it");

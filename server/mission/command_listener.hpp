@@ -24,6 +24,10 @@
 // After "that" the /t/'s own silence runs into the word, so there the
 // silence must outlast that one sound's.
 //
+// The other way round, they agree on en-gb-x-rp's "ends in twelve" heard as
+// "ends in one": a deciding word that begins with a voiced sound where the
+// voice falls silent is refused too.
+//
 // They agree on en-gb-x-rp's "there are nine minutes left" heard as "one
 // minute remains", the number's agreement taking noun and verb along; the
 // /s/ of "minutes" still hisses where that "minute" ends, and refuses it.
@@ -111,6 +115,13 @@ public:
     // counting the frame where the /t/'s release sounds (276 hearings of
     // "warn room three that N minutes remain", 10 and 20 dB).
     static constexpr double kLeastSilenceAfterVoiceless_s = 0.11;
+    // A deciding word that begins with a vowel, nasal, liquid or glide is
+    // voiced from its start. A "one" said after "room" showed no silence,
+    // after the /z/ of "rooms" (devoiced at the word's end) up to 40 ms; the
+    // /t/ of "twelve" heard as the /w/ of "one" after "ends in" 90-100 ms
+    // (the test's 240 hearings; en-gb-x-rp at 10 dB, 2026-12-24). After a
+    // voiceless sound, kLeastSilenceAfterVoiceless_s.
+    static constexpr double kSonorantSilence_s = 0.06;
 
     // Throws std::runtime_error when the recogniser cannot start,
     // std::invalid_argument when no place of the world can be spoken.
@@ -136,8 +147,9 @@ private:
     // end like the plural's /s/.
     void require_no_plural_hiss(const speech::Transcript& heard, const speech::HighBand& band) const;
     // Throws TextError naming the first deciding word that begins with a
-    // voiceless consonant the voice hums through.
-    void require_voiceless_onsets(const speech::Transcript& heard, const speech::VoicingBand& band) const;
+    // voiceless consonant the voice hums through, or with a voiced sound
+    // where the voice is silent.
+    void require_voicing_at_onsets(const speech::Transcript& heard, const speech::VoicingBand& band) const;
     // Throws TextError naming the first -ty number whose nasal after it is
     // long enough to hold its -teen twin's /n/ too.
     void require_no_nasal_left_over(const speech::Audio& audio, const speech::Transcript& heard);

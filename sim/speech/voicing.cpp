@@ -1,6 +1,7 @@
 #include "sim/speech/voicing.hpp"
 
 #include <algorithm>
+#include <array>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -49,6 +50,13 @@ bool is_voiceless_stop(std::string_view phone) { return phone == "P" || phone ==
 bool is_voiceless(std::string_view phone) {
     return is_voiceless_stop(phone) || phone == "CH" || phone == "F" || phone == "TH" || phone == "S" ||
            phone == "SH" || phone == "HH";
+}
+
+bool is_sonorant(std::string_view phone) {
+    static constexpr std::array<std::string_view, 22> sonorants = {
+        "AA", "AE", "AH", "AO", "AW", "AY", "EH", "ER", "EY", "IH", "IY",
+        "OW", "OY", "UH", "UW", "M",  "N",  "NG", "L",  "R",  "W",  "Y"};
+    return std::find(sonorants.begin(), sonorants.end(), phone) != sonorants.end();
 }
 
 }  // namespace plansim::speech

@@ -41,5 +41,7 @@ bool is_voiceless_stop(std::string_view phone);
 // The stops, /ch/, and the fricatives /f/, /th/, /s/, /sh/, /hh/: said
 // without the voice.
 bool is_voiceless(std::string_view phone);
+// The vowels, nasals, liquids and glides: voiced from their first frame.
+bool is_sonorant(std::string_view phone);
 
 }  // namespace plansim::speech

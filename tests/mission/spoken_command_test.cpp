@@ -207,6 +207,17 @@ TEST(SpokenCommand, OneMinuteHeardWhereMinutesHissesIsRefused) {
     expect_heard(listener, {"warn room three that one minute remains", 501, 10.0, "en-gb-x-rp"});
 }
 
+// All three warps hear en-gb-x-rp's "ends in twelve minutes" as "ends in
+// one minute" (before the check, a 1-minute reminder); the voice falls
+// silent for the /t/ where a "one" would hum from its /w/ on, so it is
+// refused. Said, "one minute" stands.
+TEST(SpokenCommand, AVoicedSoundHeardWhereTheVoiceStopsIsRefused) {
+    CommandListener listener(campus());
+    expect_refused(listener, {reminder("twelve"), 112, 10.0, "en-gb-x-rp"}, "one",
+                   "silent where its /w/ hums");
+    expect_heard(listener, {"remind room one that the exam ends in one minute", 101, 10.0, "en-gb-x-rp"});
+}
+
 TEST(SpokenCommand, GrammarLeavesOutWordsTheDictionaryLacks) {
     const CommandGrammar grammar = command_grammar(campus(), speech::RecognizerOptions{}.dictionary);
     EXPECT_EQ(grammar.jsgf.find(" wp "), std::string::npos);

@@ -91,3 +91,11 @@ TEST(Voicing, TellsTheVoicelessConsonantsFromTheVoiced) {
     for (const char* p : {"B", "D", "G", "V", "DH", "Z", "N", "M", "AY", "W"})
         EXPECT_FALSE(speech::is_voiceless(p)) << p;
 }
+
+// Voiced from the first frame: no closure, no friction to fall silent in.
+TEST(Voicing, TellsTheSonorantsFromTheObstruents) {
+    for (const char* p : {"AA", "AH", "AY", "IY", "UW", "ER", "M", "N", "NG", "L", "R", "W", "Y"})
+        EXPECT_TRUE(speech::is_sonorant(p)) << p;
+    for (const char* p : {"B", "D", "G", "V", "DH", "Z", "T", "F", "S", "HH"})
+        EXPECT_FALSE(speech::is_sonorant(p)) << p;
+}
