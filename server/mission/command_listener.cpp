@@ -203,7 +203,8 @@ void CommandListener::require_voicing_at_onsets(const speech::Transcript& heard,
         const double least = after_voiceless ? kLeastSilenceAfterVoiceless_s : kLeastSilence_s;
         const double onset_end = w.start_s + kOnsetShare * duration(w);
         if (speech::is_sonorant(first)) {
-            if (band.silence_at_s(w.start_s, onset_end) + 1e-9 >= std::max(least, kSonorantSilence_s))
+            if (band.silence_at_s(w.start_s, w.start_s + kVoicedOnset_s) + 1e-9 >=
+                std::max(least, kSonorantSilence_s))
                 throw TextError(w.word, "began silent where its /" + lower_case(first) +
                                             "/ hums: say it again, or type it");
             continue;

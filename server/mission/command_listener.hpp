@@ -120,8 +120,12 @@ public:
     // after the /z/ of "rooms" (devoiced at the word's end) up to 40 ms; the
     // /t/ of "twelve" heard as the /w/ of "one" after "ends in" 90-100 ms
     // (the test's 240 hearings; en-gb-x-rp at 10 dB, 2026-12-24). After a
-    // voiceless sound, kLeastSilenceAfterVoiceless_s.
+    // voiceless sound, kLeastSilenceAfterVoiceless_s. The silence must reach
+    // into the word's first kVoicedOnset_s: that /t/ fell silent 10-50 ms
+    // after the "one" heard began, the /t/ inside a said "eighteen" or
+    // "eighty" 80-100 ms after its /ey/ did.
     static constexpr double kSonorantSilence_s = 0.06;
+    static constexpr double kVoicedOnset_s = 0.06;
 
     // Throws std::runtime_error when the recogniser cannot start,
     // std::invalid_argument when no place of the world can be spoken.
