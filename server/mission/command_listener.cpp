@@ -78,6 +78,17 @@ std::string lower_case(std::string phone) {
 
 double duration(const speech::WordTiming& unit) { return unit.end_s - unit.start_s; }
 
+// Where a word's first sound ends: its first kOnsetShare.
+double onset_end(const speech::WordTiming& w) {
+    return w.start_s + CommandListener::kOnsetShare * duration(w);
+}
+
+// Whether [start_s, end_s) hisses like an /s/ above 4 kHz: within
+// kSibilantUnderSpeech_dB of the recording's vowels.
+bool hisses(const speech::HighBand& band, double start_s, double end_s) {
+    return band.peak_db(start_s, end_s) > band.speech_db() - CommandListener::kSibilantUnderSpeech_dB;
+}
+
 // The speaker's pace: the mean length of the aligned phones but the one at
 // `except`.
 double pace(const std::vector<speech::WordTiming>& phones, std::size_t except) {
@@ -161,8 +172,7 @@ void CommandListener::require_onsets_heard(const speech::Transcript& heard,
         if (!deciding_words_.count(w.word) || w.phones.empty()) continue;
         const bool sibilant = speech::is_sibilant(w.phones.front());
         if (!sibilant && !speech::is_weak_fricative(w.phones.front())) continue;
-        const double onset_end = w.start_s + kOnsetShare * (w.end_s - w.start_s);
-        const bool hissed = band.peak_db(w.start_s, onset_end) > band.speech_db() - kSibilantUnderSpeech_dB;
+        const bool hissed = hisses(band, w.start_s, onset_end(w));
         if (hissed != sibilant)
             throw TextError(w.word, std::string(hissed ? "began with a hiss like an 's'"
                                                        : "began without the hiss of its 's'") +
@@ -176,11 +186,8 @@ void CommandListener::require_no_plural_hiss(const speech::Transcript& heard,
     for (std::size_t i = 0; i < words.size(); ++i) {
         const speech::WordTiming& w = words[i];
         if (w.word != "minute") continue;
-        const double tail_end = i + 1 < words.size()
-                                    ? words[i + 1].start_s + kOnsetShare * duration(words[i + 1])
-                                    : w.end_s + kPluralTail_s;
-        if (band.peak_db(w.end_s - kOnsetShare * duration(w), tail_end) >
-            band.speech_db() - kSibilantUnderSpeech_dB)
+        const double tail_end = i + 1 < words.size() ? onset_end(words[i + 1]) : w.end_s + kPluralTail_s;
+        if (hisses(band, w.end_s - kOnsetShare * duration(w), tail_end))
             throw TextError(i > 0 ? words[i - 1].word + " minute" : "minute",
                             "ended in a hiss like the 's' of \"minutes\": say it again, or type it");
     }
@@ -200,11 +207,9 @@ void CommandListener::require_voicing_at_onsets(const speech::Transcript& heard,
         // After a voiceless sound ("that") its own silence runs into the
         // word's: only a run longer than that one sound's shows the word's.
         const bool after_voiceless = before && speech::is_voiceless(before->phones.back());
-        const double least = after_voiceless ? kLeastSilenceAfterVoiceless_s : kLeastSilence_s;
-        const double onset_end = w.start_s + kOnsetShare * duration(w);
         if (speech::is_sonorant(first)) {
-            if (band.silence_at_s(w.start_s, w.start_s + kVoicedOnset_s) + 1e-9 >=
-                std::max(least, kSonorantSilence_s))
+            const double refused_at = after_voiceless ? kLeastSilenceAfterVoiceless_s : kSonorantSilence_s;
+            if (band.silence_at_s(w.start_s, w.start_s + kVoicedOnset_s) + 1e-9 >= refused_at)
                 throw TextError(w.word, "began silent where its /" + lower_case(first) +
                                             "/ hums: say it again, or type it");
             continue;
@@ -213,7 +218,8 @@ void CommandListener::require_voicing_at_onsets(const speech::Transcript& heard,
         // After a nasal a stop's closure is the nasal's own, humming on
         // until the release ("room two").
         if (speech::is_voiceless_stop(first) && before && is_nasal(before->phones.back())) continue;
-        if (band.silence_at_s(w.start_s - kClosureLead_s, onset_end) + 1e-9 < least)
+        const double least = after_voiceless ? kLeastSilenceAfterVoiceless_s : kLeastSilence_s;
+        if (band.silence_at_s(w.start_s - kClosureLead_s, onset_end(w)) + 1e-9 < least)
             throw TextError(w.word, "began humming where its /" + lower_case(first) +
                                         "/ is silent: say it again, or type it");
     }
