@@ -151,7 +151,9 @@ HeardCommand CommandListener::hear(const speech::Audio& recording) {
         if (r.text == out.text) {
             require_no_plural_hiss(r, band);
             require_voicing_at_onsets(r, speech::VoicingBand(audio));
-            require_no_nasal_left_over(audio, r);
+            const std::vector<speech::WordTiming> phones = aligned_phones(audio, r);
+            require_no_held_phone(r, phones);
+            require_no_nasal_left_over(r, phones);
             break;
         }
     out.decode_ms =
@@ -225,20 +227,37 @@ void CommandListener::require_voicing_at_onsets(const speech::Transcript& heard,
     }
 }
 
-void CommandListener::require_no_nasal_left_over(const speech::Audio& audio,
-                                                 const speech::Transcript& heard) {
-    const std::vector<speech::WordTiming>& words = heard.words;
-    std::vector<speech::AlignmentUnit> sequence;  // the reading heard, in phones
-    for (const speech::WordTiming& w : words)
+std::vector<speech::WordTiming> CommandListener::aligned_phones(const speech::Audio& audio,
+                                                                const speech::Transcript& heard) {
+    std::vector<speech::AlignmentUnit> sequence;
+    for (const speech::WordTiming& w : heard.words)
         for (const std::string& phone : w.phones) sequence.push_back({phone, true});
-    std::vector<speech::WordTiming> aligned;  // aligned once, for the first -ty number before a nasal
-    std::size_t begins = 0;                   // the unit words[i] begins at
+    std::vector<speech::WordTiming> phones = recognizers_[0]->align(audio, sequence);
+    if (phones.size() != sequence.size())
+        throw TextError("", "could not be followed sound by sound: say it again, or type it");
+    return phones;
+}
+
+void CommandListener::require_no_held_phone(const speech::Transcript& heard,
+                                            const std::vector<speech::WordTiming>& phones) const {
+    const std::vector<speech::WordTiming>& words = heard.words;
+    std::size_t at = 0;  // the unit words[i]'s phone j is aligned as
+    for (std::size_t i = 0; i + 1 < words.size(); ++i)
+        for (std::size_t j = 0; j < words[i].phones.size(); ++j, ++at)
+            if (deciding_words_.count(words[i].word) && duration(phones[at]) > kHeldPhone * pace(phones, at))
+                throw TextError(words[i].word, "held its /" + lower_case(words[i].phones[j]) +
+                                                   "/ as long as several sounds: say it again, or type it");
+}
+
+void CommandListener::require_no_nasal_left_over(const speech::Transcript& heard,
+                                                 const std::vector<speech::WordTiming>& phones) const {
+    const std::vector<speech::WordTiming>& words = heard.words;
+    std::size_t begins = 0;  // the unit words[i] begins at
     for (std::size_t i = 0; i + 1 < words.size(); begins += words[i++].phones.size()) {
         const std::optional<std::string> twin = teen_twin(words[i].word);
         if (!twin || words[i + 1].phones.empty() || !is_nasal(words[i + 1].phones.front())) continue;
-        if (aligned.empty()) aligned = recognizers_[0]->align(audio, sequence);
         const std::size_t at = begins + words[i].phones.size();  // the nasal's unit
-        if (aligned.size() != sequence.size() || duration(aligned[at]) > kLeftOverNasal * pace(aligned, at))
+        if (duration(phones[at]) > kLeftOverNasal * pace(phones, at))
             throw TextError(words[i].word, "may have been \"" + *twin + "\", its /n/ run into \"" +
                                                words[i + 1].word + "\": say it again, or type it");
     }

@@ -38,6 +38,12 @@
 // phone under the reading heard, that /m/ takes the time of two nasals. A -ty
 // number heard before a nasal that long is refused.
 //
+// The same alignment shows en-gb-x-rp's "twelve minutes" heard as "two
+// minutes": the /uw/ of that "two" held as long as the /uw w eh l v/ it
+// stands for, four times the speaker's pace. A deciding word one of whose
+// phones is held that long, anywhere but at the end of the command (where a
+// speaker slows), is refused.
+//
 // Why not a score margin (the rival reading decoded without the number
 // heard, as before): pocketsphinx normalises each frame's senone scores by
 // the best of those its search evaluated, so the path scores of decodings
@@ -49,6 +55,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "server/mission/command_grammar.hpp"
 #include "server/mission/command_vocabulary.hpp"
@@ -98,6 +105,13 @@ public:
     // heard it took 1.2-1.9 of it, after a -ty said 0.4-1.1 (79 hearings at
     // 10 dB in two sentences, docs/mission-text.md).
     static constexpr double kLeftOverNasal = 1.15;
+    // A phone of a deciding word, the command aligned phone by phone,
+    // against the mean of its other phones: the /uw/ of a "two" heard for
+    // en-gb-x-rp's "twelve" took 3.4-4.0 of it; of words said, none before
+    // the command's last took more than 2.5 (564 hearings: the test's 240,
+    // and 1-20 and 30-90 in two sentences, 2026-12-24). The last word, said
+    // slower, took up to 3.4.
+    static constexpr double kHeldPhone = 3.0;
     // A deciding word beginning with a voiceless consonant has the voice
     // stop for at least kLeastSilence_s (two 10 ms frames) from
     // kClosureLead_s before it (a /t/'s closure is given to the word before
@@ -135,8 +149,9 @@ public:
     // kQuietestNoise_dB. Throws TextError when no warp hears a command, two
     // hear different missions (with the words they differ in and both
     // readings), or a word that decides the mission was heard too briefly,
-    // begins with a sound it does not have, may have been its -teen twin, or
-    // "one minute" ends with the plural's hiss.
+    // begins with a sound it does not have, holds a sound long enough for
+    // more, may have been its -teen twin, or "one minute" ends with the
+    // plural's hiss.
     HeardCommand hear(const speech::Audio& recording);
 
     const CommandGrammar& grammar() const { return grammar_; }
@@ -154,9 +169,18 @@ private:
     // voiceless consonant the voice hums through, or with a voiced sound
     // where the voice is silent.
     void require_voicing_at_onsets(const speech::Transcript& heard, const speech::VoicingBand& band) const;
+    // The reading heard aligned phone by phone, a unit a phone; throws
+    // TextError when no path through it survives the beams.
+    std::vector<speech::WordTiming> aligned_phones(const speech::Audio& audio,
+                                                   const speech::Transcript& heard);
+    // Throws TextError naming the first deciding word but the last one of
+    // whose phones is held long enough for sounds it lacks.
+    void require_no_held_phone(const speech::Transcript& heard,
+                               const std::vector<speech::WordTiming>& phones) const;
     // Throws TextError naming the first -ty number whose nasal after it is
     // long enough to hold its -teen twin's /n/ too.
-    void require_no_nasal_left_over(const speech::Audio& audio, const speech::Transcript& heard);
+    void require_no_nasal_left_over(const speech::Transcript& heard,
+                                    const std::vector<speech::WordTiming>& phones) const;
 
     CommandVocabulary vocabulary_;
     CommandGrammar grammar_;

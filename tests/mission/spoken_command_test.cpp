@@ -218,6 +218,18 @@ TEST(SpokenCommand, AVoicedSoundHeardWhereTheVoiceStopsIsRefused) {
     expect_heard(listener, {"remind room one that the exam ends in one minute", 101, 10.0, "en-gb-x-rp"});
 }
 
+// All three warps hear en-gb-x-rp's "there are twelve minutes left" as "two
+// minutes" (before the check, a 2-minute message): aligned phone by phone,
+// the /uw/ of that "two" holds the /w eh l v/ of "twelve" as well, so it is
+// refused. Said, "two" stands, as does the command's last word, said slower.
+TEST(SpokenCommand, APhoneHeldAsLongAsSeveralIsRefused) {
+    CommandListener listener(campus());
+    expect_refused(listener, {time_left("twelve"), 1712, 20.0, "en-gb-x-rp"}, "two", "held its /uw/");
+    expect_refused(listener, {time_left("twelve"), 2912, 20.0, "en-gb-x-rp"}, "two", "held its /uw/");
+    expect_heard(listener, {time_left("two"), 1702, 20.0, "en-gb-x-rp"});
+    expect_heard(listener, {"visit every room except room two", 20, 10.0});
+}
+
 TEST(SpokenCommand, GrammarLeavesOutWordsTheDictionaryLacks) {
     const CommandGrammar grammar = command_grammar(campus(), speech::RecognizerOptions{}.dictionary);
     EXPECT_EQ(grammar.jsgf.find(" wp "), std::string::npos);
