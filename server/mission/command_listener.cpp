@@ -76,6 +76,13 @@ std::string lower_case(std::string phone) {
     return phone;
 }
 
+// A word's first sound as the voicing checks judge it. The dictionary's
+// second "one" begins with /hh/, which the recogniser picks where noise
+// comes before the /w/: judged by the /w/.
+const std::string& first_sound(const speech::WordTiming& w) {
+    return w.phones.front() == "HH" && w.phones.size() > 1 ? w.phones[1] : w.phones.front();
+}
+
 double duration(const speech::WordTiming& unit) { return unit.end_s - unit.start_s; }
 
 // Where a word's first sound ends: its first kOnsetShare.
@@ -154,6 +161,7 @@ HeardCommand CommandListener::hear(const speech::Audio& recording) {
             const std::vector<speech::WordTiming> phones = aligned_phones(audio, r);
             require_no_held_phone(r, phones);
             require_no_nasal_left_over(r, phones);
+            require_no_nasal_held_for_two(r, phones);
             break;
         }
     out.decode_ms =
@@ -201,10 +209,7 @@ void CommandListener::require_voicing_at_onsets(const speech::Transcript& heard,
     for (std::size_t i = 0; i < words.size(); ++i) {
         const speech::WordTiming& w = words[i];
         if (!deciding_words_.count(w.word) || w.phones.empty()) continue;
-        // The dictionary's second "one" begins with /hh/, which the
-        // recogniser picks where noise comes before the /w/: judged by the /w/.
-        const std::string& first =
-            w.phones.front() == "HH" && w.phones.size() > 1 ? w.phones[1] : w.phones.front();
+        const std::string& first = first_sound(w);
         const speech::WordTiming* before = i > 0 && !words[i - 1].phones.empty() ? &words[i - 1] : nullptr;
         // After a voiceless sound ("that") its own silence runs into the
         // word's: only a run longer than that one sound's shows the word's.
@@ -260,6 +265,24 @@ void CommandListener::require_no_nasal_left_over(const speech::Transcript& heard
         if (duration(phones[at]) > kLeftOverNasal * pace(phones, at))
             throw TextError(words[i].word, "may have been \"" + *twin + "\", its /n/ run into \"" +
                                                words[i + 1].word + "\": say it again, or type it");
+    }
+}
+
+void CommandListener::require_no_nasal_held_for_two(const speech::Transcript& heard,
+                                                    const std::vector<speech::WordTiming>& phones) const {
+    const std::vector<speech::WordTiming>& words = heard.words;
+    std::size_t ends = 0;  // the unit after words[i - 1]'s last
+    for (std::size_t i = 1; i < words.size(); ++i) {
+        ends += words[i - 1].phones.size();
+        const speech::WordTiming& w = words[i];
+        if (!deciding_words_.count(w.word) || w.phones.empty() || words[i - 1].phones.empty() ||
+            words[i - 1].phones.back() != "N")
+            continue;
+        const std::string& first = first_sound(w);
+        if (speech::is_sonorant(first) && !is_nasal(first) &&
+            duration(phones[ends - 1]) > kNasalHeldForTwo * pace(phones, ends - 1))
+            throw TextError(w.word, "may have begun with an /n/, run into \"" + words[i - 1].word +
+                                        "\": say it again, or type it");
     }
 }
 

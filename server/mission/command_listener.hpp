@@ -36,7 +36,11 @@
 // final /n/ runs into the /m/ after it, and the stress that tells the two
 // apart is nothing the model scores. The /n/ is still there: aligned phone by
 // phone under the reading heard, that /m/ takes the time of two nasals. A -ty
-// number heard before a nasal that long is refused.
+// number heard before a nasal that long is refused. The other way round,
+// "ends in nine minutes" heard as "ends in one minute": the /n/ of "nine"
+// runs into the /n/ of "in", which then takes the time of two. A deciding
+// word that begins with a vowel, liquid or glide after an /n/ that long is
+// refused.
 //
 // The same alignment shows en-gb-x-rp's "twelve minutes" heard as "two
 // minutes": the /uw/ of that "two" held as long as the /uw w eh l v/ it
@@ -112,6 +116,16 @@ public:
     // and 1-20 and 30-90 in two sentences, 2026-12-24). The last word, said
     // slower, took up to 3.4.
     static constexpr double kHeldPhone = 3.0;
+    // The /n/ before a deciding word that begins with a vowel, liquid or
+    // glide, against the same mean: before a "one" said after "in" it took
+    // 0.72-1.14, before a "one" heard for "nine" 1.25-2.10, but for one 1.12
+    // (draws 20-28 of "ends in one minute" and "ends in nine minutes", three
+    // voices at 10 and 20 dB, and draws 0-12 of the nine by en-gb-x-rp at
+    // 10 dB; 2026-12-24). Before "eight", "eleven", "eighteen" and "eighty"
+    // said, 0.41-0.83. The two overlap: in draws 0-7 a said "one" took up
+    // to 1.32, and 2 of 48 are refused; a refusal is asked again, a wrong
+    // number is a wrong mission.
+    static constexpr double kNasalHeldForTwo = 1.2;
     // A deciding word beginning with a voiceless consonant has the voice
     // stop for at least kLeastSilence_s (two 10 ms frames) from
     // kClosureLead_s before it (a /t/'s closure is given to the word before
@@ -181,6 +195,11 @@ private:
     // long enough to hold its -teen twin's /n/ too.
     void require_no_nasal_left_over(const speech::Transcript& heard,
                                     const std::vector<speech::WordTiming>& phones) const;
+    // Throws TextError naming the first deciding word beginning with a vowel,
+    // liquid or glide whose /n/ before it is long enough to hold an /n/ of
+    // the word's own.
+    void require_no_nasal_held_for_two(const speech::Transcript& heard,
+                                       const std::vector<speech::WordTiming>& phones) const;
 
     CommandVocabulary vocabulary_;
     CommandGrammar grammar_;

@@ -230,6 +230,19 @@ TEST(SpokenCommand, APhoneHeldAsLongAsSeveralIsRefused) {
     expect_heard(listener, {"visit every room except room two", 20, 10.0});
 }
 
+// All three warps hear these "ends in nine minutes" as "ends in one minute"
+// (before the check, a 1-minute reminder): the /n/ of "nine" runs into the
+// /n/ of "in", which then holds two, so they are refused. Said, "one minute"
+// stands.
+TEST(SpokenCommand, AVoicedWordAfterAnNHeldForTwoIsRefused) {
+    CommandListener listener(campus());
+    expect_refused(listener, {reminder("nine"), 8509, 10.0, "en-gb-x-rp"}, "one",
+                   "may have begun with an /n/");
+    expect_refused(listener, {reminder("nine"), 10509, 10.0, "en-us+m3"}, "one",
+                   "may have begun with an /n/");
+    expect_heard(listener, {"remind room one that the exam ends in one minute", 9701, 10.0, "en-us+m3"});
+}
+
 TEST(SpokenCommand, GrammarLeavesOutWordsTheDictionaryLacks) {
     const CommandGrammar grammar = command_grammar(campus(), speech::RecognizerOptions{}.dictionary);
     EXPECT_EQ(grammar.jsgf.find(" wp "), std::string::npos);
