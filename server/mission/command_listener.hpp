@@ -164,8 +164,9 @@ public:
     // hear different missions (with the words they differ in and both
     // readings), or a word that decides the mission was heard too briefly,
     // begins with a sound it does not have, holds a sound long enough for
-    // more, may have been its -teen twin, or "one minute" ends with the
-    // plural's hiss.
+    // more, may have been its -teen twin or begun with an /n/ run into the
+    // word before, or "one minute" ends with the plural's hiss; or when the
+    // reading heard cannot be aligned phone by phone.
     HeardCommand hear(const speech::Audio& recording);
 
     const CommandGrammar& grammar() const { return grammar_; }
