@@ -45,11 +45,13 @@ mission::MissionSpec MissionReader::hear(std::string_view wav, mission::MissionS
                                : listener(world, model);
     const mission::HeardCommand heard = l->hear(audio);
     spec.text = heard.text;
-    spec.from_text = nlohmann::json{{"heard_from", "audio"},
-                                    {"transcript", heard.text},
-                                    {"audio_seconds", audio.seconds()},
-                                    {"hearings", heard.hearings},
-                                    {"decode_ms", heard.decode_ms}};
+    spec.from_text = nlohmann::json{
+        {"heard_from", "audio"},
+        {"transcript", heard.text},
+        {"audio_seconds", audio.seconds()},
+        {"hearings", heard.hearings},
+        {"decode_ms", heard.decode_ms},
+        {"rival_margin", heard.rival_margin ? nlohmann::json(*heard.rival_margin) : nlohmann::json(nullptr)}};
     return understand(std::move(spec), world, model);
 }
 

@@ -2,8 +2,10 @@
 
 #include <cctype>
 #include <functional>
+#include <optional>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 #include "sim/speech/recognizer.hpp"
 #include "sim/speech/spoken_number.hpp"
@@ -160,7 +162,89 @@ CommandGrammar build(const CommandVocabulary& v, const std::function<bool(const 
     return {g, b.words()};
 }
 
+// Where a number's words and those that agree with it lie: [begin, end).
+std::pair<std::size_t, std::size_t> agreeing_span(const std::vector<std::string>& words,
+                                                  const SpokenNumber& number) {
+    std::size_t begin = number.begin, end = number.end;
+    if (!number.of_minutes) return {begin, end};
+    ++end;  // "minute" or "minutes"
+    if (begin > 0 && (words[begin - 1] == "is" || words[begin - 1] == "are")) --begin;
+    if (end < words.size() && (words[end] == "remain" || words[end] == "remains")) ++end;
+    return {begin, end};
+}
+
+// Whether `n` is `heard` with a word added: "fifty three" for "fifty". A
+// word that short is what noise can hold at little cost (the duration check,
+// command_listener.hpp); as a rival it fits nearly as well as the number
+// heard, said or not.
+bool extends(int heard, int n) { return heard >= 20 && heard % 10 == 0 && n > heard && n < heard + 10; }
+
+// Whether one is the other's -teen or -ty twin ("fifteen", "fifty"). Said,
+// either fits within 100 of the other: the stress that tells them apart is
+// nothing the model scores. The -teen check judges them by the /n/
+// (command_listener.hpp).
+bool twins(int a, int b) {
+    const auto teen_of = [](int ty) { return ty >= 30 && ty % 10 == 0 && ty <= 90 ? ty / 10 + 10 : 0; };
+    return teen_of(a) == b || teen_of(b) == a;
+}
+
+// The span said with `n` minutes, agreeing as the heard one did.
+std::string minutes_said(std::size_t begin, std::size_t end, const SpokenNumber& number, int n) {
+    const bool one = n == 1;
+    std::string out = begin < number.begin ? (one ? "is " : "are ") : "";
+    out += speech::spoken_number(n) + (one ? " minute" : " minutes");
+    if (end > number.end + 1) out += one ? " remains" : " remain";
+    return out;
+}
+
 }  // namespace
+
+std::vector<SpokenNumber> numbers_in(const std::vector<std::string>& words) {
+    std::vector<SpokenNumber> out;
+    for (std::size_t i = 0; i < words.size(); ++i) {
+        std::size_t end = i + 1;
+        std::optional<int> n;
+        if (i + 1 < words.size()) n = speech::parse_spoken_number(words[i] + " " + words[i + 1]);
+        if (n)
+            end = i + 2;
+        else
+            n = speech::parse_spoken_number(words[i]);
+        if (!n) continue;
+        out.push_back({i, end, *n, end < words.size() && words[end].starts_with("minute")});
+        i = end - 1;
+    }
+    return out;
+}
+
+std::string other_number_grammar(const CommandVocabulary& v, const CommandGrammar& grammar,
+                                 const std::vector<std::string>& words, const SpokenNumber& number) {
+    const std::set<std::string> words_had(grammar.words.begin(), grammar.words.end());
+    const std::function<bool(const std::string&)> known = [&](const std::string& w) {
+        return words_had.count(w) > 0;
+    };
+    Builder b(known);
+    const auto [begin, end] = agreeing_span(words, number);
+    std::vector<std::string> others;
+    if (number.of_minutes) {
+        for (int n = 1; n <= speech::max_spoken_number; ++n)
+            if (n != number.value && !extends(number.value, n) && !twins(number.value, n))
+                others.push_back(minutes_said(begin, end, number, n));
+    } else {
+        std::set<int> rooms;
+        for (const Place& p : v.places)
+            if (p.in_problem && p.room_number && *p.room_number != number.value && *p.room_number >= 1 &&
+                *p.room_number <= speech::max_spoken_number)
+                rooms.insert(*p.room_number);
+        for (const int n : rooms) others.push_back(speech::spoken_number(n));
+    }
+    others = b.keep(others);
+    if (others.empty()) return "";
+    std::string rule;
+    for (std::size_t i = 0; i < begin; ++i) rule += " " + words[i];
+    rule += " ( " + alternatives(others) + " )";
+    for (std::size_t i = end; i < words.size(); ++i) rule += " " + words[i];
+    return "#JSGF V1.0;\ngrammar other_number;\npublic <reading> =" + rule + ";\n";
+}
 
 // Built twice: once to learn which words it would use, once with those the
 // dictionary has.

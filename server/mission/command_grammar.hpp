@@ -22,4 +22,24 @@ struct CommandGrammar {
 // std::invalid_argument when no place of the world can be spoken.
 CommandGrammar command_grammar(const CommandVocabulary& vocabulary, const std::filesystem::path& dictionary);
 
+// A number among a reading's words: words [begin, end), of the message's
+// minutes or naming a room.
+struct SpokenNumber {
+    std::size_t begin = 0, end = 0;
+    int value = 0;
+    bool of_minutes = false;
+};
+std::vector<SpokenNumber> numbers_in(const std::vector<std::string>& words);
+
+// A grammar of `words` as they are but for `number`, in whose place it says
+// every other number `grammar` has there: minutes with their noun and verb
+// agreeing ("there is one minute left", "there are nine minutes left"),
+// rooms the world has. For the best reading with another number
+// (command_listener.hpp), so it leaves out the minutes that only add a word
+// to those heard ("fifty three" for "fifty") and the -teen or -ty twin
+// ("fifteen" for "fifty"), which fit nearly as well said or not. Empty when
+// there is none.
+std::string other_number_grammar(const CommandVocabulary& vocabulary, const CommandGrammar& grammar,
+                                 const std::vector<std::string>& words, const SpokenNumber& number);
+
 }  // namespace plansim::mission

@@ -1,5 +1,6 @@
 #include "server/mission/command_listener.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <future>
@@ -61,6 +62,22 @@ std::set<std::string> deciding_words(const CommandVocabulary& vocabulary) {
     return out;
 }
 
+// The phones of a reading, each a unit to align.
+std::vector<speech::AlignmentUnit> phone_units(const speech::Transcript& reading) {
+    std::vector<speech::AlignmentUnit> out;
+    for (const speech::WordTiming& w : reading.words)
+        for (const std::string& phone : w.phones) out.push_back({phone, true});
+    return out;
+}
+
+// The words of a reading, each a unit to align (as a word, any of its
+// pronunciations).
+std::vector<speech::AlignmentUnit> word_units(const std::string& text) {
+    std::vector<speech::AlignmentUnit> out;
+    for (std::string& w : speech::words_of(text)) out.push_back({std::move(w), false});
+    return out;
+}
+
 // The -teen number said with the same start as a -ty one: "fifteen" for
 // "fifty"; none for the others ("twenty" has no twin).
 std::optional<std::string> teen_twin(const std::string& word) {
@@ -81,6 +98,19 @@ std::string lower_case(std::string phone) {
 // comes before the /w/: judged by the /w/.
 const std::string& first_sound(const speech::WordTiming& w) {
     return w.phones.front() == "HH" && w.phones.size() > 1 ? w.phones[1] : w.phones.front();
+}
+
+// Whether the recording's high band has told the word at `at` from the
+// rival's: one begins with a sibilant, the other with a weak fricative, and
+// the heard one's onset passed the hiss check. The model's cepstra blur the
+// two; a said "sixty" fit only 26 better than "fifty".
+bool onsets_told_apart(const speech::Transcript& heard, const speech::Transcript& rival, std::size_t at) {
+    if (at >= heard.words.size() || at >= rival.words.size() || heard.words[at].phones.empty() ||
+        rival.words[at].phones.empty())
+        return false;
+    const std::string &h = heard.words[at].phones.front(), &r = rival.words[at].phones.front();
+    return (speech::is_sibilant(h) && speech::is_weak_fricative(r)) ||
+           (speech::is_weak_fricative(h) && speech::is_sibilant(r));
 }
 
 double duration(const speech::WordTiming& unit) { return unit.end_s - unit.start_s; }
@@ -125,6 +155,9 @@ CommandListener::CommandListener(const CommandVocabulary& vocabulary, speech::Re
         options.frequency_warp = warps[i];
         recognizers_[i] = std::make_unique<speech::Recognizer>(grammar_.jsgf, grammar_.words, options);
     }
+    options.frequency_warp = warps[0];
+    options.all_senones = true;
+    rival_judge_ = std::make_unique<speech::Recognizer>(grammar_.jsgf, grammar_.words, options);
 }
 
 HeardCommand CommandListener::hear(const speech::Audio& recording) {
@@ -158,10 +191,11 @@ HeardCommand CommandListener::hear(const speech::Audio& recording) {
         if (r.text == out.text) {
             require_no_plural_hiss(r, band);
             require_voicing_at_onsets(r, speech::VoicingBand(audio));
-            const std::vector<speech::WordTiming> phones = aligned_phones(audio, r);
-            require_no_held_phone(r, phones);
-            require_no_nasal_left_over(r, phones);
-            require_no_nasal_held_for_two(r, phones);
+            const speech::Transcript aligned = aligned_phones(audio, r);
+            require_no_held_phone(r, aligned.words);
+            require_no_nasal_left_over(r, aligned.words);
+            require_no_nasal_held_for_two(r, aligned.words);
+            out.rival_margin = require_no_close_rival(audio, r);
             break;
         }
     out.decode_ms =
@@ -232,15 +266,44 @@ void CommandListener::require_voicing_at_onsets(const speech::Transcript& heard,
     }
 }
 
-std::vector<speech::WordTiming> CommandListener::aligned_phones(const speech::Audio& audio,
-                                                                const speech::Transcript& heard) {
-    std::vector<speech::AlignmentUnit> sequence;
-    for (const speech::WordTiming& w : heard.words)
-        for (const std::string& phone : w.phones) sequence.push_back({phone, true});
-    std::vector<speech::WordTiming> phones = recognizers_[0]->align(audio, sequence);
-    if (phones.size() != sequence.size())
+speech::Transcript CommandListener::aligned_phones(const speech::Audio& audio,
+                                                   const speech::Transcript& heard) {
+    const std::vector<speech::AlignmentUnit> sequence = phone_units(heard);
+    speech::Transcript phones = recognizers_[0]->align(audio, sequence);
+    if (phones.words.size() != sequence.size())
         throw TextError("", "could not be followed sound by sound: say it again, or type it");
     return phones;
+}
+
+std::optional<int> CommandListener::require_no_close_rival(const speech::Audio& audio,
+                                                           const speech::Transcript& heard) {
+    const std::vector<std::string> words = speech::words_of(heard.text);
+    const std::vector<SpokenNumber> numbers = numbers_in(words);
+    if (numbers.empty()) return std::nullopt;
+    const speech::Transcript said = rival_judge_->align(audio, word_units(heard.text));
+    if (said.words.empty())
+        throw TextError("", "could not be followed word by word: say it again, or type it");
+    std::optional<int> least;
+    for (const SpokenNumber& number : numbers) {
+        const std::string other = other_number_grammar(vocabulary_, grammar_, words, number);
+        if (other.empty()) continue;
+        // Decoded under the grammar of all rivals, whose numbers each weigh
+        // the same, then alone: its score, like the reading's, is then the
+        // sound's alone.
+        const speech::Transcript rival = rival_judge_->recognize(audio, other);
+        if (rival.text.empty()) continue;  // no rival survives the beams: each fits worse
+        if (onsets_told_apart(heard, rival, number.begin)) continue;
+        const speech::Transcript fit = rival_judge_->align(audio, word_units(rival.text));
+        if (fit.words.empty()) continue;
+        const int margin = said.score - fit.score;
+        least = std::min(least.value_or(margin), margin);
+        if (margin < kRivalMargin)
+            throw TextError(joined(words, number.begin, number.end),
+                            "heard, but \"" + differing_words(rival.text, heard.text) +
+                                "\" fits the sound nearly as well: say it again, or type it",
+                            {}, {heard.text, rival.text});
+    }
+    return least;
 }
 
 void CommandListener::require_no_held_phone(const speech::Transcript& heard,

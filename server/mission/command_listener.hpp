@@ -48,15 +48,28 @@
 // phones is held that long, anywhere but at the end of the command (where a
 // speaker slows), is refused.
 //
-// Why not a score margin (the rival reading decoded without the number
-// heard, as before): pocketsphinx normalises each frame's senone scores by
-// the best of those its search evaluated, so the path scores of decodings
-// under two grammars are not on one scale, and the margin refused right
-// readings and passed wrong ones alike (docs/mission-text.md, "Spoken").
+// Last, each number heard is weighed against its best rival: the reading as
+// heard but for that number, any other in its place (minutes agreeing with
+// their noun and verb). Both are scored as that one sentence by a recogniser
+// that evaluates every senone each frame: pocketsphinx scales a frame's
+// scores by the best Gaussian of the codebooks its search evaluated, so only
+// then are two searches' scores on one scale (as first tried, with the rival
+// decoded under the whole grammar and only the search's codebooks, the
+// margin refused right readings and passed wrong ones alike). en-gb-x-rp's
+// "ends in nine minutes" heard as "ends in one minute", with its /n/ of "in"
+// held less than two, fits only 35 better than "five minutes". A rival
+// closer than kRivalMargin refuses the command. Three rivals are not
+// weighed, since they fit nearly as well said or not: the number heard with
+// a word added ("fifty three" for "fifty"), a word noise holds at little
+// cost; its -teen or -ty twin, which the -teen check judges; and one whose
+// first sound the hiss check has told from the word's ("fifty" for
+// "sixty"), which the model's cepstra blur. So the margin does not stand in
+// for the checks above.
 #pragma once
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -74,6 +87,10 @@ struct HeardCommand {
     std::string text;  // the words heard at the model's own warp (or the first that heard any), lower case
     int hearings = 0;  // how many warps heard a command; the others heard none at all
     double decode_ms = 0;  // wall-clock time of the decodings, which run side by side
+    // How much better the reading heard fits the sound than the best that
+    // says another number in its place, the least over its numbers
+    // (pocketsphinx path-score units); none when it says no number.
+    std::optional<int> rival_margin;
 };
 
 class CommandListener {
@@ -154,6 +171,14 @@ public:
     // "eighty" 80-100 ms after its /ey/ did.
     static constexpr double kSonorantSilence_s = 0.06;
     static constexpr double kVoicedOnset_s = 0.06;
+    // How much better, in pocketsphinx path-score units, the reading heard
+    // must fit the sound than its best rival. Of numbers said and heard
+    // right, the closest rival weighed came within 72 ("one" for a said
+    // "nine"; 432 hearings of 1, 9 and 12 in three sentences) and 97 in the
+    // test's 240 ("two" for "twelve"); the "one" heard for en-gb-x-rp's
+    // "nine" in seed 1709, 35 (2026-12-24). A said "one" fits 900-2,100
+    // better than "nine".
+    static constexpr int kRivalMargin = 50;
 
     // Throws std::runtime_error when the recogniser cannot start,
     // std::invalid_argument when no place of the world can be spoken.
@@ -165,8 +190,9 @@ public:
     // readings), or a word that decides the mission was heard too briefly,
     // begins with a sound it does not have, holds a sound long enough for
     // more, may have been its -teen twin or begun with an /n/ run into the
-    // word before, or "one minute" ends with the plural's hiss; or when the
-    // reading heard cannot be aligned phone by phone.
+    // word before, or "one minute" ends with the plural's hiss; when another
+    // number fits the sound nearly as well as one heard (with both
+    // readings); or when the reading heard cannot be aligned.
     HeardCommand hear(const speech::Audio& recording);
 
     const CommandGrammar& grammar() const { return grammar_; }
@@ -186,8 +212,11 @@ private:
     void require_voicing_at_onsets(const speech::Transcript& heard, const speech::VoicingBand& band) const;
     // The reading heard aligned phone by phone, a unit a phone; throws
     // TextError when no path through it survives the beams.
-    std::vector<speech::WordTiming> aligned_phones(const speech::Audio& audio,
-                                                   const speech::Transcript& heard);
+    speech::Transcript aligned_phones(const speech::Audio& audio, const speech::Transcript& heard);
+    // The least margin of `heard` over the best reading with another number
+    // in place of each of its numbers; throws TextError naming the first
+    // number whose rival comes within kRivalMargin.
+    std::optional<int> require_no_close_rival(const speech::Audio& audio, const speech::Transcript& heard);
     // Throws TextError naming the first deciding word but the last one of
     // whose phones is held long enough for sounds it lacks.
     void require_no_held_phone(const speech::Transcript& heard,
@@ -208,6 +237,9 @@ private:
     // that only one place's names have ("three", "dock"; not "room").
     std::set<std::string> deciding_words_;
     std::array<std::unique_ptr<speech::Recognizer>, warps.size()> recognizers_;
+    // At the model's own warp, scoring every codebook: weighs a reading
+    // against its rivals, whose scores must be on one scale.
+    std::unique_ptr<speech::Recognizer> rival_judge_;
 };
 
 }  // namespace plansim::mission

@@ -27,6 +27,7 @@ void require_file(const std::filesystem::path& path, const char* what) {
 // frees the parsed grammar.
 constexpr const char* kGrammarSearch = "grammar";      // the grammar recognize() listens with
 constexpr const char* kAlignmentSearch = "alignment";  // align()'s, replaced each call
+constexpr const char* kOtherGrammarSearch = "other";   // recognize(audio, jsgf)'s, likewise
 constexpr const char* kPhoneWordPrefix = "ph-";
 
 bool set_grammar(ps_decoder_t* decoder, const std::string& jsgf_text, const char* search) {
@@ -116,6 +117,7 @@ Recognizer::Recognizer(const std::string& jsgf, const std::vector<std::string>& 
     cmd_ln_set_float_r(config, "-pbeam", options_.beam);
     cmd_ln_set_float_r(config, "-wbeam", options_.word_beam);
     cmd_ln_set_int_r(config, "-topn", options_.gaussians);
+    if (options_.all_senones) cmd_ln_set_boolean_r(config, "-compallsen", TRUE);
     if (options_.frequency_warp != 1.0) {
         cmd_ln_set_str_r(config, "-warp_type", "inverse_linear");
         cmd_ln_set_str_r(config, "-warp_params", std::to_string(options_.frequency_warp).c_str());
@@ -150,7 +152,15 @@ Transcript Recognizer::recognize(const Audio& audio) {
     return decode(audio);
 }
 
-std::vector<WordTiming> Recognizer::align(const Audio& audio, const std::vector<AlignmentUnit>& sequence) {
+Transcript Recognizer::recognize(const Audio& audio, const std::string& jsgf) {
+    std::lock_guard guard(lock_);
+    if (!set_grammar(decoder_, jsgf, kOtherGrammarSearch))
+        throw std::runtime_error("recognizer: pocketsphinx rejected the grammar; see " +
+                                 options_.log_file.string());
+    return decode(audio);
+}
+
+Transcript Recognizer::align(const Audio& audio, const std::vector<AlignmentUnit>& sequence) {
     std::lock_guard guard(lock_);
     std::string rule;
     for (const AlignmentUnit& unit : sequence) {
@@ -163,8 +173,8 @@ std::vector<WordTiming> Recognizer::align(const Audio& audio, const std::vector<
                      kAlignmentSearch))
         throw std::runtime_error("recognizer: pocketsphinx rejected the alignment; see " +
                                  options_.log_file.string());
-    std::vector<WordTiming> out = decode(audio).words;
-    for (WordTiming& w : out)
+    Transcript out = decode(audio);
+    for (WordTiming& w : out.words)
         if (w.word.starts_with(kPhoneWordPrefix)) w.word = w.phones.front();
     return out;
 }

@@ -62,6 +62,12 @@ struct RecognizerOptions {
     // Gaussians scored per frame in each of the model's codebooks (-topn; the
     // en-us model has 128 a codebook); pocketsphinx's default is 4.
     int gaussians = 4;
+    // Score every senone each frame (-compallsen), not only those the search
+    // needs. pocketsphinx scales a frame's scores by the best Gaussian of the
+    // codebooks it evaluated, so only then are the path scores of two
+    // searches over one recording on one scale (a rival's margin,
+    // command_listener.hpp).
+    bool all_senones = false;
 };
 
 // Those of `wanted` that a pocketsphinx dictionary has (alternative
@@ -86,15 +92,19 @@ public:
     // audio must be 16 kHz mono. Throws std::invalid_argument otherwise and
     // std::runtime_error when the decoder fails.
     Transcript recognize(const Audio& audio);
+    // The same, under another grammar over words of the first (a reading
+    // with another number in place of one heard), replaced each call.
+    Transcript recognize(const Audio& audio, const std::string& jsgf);
 
     // Where each unit of `sequence` lies in `audio` (16 kHz mono): the audio
     // decoded under a grammar of the sequence alone, each phone unit a word
     // of one phone, so that the segmentation gives its boundaries (this
     // pocketsphinx has no public phone aligner). A phone unit comes back as
-    // its phone ("M"). Empty when no path through the sequence survives the
-    // beams. Throws std::invalid_argument for a word the dictionary lacks or
-    // a phone the model lacks, std::runtime_error when the decoder fails.
-    std::vector<WordTiming> align(const Audio& audio, const std::vector<AlignmentUnit>& sequence);
+    // its phone ("M"); the score is the sequence's path score. No words when
+    // no path through the sequence survives the beams. Throws
+    // std::invalid_argument for a word the dictionary lacks or a phone the
+    // model lacks, std::runtime_error when the decoder fails.
+    Transcript align(const Audio& audio, const std::vector<AlignmentUnit>& sequence);
 
     const std::filesystem::path& log_file() const { return options_.log_file; }
 

@@ -98,7 +98,8 @@ TEST(HttpMissionText, ASpokenMissionIsHeardAndKeepsItsTranscript) {
     const json spec = r.json()["spec"];
     EXPECT_EQ(spec["goals"], json({"(robot_at kenny dock)"}));
     EXPECT_EQ(spec["from_text"]["transcript"], "go back to the dock");
-    EXPECT_EQ(spec["from_text"]["hearings"], 3);  // every vocal tract warp heard it
+    EXPECT_EQ(spec["from_text"]["hearings"], 3);               // every vocal tract warp heard it
+    EXPECT_TRUE(spec["from_text"]["rival_margin"].is_null());  // no number to weigh against another
     EXPECT_EQ(spec["seed"], 4);
     std::ofstream(s.dir() / "noise.wav") << "RIFF not a wave";
     const Response bad = s.curl("/missions", {"-X", "POST", "-H", "Content-Type: audio/wav", "--data-binary",

@@ -12,6 +12,7 @@
 #include "server/mission/mission_text.hpp"
 #include "server/mission/world.hpp"
 #include "server/mission/world_vocabulary.hpp"
+#include "sim/speech/message.hpp"
 #include "sim/speech/recognizer.hpp"
 #include "sim/speech/resampler.hpp"
 #include "sim/speech/room_acoustics.hpp"
@@ -241,6 +242,52 @@ TEST(SpokenCommand, AVoicedWordAfterAnNHeldForTwoIsRefused) {
     expect_refused(listener, {reminder("nine"), 10509, 10.0, "en-us+m3"}, "one",
                    "may have begun with an /n/");
     expect_heard(listener, {"remind room one that the exam ends in one minute", 9701, 10.0, "en-us+m3"});
+}
+
+// All three warps hear en-gb-x-rp's "ends in nine minutes" here as "ends in
+// one minute", and the checks before pass it: the /n/ of "in" is held for
+// less than two. "Five minutes" fits the recording nearly as well as the
+// "one minute" heard; a said "one" fits several hundred better than any
+// other number. Refused.
+TEST(SpokenCommand, ANumberAnotherFitsNearlyAsWellIsRefused) {
+    CommandListener listener(campus());
+    expect_refused(listener, {reminder("nine"), 1709, 10.0, "en-gb-x-rp"}, "one",
+                   "fits the sound nearly as well");
+    expect_heard(listener, {"remind room one that the exam ends in one minute", 1701, 10.0, "en-gb-x-rp"});
+}
+
+// The rival to a number: the reading as it is but for that number, any
+// other in its place, minutes agreeing with their noun and verb.
+TEST(SpokenCommand, AnotherNumberGrammarKeepsTheReadingButTheNumber) {
+    const CommandVocabulary v = campus();
+    const CommandGrammar grammar = command_grammar(v, speech::RecognizerOptions{}.dictionary);
+    const std::vector<std::string> words = speech::words_of("tell room one there is one minute left");
+    const std::vector<SpokenNumber> numbers = numbers_in(words);
+    ASSERT_EQ(numbers.size(), 2u);
+    EXPECT_FALSE(numbers[0].of_minutes);
+    EXPECT_TRUE(numbers[1].of_minutes);
+    const std::string rooms = other_number_grammar(v, grammar, words, numbers[0]);
+    EXPECT_NE(rooms.find("tell room ( two | three | four | five ) there is one minute left;"),
+              std::string::npos)
+        << rooms;
+    const std::string minutes = other_number_grammar(v, grammar, words, numbers[1]);
+    EXPECT_NE(minutes.find("tell room one there ( are two minutes | are three minutes"), std::string::npos)
+        << minutes;
+    EXPECT_NE(minutes.find("| are ninety nine minutes ) left;"), std::string::npos) << minutes;
+    EXPECT_EQ(minutes.find("is one minute"), std::string::npos) << minutes;
+
+    const std::vector<std::string> remain =
+        speech::words_of("warn room three that twenty five minutes remain");
+    const std::string other = other_number_grammar(v, grammar, remain, numbers_in(remain)[1]);
+    EXPECT_NE(other.find("that ( one minute remains | two minutes remain"), std::string::npos) << other;
+    EXPECT_EQ(other.find("twenty five minutes"), std::string::npos) << other;
+
+    const std::vector<std::string> fifty =
+        speech::words_of("remind room one that the exam ends in fifty minutes");
+    const std::string not_fifty = other_number_grammar(v, grammar, fifty, numbers_in(fifty)[1]);
+    EXPECT_NE(not_fifty.find("| forty nine minutes | sixty minutes |"), std::string::npos) << not_fifty;
+    EXPECT_EQ(not_fifty.find("fifty"), std::string::npos) << not_fifty;  // no "fifty three", no "fifteen"
+    EXPECT_NE(not_fifty.find("| fourteen minutes | sixteen minutes |"), std::string::npos) << not_fifty;
 }
 
 TEST(SpokenCommand, GrammarLeavesOutWordsTheDictionaryLacks) {

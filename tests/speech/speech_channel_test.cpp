@@ -114,7 +114,7 @@ TEST(SpeechChannel, AlignsWhatWasHeardWithAWordSpelledInPhones) {
         }
         for (const std::string& phone : w.phones) sequence.push_back({phone, true});
     }
-    const std::vector<speech::WordTiming> aligned = recognizer.align(u.heard, sequence);
+    const std::vector<speech::WordTiming> aligned = recognizer.align(u.heard, sequence).words;
     ASSERT_EQ(aligned.size(), sequence.size());
     for (std::size_t i = 0; i < aligned.size(); ++i) {
         EXPECT_EQ(aligned[i].word, sequence[i].text);
