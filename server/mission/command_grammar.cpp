@@ -183,10 +183,7 @@ bool extends(int heard, int n) { return heard >= 20 && heard % 10 == 0 && n > he
 // either fits within 100 of the other: the stress that tells them apart is
 // nothing the model scores. The -teen check judges them by the /n/
 // (command_listener.hpp).
-bool twins(int a, int b) {
-    const auto teen_of = [](int ty) { return ty >= 30 && ty % 10 == 0 && ty <= 90 ? ty / 10 + 10 : 0; };
-    return teen_of(a) == b || teen_of(b) == a;
-}
+bool twins(int a, int b) { return speech::teen_twin(a) == b || speech::teen_twin(b) == a; }
 
 // The span said with `n` minutes, agreeing as the heard one did.
 std::string minutes_said(std::size_t begin, std::size_t end, const SpokenNumber& number, int n) {

@@ -82,8 +82,9 @@ std::vector<speech::AlignmentUnit> word_units(const std::string& text) {
 // "fifty"; none for the others ("twenty" has no twin).
 std::optional<std::string> teen_twin(const std::string& word) {
     const std::optional<int> n = speech::parse_spoken_number(word);
-    if (!n || *n < 30 || *n % 10 != 0) return std::nullopt;
-    return speech::spoken_number(*n / 10 + 10);
+    const std::optional<int> twin = n ? speech::teen_twin(*n) : std::nullopt;
+    if (!twin) return std::nullopt;
+    return speech::spoken_number(*twin);
 }
 
 bool is_nasal(const std::string& phone) { return phone == "M" || phone == "N" || phone == "NG"; }

@@ -31,4 +31,9 @@ std::optional<int> parse_spoken_number(const std::string& words) {
     return std::nullopt;
 }
 
+std::optional<int> teen_twin(int n) {
+    if (n < 30 || n > 90 || n % 10 != 0) return std::nullopt;
+    return n / 10 + 10;
+}
+
 }  // namespace plansim::speech

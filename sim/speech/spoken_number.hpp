@@ -14,4 +14,8 @@ std::string spoken_number(int n);
 // The number the words name, if they name one in 1..max_spoken_number.
 std::optional<int> parse_spoken_number(const std::string& words);
 
+// The -teen number said with the same start as the -ty number n: 15 for 50;
+// none for the others (20 has no twin).
+std::optional<int> teen_twin(int n);
+
 }  // namespace plansim::speech
