@@ -5,12 +5,16 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdarg>
+#include <cstdio>
 #include <fstream>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include <sphinxbase/ckd_alloc.h>
+#include <sphinxbase/err.h>
 #include <sphinxbase/fsg_model.h>
 #include <sphinxbase/jsgf.h>
 
@@ -21,6 +25,19 @@ void require_file(const std::filesystem::path& path, const char* what) {
     if (!std::filesystem::exists(path))
         throw std::runtime_error(std::string("recognizer: ") + what + " " + path.string() +
                                  " not found (is pocketsphinx-en-us installed?)");
+}
+
+// pocketsphinx logs each search of each utterance at INFO, some 16 KB a
+// command: a server's log would grow for as long as it listens. Its
+// warnings and errors are what a failure needs, and all that is kept.
+void log_warnings_only(void* /*unused*/, err_lvl_t level, const char* format, ...) {
+    FILE* log = err_get_logfp();
+    if (level < ERR_WARN || log == nullptr) return;
+    va_list args;
+    va_start(args, format);
+    std::vfprintf(log, format, args);
+    va_end(args);
+    std::fflush(log);
 }
 
 // What ps_set_jsgf_string does, without its leak: this pocketsphinx never
@@ -105,6 +122,9 @@ Recognizer::Recognizer(const std::string& jsgf, const std::vector<std::string>& 
     if (options_.log_file.empty())
         options_.log_file = std::filesystem::temp_directory_path() /
                             ("plansim-pocketsphinx-" + std::to_string(getpid()) + ".log");
+
+    static std::once_flag quieted;
+    std::call_once(quieted, [] { err_set_callback(log_warnings_only, nullptr); });
 
     const DictionaryExcerpt dictionary(entries);
     cmd_ln_t* config = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", options_.acoustic_model.c_str(), "-dict",

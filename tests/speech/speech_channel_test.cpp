@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
+#include <string>
 #include <thread>
 
 #include "sim/speech/wav.hpp"
@@ -125,6 +127,23 @@ TEST(SpeechChannel, AlignsWhatWasHeardWithAWordSpelledInPhones) {
     EXPECT_EQ(recognizer.recognize(u.heard).text, u.transcript.text);
     EXPECT_THROW(recognizer.align(u.heard, {{"zyxxyq", false}}), std::invalid_argument);
     EXPECT_THROW(recognizer.align(u.heard, {{"QQ", true}}), std::invalid_argument);
+}
+
+// pocketsphinx logs each search of each utterance at INFO; only its warnings
+// and errors are kept, so that a listening server's log does not grow.
+TEST(SpeechChannel, ListeningAddsNothingToTheRecognizerLog) {
+    const auto& t = channel().message_template();
+    speech::RecognizerOptions options;
+    options.log_file =
+        std::filesystem::temp_directory_path() / ("plansim-log-test-" + std::to_string(getpid()) + ".log");
+    speech::Recognizer recognizer(t.jsgf(), t.vocabulary(), options);
+    const auto u = channel().say(mission[4], {30.0}, 6);
+    const auto before = std::filesystem::file_size(options.log_file);
+    EXPECT_EQ(recognizer.recognize(u.heard).text, u.transcript.text);
+    EXPECT_EQ(std::filesystem::file_size(options.log_file), before);
+    std::ifstream log(options.log_file);
+    for (std::string line; std::getline(log, line);) EXPECT_NE(line.rfind("INFO:", 0), 0u) << line;
+    std::filesystem::remove(options.log_file);
 }
 
 TEST(SpeechChannel, ResultDoesNotDependOnWhatWasDecodedBefore) {
