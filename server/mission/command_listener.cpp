@@ -156,9 +156,11 @@ CommandListener::CommandListener(const CommandVocabulary& vocabulary, speech::Re
         options.frequency_warp = warps[i];
         recognizers_[i] = std::make_unique<speech::Recognizer>(grammar_.jsgf, grammar_.words, options);
     }
-    options.frequency_warp = warps[0];
     options.all_senones = true;
-    rival_judge_ = std::make_unique<speech::Recognizer>(grammar_.jsgf, grammar_.words, options);
+    for (std::size_t i = 0; i < warps.size(); ++i) {
+        options.frequency_warp = warps[i];
+        rival_judges_[i] = std::make_unique<speech::Recognizer>(grammar_.jsgf, grammar_.words, options);
+    }
 }
 
 HeardCommand CommandListener::hear(const speech::Audio& recording) {
@@ -281,30 +283,56 @@ std::optional<int> CommandListener::require_no_close_rival(const speech::Audio& 
     const std::vector<std::string> words = speech::words_of(heard.text);
     const std::vector<SpokenNumber> numbers = numbers_in(words);
     if (numbers.empty()) return std::nullopt;
-    const speech::Transcript said = rival_judge_->align(audio, word_units(heard.text));
+    std::vector<std::string> grammars;
+    for (const SpokenNumber& number : numbers)
+        grammars.push_back(other_number_grammar(vocabulary_, grammar_, words, number));
+    // Each warp's judge on a thread of its own, as the warps listened.
+    std::vector<std::future<std::vector<std::optional<RivalFit>>>> others;
+    for (std::size_t i = 1; i < warps.size(); ++i)
+        others.push_back(
+            std::async(std::launch::async, [&, i] { return rivals_at(i, audio, heard, numbers, grammars); }));
+    std::vector<std::vector<std::optional<RivalFit>>> judged = {
+        rivals_at(0, audio, heard, numbers, grammars)};
+    for (auto& f : others) judged.push_back(f.get());
+
+    std::optional<int> least;
+    for (std::size_t n = 0; n < numbers.size(); ++n) {
+        for (std::size_t w = 0; w < warps.size(); ++w) {
+            const std::optional<RivalFit>& rival = judged[w][n];
+            if (!rival) continue;
+            const bool own_warp = w == 0;
+            if (own_warp) least = std::min(least.value_or(rival->margin), rival->margin);
+            if (rival->margin < (own_warp ? kRivalMargin : kRivalLeadAtOtherWarps))
+                throw TextError(
+                    joined(words, numbers[n].begin, numbers[n].end),
+                    "heard, but \"" + differing_words(rival->text, heard.text) + "\" fits the sound " +
+                        (own_warp ? "nearly as well" : "as well or better") + ": say it again, or type it",
+                    {}, {heard.text, rival->text});
+        }
+    }
+    return least;
+}
+
+std::vector<std::optional<CommandListener::RivalFit>> CommandListener::rivals_at(
+    std::size_t warp, const speech::Audio& audio, const speech::Transcript& heard,
+    const std::vector<SpokenNumber>& numbers, const std::vector<std::string>& grammars) {
+    speech::Recognizer& judge = *rival_judges_[warp];
+    const speech::Transcript said = judge.align(audio, word_units(heard.text));
     if (said.words.empty())
         throw TextError("", "could not be followed word by word: say it again, or type it");
-    std::optional<int> least;
-    for (const SpokenNumber& number : numbers) {
-        const std::string other = other_number_grammar(vocabulary_, grammar_, words, number);
-        if (other.empty()) continue;
+    std::vector<std::optional<RivalFit>> out(numbers.size());
+    for (std::size_t n = 0; n < numbers.size(); ++n) {
+        if (grammars[n].empty()) continue;
         // Decoded under the grammar of all rivals, whose numbers each weigh
         // the same, then alone: its score, like the reading's, is then the
         // sound's alone.
-        const speech::Transcript rival = rival_judge_->recognize(audio, other);
+        const speech::Transcript rival = judge.recognize(audio, grammars[n]);
         if (rival.text.empty()) continue;  // no rival survives the beams: each fits worse
-        if (onsets_told_apart(heard, rival, number.begin)) continue;
-        const speech::Transcript fit = rival_judge_->align(audio, word_units(rival.text));
-        if (fit.words.empty()) continue;
-        const int margin = said.score - fit.score;
-        least = std::min(least.value_or(margin), margin);
-        if (margin < kRivalMargin)
-            throw TextError(joined(words, number.begin, number.end),
-                            "heard, but \"" + differing_words(rival.text, heard.text) +
-                                "\" fits the sound nearly as well: say it again, or type it",
-                            {}, {heard.text, rival.text});
+        if (onsets_told_apart(heard, rival, numbers[n].begin)) continue;
+        const speech::Transcript fit = judge.align(audio, word_units(rival.text));
+        if (!fit.words.empty()) out[n] = RivalFit{rival.text, said.score - fit.score};
     }
-    return least;
+    return out;
 }
 
 void CommandListener::require_no_held_phone(const speech::Transcript& heard,

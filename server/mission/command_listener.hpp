@@ -58,7 +58,11 @@
 // margin refused right readings and passed wrong ones alike). en-gb-x-rp's
 // "ends in nine minutes" heard as "ends in one minute", with its /n/ of "in"
 // held less than two, fits only 35 better than "five minutes". A rival
-// closer than kRivalMargin refuses the command. Three rivals are not
+// closer than kRivalMargin refuses the command. Rivals are weighed at the
+// other warps too, where the reading heard need only fit better, as warps
+// that disagree on a number do not hear it surely: en-us+m3's same mistake
+// fits 90 better than "nine minutes" at the model's own warp but 23 worse
+// at the shorter vocal tract. Three rivals are not
 // weighed, since they fit nearly as well said or not: the number heard with
 // a word added ("fifty three" for "fifty"), a word noise holds at little
 // cost; its -teen or -ty twin, which the -teen check judges; and one whose
@@ -88,8 +92,9 @@ struct HeardCommand {
     int hearings = 0;  // how many warps heard a command; the others heard none at all
     double decode_ms = 0;  // wall-clock time of the decodings, which run side by side
     // How much better the reading heard fits the sound than the best that
-    // says another number in its place, the least over its numbers
-    // (pocketsphinx path-score units); none when it says no number.
+    // says another number in its place, the least over its numbers, at the
+    // model's own warp (pocketsphinx path-score units); none when it says
+    // no number.
     std::optional<int> rival_margin;
 };
 
@@ -179,6 +184,12 @@ public:
     // "nine" in seed 1709, 35 (2026-12-24). A said "one" fits 900-2,100
     // better than "nine".
     static constexpr int kRivalMargin = 50;
+    // At the other warps the reading heard need only fit better: there its
+    // margin spreads wider, a said "twelve" fitting as little as 3 better
+    // than "twenty one" and in two hearings 35 and 88 worse (en-gb-x-rp at
+    // 20 dB; 528 hearings of the test and of 1, 9 and 12 after "ends in"),
+    // the "one" heard for en-us+m3's "nine" in seed 14109 23 worse at 0.9.
+    static constexpr int kRivalLeadAtOtherWarps = 1;
 
     // Throws std::runtime_error when the recogniser cannot start,
     // std::invalid_argument when no place of the world can be spoken.
@@ -191,8 +202,8 @@ public:
     // begins with a sound it does not have, holds a sound long enough for
     // more, may have been its -teen twin or begun with an /n/ run into the
     // word before, or "one minute" ends with the plural's hiss; when another
-    // number fits the sound nearly as well as one heard (with both
-    // readings); or when the reading heard cannot be aligned.
+    // number fits the sound nearly as well as one heard, at any warp (with
+    // both readings); or when the reading heard cannot be aligned.
     HeardCommand hear(const speech::Audio& recording);
 
     const CommandGrammar& grammar() const { return grammar_; }
@@ -214,9 +225,21 @@ private:
     // TextError when no path through it survives the beams.
     speech::Transcript aligned_phones(const speech::Audio& audio, const speech::Transcript& heard);
     // The least margin of `heard` over the best reading with another number
-    // in place of each of its numbers; throws TextError naming the first
-    // number whose rival comes within kRivalMargin.
+    // in place of each of its numbers, at the model's own warp; throws
+    // TextError naming the first number whose rival comes within
+    // kRivalMargin there, or within kRivalLeadAtOtherWarps at another warp.
     std::optional<int> require_no_close_rival(const speech::Audio& audio, const speech::Transcript& heard);
+    struct RivalFit {
+        std::string text;  // the rival reading
+        int margin = 0;    // how much better `heard` fits the sound
+    };
+    // Each number's best rival as the judge at `warp` weighs it, under
+    // grammars[i] for numbers[i] (none where a rival is not weighed); throws
+    // TextError when the reading heard cannot be aligned.
+    std::vector<std::optional<RivalFit>> rivals_at(std::size_t warp, const speech::Audio& audio,
+                                                   const speech::Transcript& heard,
+                                                   const std::vector<SpokenNumber>& numbers,
+                                                   const std::vector<std::string>& grammars);
     // Throws TextError naming the first deciding word but the last one of
     // whose phones is held long enough for sounds it lacks.
     void require_no_held_phone(const speech::Transcript& heard,
@@ -237,9 +260,9 @@ private:
     // that only one place's names have ("three", "dock"; not "room").
     std::set<std::string> deciding_words_;
     std::array<std::unique_ptr<speech::Recognizer>, warps.size()> recognizers_;
-    // At the model's own warp, scoring every codebook: weighs a reading
-    // against its rivals, whose scores must be on one scale.
-    std::unique_ptr<speech::Recognizer> rival_judge_;
+    // At each warp, scoring every codebook: weigh a reading against its
+    // rivals, whose scores must be on one scale.
+    std::array<std::unique_ptr<speech::Recognizer>, warps.size()> rival_judges_;
 };
 
 }  // namespace plansim::mission

@@ -244,15 +244,18 @@ TEST(SpokenCommand, AVoicedWordAfterAnNHeldForTwoIsRefused) {
     expect_heard(listener, {"remind room one that the exam ends in one minute", 9701, 10.0, "en-us+m3"});
 }
 
-// All three warps hear en-gb-x-rp's "ends in nine minutes" here as "ends in
-// one minute", and the checks before pass it: the /n/ of "in" is held for
-// less than two. "Five minutes" fits the recording nearly as well as the
-// "one minute" heard; a said "one" fits several hundred better than any
-// other number. Refused.
+// All three warps hear "ends in nine minutes" here as "ends in one minute",
+// and the checks before pass it: the /n/ of "in" is held for less than two.
+// For en-gb-x-rp "five minutes" fits the recording nearly as well as the
+// "one minute" heard; for en-us+m3, "nine minutes" does at the shorter vocal
+// tract, and fits better there. A said "one" fits several hundred better
+// than any other number at every warp. Refused.
 TEST(SpokenCommand, ANumberAnotherFitsNearlyAsWellIsRefused) {
     CommandListener listener(campus());
     expect_refused(listener, {reminder("nine"), 1709, 10.0, "en-gb-x-rp"}, "one",
                    "fits the sound nearly as well");
+    expect_refused(listener, {reminder("nine"), 14109, 10.0, "en-us+m3"}, "one",
+                   "\"nine minutes\" fits the sound as well or better");
     expect_heard(listener, {"remind room one that the exam ends in one minute", 1701, 10.0, "en-gb-x-rp"});
 }
 
