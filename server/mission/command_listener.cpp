@@ -286,31 +286,38 @@ std::optional<int> CommandListener::require_no_close_rival(const speech::Audio& 
     std::vector<std::string> grammars;
     for (const SpokenNumber& number : numbers)
         grammars.push_back(other_number_grammar(vocabulary_, grammar_, words, number));
-    // Each warp's judge on a thread of its own, as the warps listened.
+    const std::vector<std::optional<RivalFit>> own = rivals_at(0, audio, heard, numbers, grammars);
+    std::optional<int> least;
+    for (std::size_t n = 0; n < numbers.size(); ++n) {
+        if (!own[n]) continue;
+        least = std::min(least.value_or(own[n]->margin), own[n]->margin);
+        if (own[n]->margin < kRivalMargin) refuse_for_rival(heard, numbers[n], *own[n], "nearly as well");
+    }
+    // Only numbers whose rival came near at the model's own warp are
+    // weighed again at the others, each warp's judge on a thread of its own.
+    std::vector<std::string> near = grammars;
+    for (std::size_t n = 0; n < numbers.size(); ++n)
+        if (!own[n] || own[n]->margin >= kRivalRecheckBelow) near[n].clear();
+    if (std::all_of(near.begin(), near.end(), [](const std::string& g) { return g.empty(); })) return least;
     std::vector<std::future<std::vector<std::optional<RivalFit>>>> others;
     for (std::size_t i = 1; i < warps.size(); ++i)
         others.push_back(
-            std::async(std::launch::async, [&, i] { return rivals_at(i, audio, heard, numbers, grammars); }));
-    std::vector<std::vector<std::optional<RivalFit>>> judged = {
-        rivals_at(0, audio, heard, numbers, grammars)};
-    for (auto& f : others) judged.push_back(f.get());
-
-    std::optional<int> least;
-    for (std::size_t n = 0; n < numbers.size(); ++n) {
-        for (std::size_t w = 0; w < warps.size(); ++w) {
-            const std::optional<RivalFit>& rival = judged[w][n];
-            if (!rival) continue;
-            const bool own_warp = w == 0;
-            if (own_warp) least = std::min(least.value_or(rival->margin), rival->margin);
-            if (rival->margin < (own_warp ? kRivalMargin : kRivalLeadAtOtherWarps))
-                throw TextError(
-                    joined(words, numbers[n].begin, numbers[n].end),
-                    "heard, but \"" + differing_words(rival->text, heard.text) + "\" fits the sound " +
-                        (own_warp ? "nearly as well" : "as well or better") + ": say it again, or type it",
-                    {}, {heard.text, rival->text});
-        }
+            std::async(std::launch::async, [&, i] { return rivals_at(i, audio, heard, numbers, near); }));
+    for (auto& f : others) {
+        const std::vector<std::optional<RivalFit>> at_warp = f.get();
+        for (std::size_t n = 0; n < numbers.size(); ++n)
+            if (at_warp[n] && at_warp[n]->margin < kRivalLeadAtOtherWarps)
+                refuse_for_rival(heard, numbers[n], *at_warp[n], "as well or better");
     }
     return least;
+}
+
+void CommandListener::refuse_for_rival(const speech::Transcript& heard, const SpokenNumber& number,
+                                       const RivalFit& rival, const std::string& how) {
+    throw TextError(joined(speech::words_of(heard.text), number.begin, number.end),
+                    "heard, but \"" + differing_words(rival.text, heard.text) + "\" fits the sound " + how +
+                        ": say it again, or type it",
+                    {}, {heard.text, rival.text});
 }
 
 std::vector<std::optional<CommandListener::RivalFit>> CommandListener::rivals_at(

@@ -190,6 +190,12 @@ public:
     // 20 dB; 528 hearings of the test and of 1, 9 and 12 after "ends in"),
     // the "one" heard for en-us+m3's "nine" in seed 14109 23 worse at 0.9.
     static constexpr int kRivalLeadAtOtherWarps = 1;
+    // Only a number whose rival came within this at the model's own warp is
+    // weighed at the others, where each judge costs about a warp's decoding:
+    // of 1,087 numbers weighed at all three, none that fitted more than 254
+    // better at its own warp came within 50 at another (2026-12-24); 12 %
+    // fitted under 500 better.
+    static constexpr int kRivalRecheckBelow = 500;
 
     // Throws std::runtime_error when the recogniser cannot start,
     // std::invalid_argument when no place of the world can be spoken.
@@ -227,12 +233,17 @@ private:
     // The least margin of `heard` over the best reading with another number
     // in place of each of its numbers, at the model's own warp; throws
     // TextError naming the first number whose rival comes within
-    // kRivalMargin there, or within kRivalLeadAtOtherWarps at another warp.
+    // kRivalMargin there, or within kRivalLeadAtOtherWarps at another warp
+    // (weighed there when within kRivalRecheckBelow at its own).
     std::optional<int> require_no_close_rival(const speech::Audio& audio, const speech::Transcript& heard);
     struct RivalFit {
         std::string text;  // the rival reading
         int margin = 0;    // how much better `heard` fits the sound
     };
+    // Throws the TextError naming `number`, with both readings, that says
+    // the rival fits the sound `how` ("nearly as well").
+    [[noreturn]] static void refuse_for_rival(const speech::Transcript& heard, const SpokenNumber& number,
+                                              const RivalFit& rival, const std::string& how);
     // Each number's best rival as the judge at `warp` weighs it, under
     // grammars[i] for numbers[i] (none where a rival is not weighed); throws
     // TextError when the reading heard cannot be aligned.
