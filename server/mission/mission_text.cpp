@@ -680,6 +680,8 @@ bool Reader::at_boundary(std::size_t k) const {
     if (word(k) == "and")
         return starts_clause(k + 1) || ordering_words.count(word(k + 1)) || word(k + 1) == "," ||
                (word(k + 1) == "after" && word(k + 2) == "that") || target_ahead(k + 1);
+    // "visit room 1 then room 2 after that go to the dock"
+    if (word(k) == "after" && word(k + 1) == "that") return true;
     if (word(k) == "before" || word(k) == "after") return starts_clause(k + 1) || target_ahead(k + 1);
     return false;
 }

@@ -109,6 +109,8 @@ const std::vector<Understood> understood = {
     {"Visit the lobby and the dock.", "v0 vd", "", ""},
     {"Notify room 1, room 2 and room 3 in that order.", "n1 n2 n3", "n1<n2 n2<n3", ""},
     {"Visit room 5, then room 4, and finally go to the lobby.", "v5 v4 g0", "v5<v4 v4<g0", ""},
+    {"Visit room 1 then room 2 after that go to the dock.", "v1 v2 gd", "v1<v2 v2<gd", ""},
+    {"Remind the dock then room 1 after that inform the lobby.", "nd n1 n0", "nd<n1 n1<n0", ""},
     {"Notify room 2. Then go to the dock.", "n2 gd", "n2<gd", ""},
     {"Visit room 1. Notify room 2.", "v1 n2", "", ""},
     {"Remind room three that the exam ends in one minute.", "n3", "", "3=1"},

@@ -5,6 +5,11 @@
 // never a different room or number than was said.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
+#include <random>
+#include <sstream>
+
 #include "planning/pddl/model.hpp"
 #include "server/mission/command_grammar.hpp"
 #include "server/mission/command_listener.hpp"
@@ -291,6 +296,121 @@ TEST(SpokenCommand, AnotherNumberGrammarKeepsTheReadingButTheNumber) {
     EXPECT_NE(not_fifty.find("| forty nine minutes | sixty minutes |"), std::string::npos) << not_fifty;
     EXPECT_EQ(not_fifty.find("fifty"), std::string::npos) << not_fifty;  // no "fifty three", no "fifteen"
     EXPECT_NE(not_fifty.find("| fourteen minutes | sixteen minutes |"), std::string::npos) << not_fifty;
+}
+
+// A random sentence of a JSGF grammar as command_grammar() writes it: rules
+// "<name> = body;", a body of words, <rules>, ( groups ), [ options ] and |.
+class GrammarSampler {
+public:
+    explicit GrammarSampler(const std::string& jsgf) {
+        std::istringstream in(jsgf);
+        for (std::string line; std::getline(in, line);) {
+            const std::size_t eq = line.find(" = ");
+            if (eq == std::string::npos) continue;
+            std::string name = line.substr(0, eq);
+            if (name.starts_with("public ")) name = name.substr(7);
+            const std::vector<std::string> tokens = tokens_of(line.substr(eq + 3, line.rfind(';') - eq - 3));
+            std::size_t at = 0;
+            rules_[name] = alternatives(tokens, at);
+        }
+    }
+
+    std::string sentence(const std::string& rule, std::mt19937& rng) const {
+        std::string out;
+        say(rules_.at(rule), rng, out);
+        return out;
+    }
+
+private:
+    struct Node {
+        enum Kind { word, rule, sequence, choice, optional } kind;
+        std::string text;
+        std::vector<Node> parts;
+    };
+
+    static std::vector<std::string> tokens_of(const std::string& body) {
+        std::vector<std::string> out;
+        std::string token;
+        for (const char c : body + " ") {
+            const bool mark = c == '(' || c == ')' || c == '[' || c == ']' || c == '|';
+            if (c == ' ' || mark) {
+                if (!token.empty()) out.push_back(token);
+                token.clear();
+                if (mark) out.emplace_back(1, c);
+            } else {
+                token += c;
+            }
+        }
+        return out;
+    }
+    static bool ends_sequence(const std::string& t) { return t == "|" || t == ")" || t == "]"; }
+    static Node alternatives(const std::vector<std::string>& tokens, std::size_t& at) {
+        Node out{Node::choice, "", {sequence(tokens, at)}};
+        while (at < tokens.size() && tokens[at] == "|") out.parts.push_back(sequence(tokens, ++at));
+        return out;
+    }
+    static Node sequence(const std::vector<std::string>& tokens, std::size_t& at) {
+        Node out{Node::sequence, "", {}};
+        while (at < tokens.size() && !ends_sequence(tokens[at])) {
+            const std::string& t = tokens[at++];
+            if (t == "(" || t == "[") {
+                Node inner = alternatives(tokens, at);
+                ++at;  // the closing bracket
+                out.parts.push_back(t == "(" ? inner : Node{Node::optional, "", {inner}});
+            } else {
+                out.parts.push_back({t.front() == '<' ? Node::rule : Node::word, t, {}});
+            }
+        }
+        return out;
+    }
+    void say(const Node& n, std::mt19937& rng, std::string& out) const {
+        switch (n.kind) {
+            case Node::word: out += (out.empty() ? "" : " ") + n.text; break;
+            case Node::rule: say(rules_.at(n.text), rng, out); break;
+            case Node::sequence:
+                for (const Node& part : n.parts) say(part, rng, out);
+                break;
+            case Node::choice:
+                say(n.parts[std::uniform_int_distribution<std::size_t>(0, n.parts.size() - 1)(rng)], rng,
+                    out);
+                break;
+            case Node::optional:
+                if (rng() % 2) say(n.parts.front(), rng, out);
+                break;
+        }
+    }
+
+    std::map<std::string, Node> rules_;
+};
+
+// What the recogniser can hear is what the grammar makes: a sentence of it
+// the text reader cannot read is a command no one can give by voice, and a
+// reading that outvotes or ties the one said ("remind the dock then room one
+// after that inform the lobby" was refused at "after"). The grammar does not
+// know what its sentences mean: an order that contradicts itself, or the
+// dock left out of "every room", a room told two times, the reader refuses
+// for that.
+TEST(SpokenCommand, EverySentenceOfTheGrammarReadsAsText) {
+    const CommandVocabulary v = campus();
+    const GrammarSampler grammar(command_grammar(v, speech::RecognizerOptions{}.dictionary).jsgf);
+    const std::vector<const char*> meaning = {"the order contradicts itself",
+                                              "is not one of the places to leave out",
+                                              "is told two different times"};
+    std::mt19937 rng(1);
+    int unread = 0;
+    for (int i = 0; i < 20000 && unread < 10; ++i) {
+        const std::string sentence = grammar.sentence("<command>", rng);
+        try {
+            understand_text(sentence, v);
+        } catch (const TextError& e) {
+            const std::string why = e.what();
+            if (std::any_of(meaning.begin(), meaning.end(),
+                            [&](const char* m) { return why.find(m) != std::string::npos; }))
+                continue;
+            ADD_FAILURE() << "\"" << sentence << "\": " << why;
+            ++unread;
+        }
+    }
 }
 
 TEST(SpokenCommand, GrammarLeavesOutWordsTheDictionaryLacks) {
