@@ -51,7 +51,8 @@ mission::MissionSpec MissionReader::hear(std::string_view wav, mission::MissionS
         {"audio_seconds", audio.seconds()},
         {"hearings", heard.hearings},
         {"decode_ms", heard.decode_ms},
-        {"rival_margin", heard.rival_margin ? nlohmann::json(*heard.rival_margin) : nlohmann::json(nullptr)}};
+        {"rival_margin", heard.rival_margin ? nlohmann::json(*heard.rival_margin) : nlohmann::json(nullptr)},
+        {"vote_margin", heard.vote_margin ? nlohmann::json(*heard.vote_margin) : nlohmann::json(nullptr)}};
     return understand(std::move(spec), world, model);
 }
 

@@ -34,6 +34,8 @@ std::string differing_words(const std::string& a, const std::string& b) {
     return head + tail < x.size() ? joined(x, head, x.size() - tail) : joined(y, head, y.size() - tail);
 }
 
+bool was_heard(const speech::Transcript& reading) { return !reading.text.empty(); }
+
 // Two readings give one mission when the goals, their order and the
 // message's minutes are the same ("return to the dock", "go to the dock").
 bool same_mission(const std::string& a, const std::string& b, const CommandVocabulary& vocabulary) {
@@ -175,34 +177,83 @@ HeardCommand CommandListener::hear(const speech::Audio& recording) {
     for (auto& f : others) readings.push_back(f.get());
 
     HeardCommand out;
-    for (const speech::Transcript& r : readings) {
-        if (r.text.empty()) continue;
-        if (out.text.empty()) out.text = r.text;
-        if (!same_mission(out.text, r.text, vocabulary_))
-            throw TextError(differing_words(out.text, r.text), "heard two ways: say it again, or type it", {},
-                            {out.text, r.text});
-        ++out.hearings;
-    }
-    if (out.text.empty())
+    out.hearings = static_cast<int>(std::count_if(readings.begin(), readings.end(), was_heard));
+    if (out.hearings == 0)
         throw TextError("", "nothing was heard that is a command: speak it again, or type it");
+    const WarpVote vote = count_votes(audio, readings);
+    const speech::Transcript& heard = readings[vote.reading];
+    out.text = heard.text;
+    out.vote_margin = vote.margin;
     const speech::HighBand band(audio);
-    for (const speech::Transcript& r : readings) {
-        require_deciding_words_said(r);
-        require_onsets_heard(r, band);
-    }
     for (const speech::Transcript& r : readings)
-        if (r.text == out.text) {
-            require_no_plural_hiss(r, band);
-            require_voicing_at_onsets(r, speech::VoicingBand(audio));
-            const speech::Transcript aligned = aligned_phones(audio, r);
-            require_no_held_phone(r, aligned.words);
-            require_no_nasal_left_over(r, aligned.words);
-            require_no_nasal_held_for_two(r, aligned.words);
-            out.rival_margin = require_no_close_rival(audio, r);
-            break;
+        if (was_heard(r) && same_mission(heard.text, r.text, vocabulary_)) {
+            require_deciding_words_said(r);
+            require_onsets_heard(r, band);
         }
+    require_no_plural_hiss(heard, band);
+    require_voicing_at_onsets(heard, speech::VoicingBand(audio));
+    const speech::Transcript aligned = aligned_phones(audio, heard);
+    require_no_held_phone(heard, aligned.words);
+    require_no_nasal_left_over(heard, aligned.words);
+    require_no_nasal_held_for_two(heard, aligned.words);
+    out.rival_margin = require_no_close_rival(audio, heard);
     out.decode_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return out;
+}
+
+CommandListener::WarpVote CommandListener::count_votes(const speech::Audio& audio,
+                                                       const std::vector<speech::Transcript>& readings) {
+    const auto first = std::find_if(readings.begin(), readings.end(), was_heard);
+    const auto dissent = std::find_if(first, readings.end(), [&](const speech::Transcript& r) {
+        return was_heard(r) && !same_mission(first->text, r.text, vocabulary_);
+    });
+    const auto index = [&](auto it) { return static_cast<std::size_t>(it - readings.begin()); };
+    if (dissent == readings.end()) return {index(first), std::nullopt};
+    const auto majority = std::find_if(readings.begin(), readings.end(), [&](const speech::Transcript& r) {
+        return was_heard(r) &&
+               std::count_if(readings.begin(), readings.end(), [&](const speech::Transcript& o) {
+                   return was_heard(o) && same_mission(r.text, o.text, vocabulary_);
+               }) >= 2;
+    });
+    const std::optional<int> lead =
+        majority == readings.end() ? std::nullopt : least_lead(audio, majority->text, readings);
+    if (!lead || *lead < kVoteMargin)
+        throw TextError(differing_words(first->text, dissent->text),
+                        "heard two ways: say it again, or type it", {}, {first->text, dissent->text});
+    return {index(majority), lead};
+}
+
+std::optional<int> CommandListener::least_lead(const speech::Audio& audio, const std::string& reading,
+                                               const std::vector<speech::Transcript>& readings) {
+    std::vector<std::string> texts;
+    for (const speech::Transcript& r : readings)
+        if (was_heard(r) && std::find(texts.begin(), texts.end(), r.text) == texts.end())
+            texts.push_back(r.text);
+    std::vector<std::future<std::vector<std::optional<int>>>> fits;
+    for (std::size_t w = 0; w < warps.size(); ++w)
+        fits.push_back(std::async(std::launch::async, [&, w] { return fits_at(w, audio, texts); }));
+    std::optional<int> least;
+    for (auto& f : fits) {
+        const std::vector<std::optional<int>> at_warp = f.get();
+        std::optional<int> same, other;  // the best fit of `reading`'s mission, and of any other
+        for (std::size_t t = 0; t < texts.size(); ++t) {
+            std::optional<int>& side = same_mission(reading, texts[t], vocabulary_) ? same : other;
+            if (at_warp[t]) side = std::max(side.value_or(*at_warp[t]), *at_warp[t]);
+        }
+        if (!same) return std::nullopt;
+        if (other) least = std::min(least.value_or(*same - *other), *same - *other);
+    }
+    return least;
+}
+
+std::vector<std::optional<int>> CommandListener::fits_at(std::size_t warp, const speech::Audio& audio,
+                                                         const std::vector<std::string>& texts) {
+    std::vector<std::optional<int>> out;
+    for (const std::string& text : texts) {
+        const speech::Transcript fit = rival_judges_[warp]->align(audio, word_units(text));
+        out.push_back(fit.words.empty() ? std::nullopt : std::optional<int>(fit.score));
+    }
     return out;
 }
 

@@ -6,6 +6,12 @@
 // never guessed. In noise "ten" can become "fifty three", and a wrong number
 // is a wrong mission.
 //
+// A warp's search prunes, and can slip where the sound does not: two warps
+// that heard one mission outvote the third when each warp's judge (below),
+// weighing every reading heard as that one sentence, finds theirs fitting
+// better by kVoteMargin, the dissenting warp's own judge too. Where a judge
+// sides with the dissent, or with the two by less, the command is refused.
+//
 // Warps can agree on a mistake: a burst of noise heard as one more room
 // ("rooms two five and four") by all three. Such a word is squeezed into
 // near the least time the model can give it, so a word that tells places or
@@ -88,14 +94,20 @@
 namespace plansim::mission {
 
 struct HeardCommand {
-    std::string text;  // the words heard at the model's own warp (or the first that heard any), lower case
-    int hearings = 0;  // how many warps heard a command; the others heard none at all
+    // The words heard, lower case: at the model's own warp (or the first that
+    // heard any), or where two outvoted the third, the first of those two.
+    std::string text;
+    int hearings = 0;      // how many warps heard a command; the others heard none at all
     double decode_ms = 0;  // wall-clock time of the decodings, which run side by side
     // How much better the reading heard fits the sound than the best that
     // says another number in its place, the least over its numbers, at the
     // model's own warp (pocketsphinx path-score units); none when it says
     // no number.
     std::optional<int> rival_margin;
+    // Where the warps heard different missions, how much better the reading
+    // that stands fits the sound than the best of another mission, the
+    // least over the warps' judges; none when they heard one mission.
+    std::optional<int> vote_margin;
 };
 
 class CommandListener {
@@ -196,6 +208,13 @@ public:
     // better at its own warp came within 50 at another (2026-12-24); 12 %
     // fitted under 500 better.
     static constexpr int kRivalRecheckBelow = 500;
+    // Where the warps hear different missions, how much better, at every
+    // warp's judge, the best reading of the mission two of them heard must
+    // fit the sound than each reading of another. In draws 4-11 of the
+    // spoken test's commands (960 hearings, 46 disagreements), wrong
+    // majorities had every judge on their side by 1, 6 and 101 (that one
+    // refused by the duration check), right ones by 9 to 147 (2026-12-25).
+    static constexpr int kVoteMargin = 30;
 
     // Throws std::runtime_error when the recogniser cannot start,
     // std::invalid_argument when no place of the world can be spoken.
@@ -203,18 +222,40 @@ public:
 
     // recording: 16 kHz mono, heard with its noise floor raised to
     // kQuietestNoise_dB. Throws TextError when no warp hears a command, two
-    // hear different missions (with the words they differ in and both
-    // readings), or a word that decides the mission was heard too briefly,
-    // begins with a sound it does not have, holds a sound long enough for
-    // more, may have been its -teen twin or begun with an /n/ run into the
-    // word before, or "one minute" ends with the plural's hiss; when another
-    // number fits the sound nearly as well as one heard, at any warp (with
-    // both readings); or when the reading heard cannot be aligned.
+    // hear different missions and none outvote the others (with the words
+    // they differ in and both readings), or a word that decides the mission
+    // was heard too briefly, begins with a sound it does not have, holds a
+    // sound long enough for more, may have been its -teen twin or begun with
+    // an /n/ run into the word before, or "one minute" ends with the
+    // plural's hiss; when another number fits the sound nearly as well as
+    // one heard, at any warp (with both readings); or when the reading heard
+    // cannot be aligned.
     HeardCommand hear(const speech::Audio& recording);
 
     const CommandGrammar& grammar() const { return grammar_; }
 
 private:
+    struct WarpVote {
+        std::size_t reading = 0;    // the index of the reading that stands
+        std::optional<int> margin;  // HeardCommand::vote_margin
+    };
+    // The reading that stands of those heard at each warp (one at least not
+    // empty): the first, when every warp that heard a command heard its
+    // mission; else the first of the mission two warps heard, when at every
+    // warp its judge finds that mission fitting the sound better than any
+    // other heard by kVoteMargin. Throws TextError with the first two
+    // readings of different missions otherwise.
+    WarpVote count_votes(const speech::Audio& audio, const std::vector<speech::Transcript>& readings);
+    // How much better the readings of `reading`'s mission fit the sound than
+    // the best of another among `readings`, the least over every warp's
+    // judge; none where a judge can align none of those, or no judge any
+    // other.
+    std::optional<int> least_lead(const speech::Audio& audio, const std::string& reading,
+                                  const std::vector<speech::Transcript>& readings);
+    // How well each text fits the sound as that one sentence, as the judge at
+    // `warp` scores it; none where no path through it survives the beams.
+    std::vector<std::optional<int>> fits_at(std::size_t warp, const speech::Audio& audio,
+                                            const std::vector<std::string>& texts);
     // Throws TextError naming the first deciding word heard too briefly.
     void require_deciding_words_said(const speech::Transcript& heard) const;
     // Throws TextError naming the first deciding word whose first sound, a
@@ -272,7 +313,8 @@ private:
     std::set<std::string> deciding_words_;
     std::array<std::unique_ptr<speech::Recognizer>, warps.size()> recognizers_;
     // At each warp, scoring every codebook: weigh a reading against its
-    // rivals, whose scores must be on one scale.
+    // rivals, and the warps' readings against each other, whose scores must
+    // be on one scale.
     std::array<std::unique_ptr<speech::Recognizer>, warps.size()> rival_judges_;
 };
 

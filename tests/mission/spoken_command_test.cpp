@@ -125,13 +125,14 @@ struct Said {
 };
 
 // What the listener heard; thrown when it refuses.
-std::string hear(CommandListener& listener, const Said& said) {
+HeardCommand heard_by(CommandListener& listener, const Said& said) {
     const speech::Resampler to_16k(22050, speech::Recognizer::sample_rate);
     const speech::Synthesizer voice({said.voice, 175});
-    return listener
-        .hear(speech::RoomAcoustics{}.play(to_16k(voice.synthesize(said.sentence)), {said.snr}, said.seed))
-        .text;
+    return listener.hear(
+        speech::RoomAcoustics{}.play(to_16k(voice.synthesize(said.sentence)), {said.snr}, said.seed));
 }
+
+std::string hear(CommandListener& listener, const Said& said) { return heard_by(listener, said).text; }
 
 // Refused, naming the word every warp heard and saying why.
 void expect_refused(CommandListener& listener, const Said& said, const std::string& heard,
@@ -262,6 +263,28 @@ TEST(SpokenCommand, ANumberAnotherFitsNearlyAsWellIsRefused) {
     expect_refused(listener, {reminder("nine"), 14109, 10.0, "en-us+m3"}, "one",
                    "\"nine minutes\" fits the sound as well or better");
     expect_heard(listener, {"remind room one that the exam ends in one minute", 1701, 10.0, "en-gb-x-rp"});
+}
+
+// Where the warps hear two missions, the one two of them heard stands when
+// every warp's judge finds it fitting the sound better than the other by
+// kVoteMargin. Here the longer vocal tract heard "remind dock then room one
+// after that inform the lobby". Two searches that heard "visit room one and
+// room two" (for "then room two") are not outvoted, since every judge finds
+// that fitting better; nor is "rooms three two and four" when the judges
+// find it fitting better than "rooms three and four" by less than the bound.
+TEST(SpokenCommand, TwoWarpsOutvoteTheThirdOnlyWhereEveryJudgeAgrees) {
+    CommandListener listener(campus());
+    const Said forty{"remind exam room one that the exam ends in forty minutes", 5024};
+    const HeardCommand heard = heard_by(listener, forty);
+    EXPECT_EQ(heard.text, forty.sentence);
+    ASSERT_TRUE(heard.vote_margin.has_value());
+    EXPECT_GE(*heard.vote_margin, CommandListener::kVoteMargin);
+    expect_refused(listener, {"visit room one then room two then room three", 5013, 20.0, "en-us+m3"}, "and",
+                   "heard two ways");
+    expect_refused(listener, {"check on rooms three and four in that order", 7025, 20.0, "en-gb-x-rp"}, "two",
+                   "heard two ways");
+    // Heard one way, there is no vote to weigh.
+    EXPECT_FALSE(heard_by(listener, {"go to the lobby", 7011}).vote_margin.has_value());
 }
 
 // The rival to a number: the reading as it is but for that number, any
