@@ -1,7 +1,8 @@
 # The planner bench (issue 3, items 8 and 9): `cmake --build BUILD --target bench`
 # builds plansim-bench-planner and runs it with its defaults (60 s per problem,
 # the first 5 problems of each domain of ../shared/benchmarks, the scaled exam
-# reminder), writing docs/benchmarks.md. PLANSIM_BENCH_ARGS adds arguments,
+# reminder), writing docs/benchmarks.md up to the sections of the other
+# benches, which it keeps. PLANSIM_BENCH_ARGS adds arguments,
 # e.g. -DPLANSIM_BENCH_ARGS="--time-limit;5;--first;2".
 get_filename_component(PLANSIM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
 set(PLANSIM_BENCH_ARGS "" CACHE STRING "Arguments for plansim-bench-planner when the bench target runs it")
@@ -22,6 +23,11 @@ if(PLANSIM_TESTS)
   add_executable(child_run_test child_run_test.cpp child_run.cpp)
   target_link_libraries(child_run_test PRIVATE GTest::gtest_main)
   gtest_discover_tests(child_run_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  add_test(NAME PlannerBench.KeepsTheSectionsWrittenByHand
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:plansim-bench-planner>
+      -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/keeps_hand_sections.md
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/keeps_hand_sections.cmake)
+  set_tests_properties(PlannerBench.KeepsTheSectionsWrittenByHand PROPERTIES TIMEOUT 60)
 endif()
 
 # The module benches: plansim-bench-<module> and a target bench-<module> that

@@ -1,7 +1,8 @@
 // plansim-bench-planner: the built-in planner over the shared benchmark set
 // and the scaled exam-reminder mission, one child process per problem, each
 // plan validated again here, compared with POPF's baseline (issue 3, items 8
-// and 9 and its Targets). Writes docs/benchmarks.md.
+// and 9 and its Targets). Writes docs/benchmarks.md up to its first section
+// of another bench's figures, and keeps those.
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -14,6 +15,7 @@
 #include <map>
 #include <optional>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -477,9 +479,24 @@ void write_settings(std::ostream& os, const Settings& s, const Report& r) {
        << "plan text, re-read in the parent. POPF's columns are `popf_baseline.tsv` (VAL's verdict).\n";
 }
 
+// The report's sections after this bench's own: the other benches' figures,
+// written up by hand. A rewrite keeps them as they are.
+std::string sections_not_ours(const fs::path& report) {
+    static const std::set<std::string> ours = {"## Benchmark set", "## Exam reminder, scaled"};
+    std::ifstream in(report);
+    std::string kept;
+    bool keeping = false;
+    for (std::string line; std::getline(in, line);) {
+        keeping = keeping || (line.starts_with("## ") && !ours.count(line));
+        if (keeping) kept += line + "\n";
+    }
+    return kept;
+}
+
 void write_report(const Settings& s, const Report& r) {
     const fs::path out(s.output);
     if (out.has_parent_path()) fs::create_directories(out.parent_path());
+    const std::string kept = sections_not_ours(out);
     std::ofstream os(out);
     os << "# Planner benchmarks\n\n";
     write_settings(os, s, r);
@@ -501,6 +518,7 @@ void write_report(const Settings& s, const Report& r) {
     exam_header(os);
     for (const Row& row : r.exam) exam_row(os, row);
     write_exam_targets(os, r.exam);
+    if (!kept.empty()) os << "\n" << kept;
 }
 
 // ---- main --------------------------------------------------------------------
