@@ -233,12 +233,14 @@ std::optional<int> CommandListener::least_lead(const speech::Audio& audio, const
     std::vector<std::future<std::vector<std::optional<int>>>> fits;
     for (std::size_t w = 0; w < warps.size(); ++w)
         fits.push_back(std::async(std::launch::async, [&, w] { return fits_at(w, audio, texts); }));
+    std::vector<bool> ours;  // whether texts[t] gives `reading`'s mission
+    for (const std::string& text : texts) ours.push_back(same_mission(reading, text, vocabulary_));
     std::optional<int> least;
     for (auto& f : fits) {
         const std::vector<std::optional<int>> at_warp = f.get();
         std::optional<int> same, other;  // the best fit of `reading`'s mission, and of any other
         for (std::size_t t = 0; t < texts.size(); ++t) {
-            std::optional<int>& side = same_mission(reading, texts[t], vocabulary_) ? same : other;
+            std::optional<int>& side = ours[t] ? same : other;
             if (at_warp[t]) side = std::max(side.value_or(*at_warp[t]), *at_warp[t]);
         }
         if (!same) return std::nullopt;
