@@ -570,6 +570,10 @@ bool Reader::room_numbers(std::vector<const Place*>& into) {
             throw TextError("room " + phrase(i_, i_ + 1),
                             "the " + v_.world + " world has " + v_.room_numbers(), nearest);
         }
+        // "Rooms three and three" is a slip or a mishearing of two rooms:
+        // reading it as one would drop the other.
+        if (std::find(into.begin(), into.end(), found) != into.end())
+            throw TextError(phrase(start, i_ + 1), found->label + " is named twice: name each room once");
         into.push_back(found);
         ++i_;
         const std::size_t save = i_;

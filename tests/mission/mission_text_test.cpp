@@ -129,6 +129,7 @@ const std::vector<Understood> understood = {
      "n4<gd", "4=8"},
     {"visit rooms one three and five", "v1 v3 v5", "", ""},
     {"notify all rooms room three first", "n1 n2 n3 n4 n5", "n3<n1 n3<n2 n3<n4 n3<n5", ""},
+    {"Visit room 2 before room 1 and room 1 before room 3.", "v2 v1 v3", "v2<v1 v1<v3", ""},
 };
 
 void PrintTo(const Understood& u, std::ostream* os) { *os << u.text; }
@@ -194,6 +195,8 @@ const std::vector<Refused> refused = {
     {"Remind room 1, then swim.", "swim", ""},
     {"Please.", "Please", ""},
     {"Tell room 2 that 10 minutes remain and room 2 that 5 minutes remain.", "", ""},
+    {"Visit rooms 3 and 3.", "rooms 3 and 3", ""},
+    {"Remind exam rooms 2, 4 and 2.", "exam rooms 2, 4 and 2", ""},
 };
 
 void PrintTo(const Refused& r, std::ostream* os) { *os << r.text; }
