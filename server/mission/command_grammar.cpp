@@ -1,5 +1,6 @@
 #include "server/mission/command_grammar.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <functional>
 #include <optional>
@@ -213,6 +214,39 @@ std::vector<SpokenNumber> numbers_in(const std::vector<std::string>& words) {
     return out;
 }
 
+// `words` with `number` left out of the spoken list of rooms it is in
+// ("rooms three two and four" without "two": "rooms three and four"); none
+// when it is in no such list of two or more.
+std::optional<std::string> list_without(const std::vector<std::string>& words, const SpokenNumber& number) {
+    if (number.of_minutes) return std::nullopt;
+    const std::vector<SpokenNumber> all = numbers_in(words);
+    auto at =
+        std::find_if(all.begin(), all.end(), [&](const SpokenNumber& n) { return n.begin == number.begin; });
+    // The list's numbers follow one another, "and" before the last.
+    const auto follows = [&](const SpokenNumber& a, const SpokenNumber& b) {
+        return !b.of_minutes && (b.begin == a.end || (b.begin == a.end + 1 && words[a.end] == "and"));
+    };
+    auto first = at, last = at;
+    while (first != all.begin() && follows(*(first - 1), *first)) --first;
+    while (last + 1 != all.end() && follows(*last, *(last + 1))) ++last;
+    if (first == last || first->begin == 0 || words[first->begin - 1] != "rooms") return std::nullopt;
+    std::vector<std::string> kept;
+    for (auto n = first; n <= last; ++n) {
+        if (n == at) continue;
+        std::string said = words[n->begin];
+        for (std::size_t i = n->begin + 1; i < n->end; ++i) said += " " + words[i];
+        kept.push_back(said);
+    }
+    std::string list = kept.size() == 1 ? "room " + kept[0] : "rooms";
+    for (std::size_t k = 0; kept.size() > 1 && k < kept.size(); ++k)
+        list += (k + 1 == kept.size() ? " and " : " ") + kept[k];
+    std::string out;
+    for (std::size_t i = 0; i + 1 < first->begin; ++i) out += words[i] + " ";
+    out += list;
+    for (std::size_t i = last->end; i < words.size(); ++i) out += " " + words[i];
+    return out;
+}
+
 std::string other_number_grammar(const CommandVocabulary& v, const CommandGrammar& grammar,
                                  const std::vector<std::string>& words, const SpokenNumber& number) {
     const std::set<std::string> words_had(grammar.words.begin(), grammar.words.end());
@@ -235,11 +269,18 @@ std::string other_number_grammar(const CommandVocabulary& v, const CommandGramma
         for (const int n : rooms) others.push_back(speech::spoken_number(n));
     }
     others = b.keep(others);
-    if (others.empty()) return "";
+    // Noise can make a room's number of nothing; said, the number fits
+    // better than its list without it.
+    std::optional<std::string> without = list_without(words, number);
+    if (without && b.keep({*without}).empty()) without.reset();
+    if (others.empty() && !without) return "";
     std::string rule;
-    for (std::size_t i = 0; i < begin; ++i) rule += " " + words[i];
-    rule += " ( " + alternatives(others) + " )";
-    for (std::size_t i = end; i < words.size(); ++i) rule += " " + words[i];
+    if (!others.empty()) {
+        for (std::size_t i = 0; i < begin; ++i) rule += " " + words[i];
+        rule += " ( " + alternatives(others) + " )";
+        for (std::size_t i = end; i < words.size(); ++i) rule += " " + words[i];
+    }
+    if (without) rule += (rule.empty() ? " " : " | ") + *without;
     return "#JSGF V1.0;\ngrammar other_number;\npublic <reading> =" + rule + ";\n";
 }
 

@@ -34,11 +34,12 @@ std::vector<SpokenNumber> numbers_in(const std::vector<std::string>& words);
 // A grammar of `words` as they are but for `number`, in whose place it says
 // every other number `grammar` has there: minutes with their noun and verb
 // agreeing ("there is one minute left", "there are nine minutes left"),
-// rooms the world has. For the best reading with another number
-// (command_listener.hpp), so it leaves out the minutes that only add a word
-// to those heard ("fifty three" for "fifty") and the -teen or -ty twin
-// ("fifteen" for "fifty"), which fit nearly as well said or not. Empty when
-// there is none.
+// rooms the world has; for a room in a spoken list, the list without it
+// too ("rooms three and four" for "rooms three two and four"). For the best
+// reading with another number (command_listener.hpp), so it leaves out the
+// minutes that only add a word to those heard ("fifty three" for "fifty")
+// and the -teen or -ty twin ("fifteen" for "fifty"), which fit nearly as
+// well said or not. Empty when there is none.
 std::string other_number_grammar(const CommandVocabulary& vocabulary, const CommandGrammar& grammar,
                                  const std::vector<std::string>& words, const SpokenNumber& number);
 

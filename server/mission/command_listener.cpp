@@ -367,10 +367,13 @@ std::optional<int> CommandListener::require_no_close_rival(const speech::Audio& 
 
 void CommandListener::refuse_for_rival(const speech::Transcript& heard, const SpokenNumber& number,
                                        const RivalFit& rival, const std::string& how) {
+    const bool left_out =
+        numbers_in(speech::words_of(rival.text)).size() < numbers_in(speech::words_of(heard.text)).size();
+    const std::string instead =
+        left_out ? "the command without it" : "\"" + differing_words(rival.text, heard.text) + "\"";
     throw TextError(joined(speech::words_of(heard.text), number.begin, number.end),
-                    "heard, but \"" + differing_words(rival.text, heard.text) + "\" fits the sound " + how +
-                        ": say it again, or type it",
-                    {}, {heard.text, rival.text});
+                    "heard, but " + instead + " fits the sound " + how + ": say it again, or type it", {},
+                    {heard.text, rival.text});
 }
 
 std::vector<std::optional<CommandListener::RivalFit>> CommandListener::rivals_at(

@@ -56,25 +56,26 @@
 //
 // Last, each number heard is weighed against its best rival: the reading as
 // heard but for that number, any other in its place (minutes agreeing with
-// their noun and verb). Both are scored as that one sentence by a recogniser
-// that evaluates every senone each frame: pocketsphinx scales a frame's
-// scores by the best Gaussian of the codebooks its search evaluated, so only
-// then are two searches' scores on one scale (as first tried, with the rival
-// decoded under the whole grammar and only the search's codebooks, the
-// margin refused right readings and passed wrong ones alike). en-gb-x-rp's
-// "ends in nine minutes" heard as "ends in one minute", with its /n/ of "in"
-// held less than two, fits only 35 better than "five minutes". A rival
-// closer than kRivalMargin refuses the command. Rivals are weighed at the
-// other warps too, where the reading heard need only fit better, as warps
-// that disagree on a number do not hear it surely: en-us+m3's same mistake
-// fits 90 better than "nine minutes" at the model's own warp but 23 worse
-// at the shorter vocal tract. Three rivals are not
-// weighed, since they fit nearly as well said or not: the number heard with
-// a word added ("fifty three" for "fifty"), a word noise holds at little
-// cost; its -teen or -ty twin, which the -teen check judges; and one whose
-// first sound the hiss check has told from the word's ("fifty" for
-// "sixty"), which the model's cepstra blur. So the margin does not stand in
-// for the checks above.
+// their noun and verb), or, for a room in a list, the list without it (noise
+// can make a number long enough for the duration check). Both are scored as
+// that one sentence by a recogniser that evaluates every senone each frame:
+// pocketsphinx scales a frame's scores by the best Gaussian of the codebooks
+// its search evaluated, so only then are two searches' scores on one scale
+// (as first tried, with the rival decoded under the whole grammar and only
+// the search's codebooks, the margin refused right readings and passed wrong
+// ones alike). en-gb-x-rp's "ends in nine minutes" heard as "ends in one
+// minute", with its /n/ of "in" held less than two, fits only 35 better than
+// "five minutes". A rival closer than kRivalMargin refuses the command.
+// Rivals are weighed at the other warps too, where the reading heard need
+// only fit better, as warps that disagree on a number do not hear it surely:
+// en-us+m3's same mistake fits 90 better than "nine minutes" at the model's
+// own warp but 23 worse at the shorter vocal tract. Three rivals are not
+// weighed, since they fit nearly as well said or not: the number heard with a
+// word added ("fifty three" for "fifty"), a word noise holds at little cost;
+// its -teen or -ty twin, which the -teen check judges; and one whose first
+// sound the hiss check has told from the word's ("fifty" for "sixty"), which
+// the model's cepstra blur. So the margin does not stand in for the checks
+// above.
 #pragma once
 
 #include <array>
@@ -272,10 +273,11 @@ private:
     // TextError when no path through it survives the beams.
     speech::Transcript aligned_phones(const speech::Audio& audio, const speech::Transcript& heard);
     // The least margin of `heard` over the best reading with another number
-    // in place of each of its numbers, at the model's own warp; throws
-    // TextError naming the first number whose rival comes within
-    // kRivalMargin there, or within kRivalLeadAtOtherWarps at another warp
-    // (weighed there when within kRivalRecheckBelow at its own).
+    // in place of each of its numbers (or a room's left out of its list), at
+    // the model's own warp; throws TextError naming the first number whose
+    // rival comes within kRivalMargin there, or within kRivalLeadAtOtherWarps
+    // at another warp (weighed there when within kRivalRecheckBelow at its
+    // own).
     std::optional<int> require_no_close_rival(const speech::Audio& audio, const speech::Transcript& heard);
     struct RivalFit {
         std::string text;  // the rival reading

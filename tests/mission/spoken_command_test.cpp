@@ -319,6 +319,20 @@ TEST(SpokenCommand, AnotherNumberGrammarKeepsTheReadingButTheNumber) {
     EXPECT_NE(not_fifty.find("| forty nine minutes | sixty minutes |"), std::string::npos) << not_fifty;
     EXPECT_EQ(not_fifty.find("fifty"), std::string::npos) << not_fifty;  // no "fifty three", no "fifteen"
     EXPECT_NE(not_fifty.find("| fourteen minutes | sixteen minutes |"), std::string::npos) << not_fifty;
+
+    // A room's number in a list has its list without it as a rival too.
+    const std::vector<std::string> three =
+        speech::words_of("check on rooms three two and four in that order");
+    const std::string not_two = other_number_grammar(v, grammar, three, numbers_in(three)[1]);
+    EXPECT_NE(not_two.find("check on rooms three ( one | three | four | five ) and four in that order | "
+                           "check on rooms three and four in that order;"),
+              std::string::npos)
+        << not_two;
+    const std::vector<std::string> two = speech::words_of("visit rooms two and four then go to the dock");
+    const std::string not_four = other_number_grammar(v, grammar, two, numbers_in(two)[1]);
+    EXPECT_NE(not_four.find("| visit room two then go to the dock;"), std::string::npos) << not_four;
+    const std::string not_one = other_number_grammar(v, grammar, fifty, numbers_in(fifty)[0]);
+    EXPECT_EQ(not_one.find("| remind"), std::string::npos) << "room one is in no list: " << not_one;
 }
 
 // A random sentence of a JSGF grammar as command_grammar() writes it: rules
@@ -410,15 +424,15 @@ private:
 // the text reader cannot read is a command no one can give by voice, and a
 // reading that outvotes or ties the one said ("remind the dock then room one
 // after that inform the lobby" was refused at "after"). The grammar does not
-// know what its sentences mean: an order that contradicts itself, or the
-// dock left out of "every room", a room told two times, the reader refuses
-// for that.
+// know what its sentences mean: an order that contradicts itself, the dock
+// left out of "every room", a room told two times or named twice in a list,
+// the reader refuses for that.
 TEST(SpokenCommand, EverySentenceOfTheGrammarReadsAsText) {
     const CommandVocabulary v = campus();
     const GrammarSampler grammar(command_grammar(v, speech::RecognizerOptions{}.dictionary).jsgf);
     const std::vector<const char*> meaning = {"the order contradicts itself",
                                               "is not one of the places to leave out",
-                                              "is told two different times"};
+                                              "is told two different times", "is named twice"};
     std::mt19937 rng(1);
     int unread = 0;
     for (int i = 0; i < 20000 && unread < 10; ++i) {
