@@ -222,6 +222,7 @@ std::optional<std::string> list_without(const std::vector<std::string>& words, c
     const std::vector<SpokenNumber> all = numbers_in(words);
     auto at =
         std::find_if(all.begin(), all.end(), [&](const SpokenNumber& n) { return n.begin == number.begin; });
+    if (at == all.end()) return std::nullopt;
     // The list's numbers follow one another, "and" before the last.
     const auto follows = [&](const SpokenNumber& a, const SpokenNumber& b) {
         return !b.of_minutes && (b.begin == a.end || (b.begin == a.end + 1 && words[a.end] == "and"));
