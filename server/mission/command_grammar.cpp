@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "sim/speech/message.hpp"
 #include "sim/speech/recognizer.hpp"
 #include "sim/speech/spoken_number.hpp"
 
@@ -232,12 +233,8 @@ std::optional<std::string> list_without(const std::vector<std::string>& words, c
     while (last + 1 != all.end() && follows(*last, *(last + 1))) ++last;
     if (first == last || first->begin == 0 || words[first->begin - 1] != "rooms") return std::nullopt;
     std::vector<std::string> kept;
-    for (auto n = first; n <= last; ++n) {
-        if (n == at) continue;
-        std::string said = words[n->begin];
-        for (std::size_t i = n->begin + 1; i < n->end; ++i) said += " " + words[i];
-        kept.push_back(said);
-    }
+    for (auto n = first; n <= last; ++n)
+        if (n != at) kept.push_back(speech::joined(words, n->begin, n->end));
     std::string list = kept.size() == 1 ? "room " + kept[0] : "rooms";
     for (std::size_t k = 0; kept.size() > 1 && k < kept.size(); ++k)
         list += (k + 1 == kept.size() ? " and " : " ") + kept[k];

@@ -16,12 +16,6 @@
 namespace plansim::mission {
 namespace {
 
-std::string joined(const std::vector<std::string>& words, std::size_t begin, std::size_t end) {
-    std::string out;
-    for (std::size_t i = begin; i < end; ++i) out += (out.empty() ? "" : " ") + words[i];
-    return out;
-}
-
 // The words of `a` where it departs from `b`, or of `b` where `a` is all in
 // it: what was heard two ways.
 std::string differing_words(const std::string& a, const std::string& b) {
@@ -31,7 +25,8 @@ std::string differing_words(const std::string& a, const std::string& b) {
     while (tail < x.size() - head && tail < y.size() - head &&
            x[x.size() - 1 - tail] == y[y.size() - 1 - tail])
         ++tail;
-    return head + tail < x.size() ? joined(x, head, x.size() - tail) : joined(y, head, y.size() - tail);
+    return head + tail < x.size() ? speech::joined(x, head, x.size() - tail)
+                                  : speech::joined(y, head, y.size() - tail);
 }
 
 bool was_heard(const speech::Transcript& reading) { return !reading.text.empty(); }
@@ -371,7 +366,7 @@ void CommandListener::refuse_for_rival(const speech::Transcript& heard, const Sp
         numbers_in(speech::words_of(rival.text)).size() < numbers_in(speech::words_of(heard.text)).size();
     const std::string instead =
         left_out ? "the command without it" : "\"" + differing_words(rival.text, heard.text) + "\"";
-    throw TextError(joined(speech::words_of(heard.text), number.begin, number.end),
+    throw TextError(speech::joined(speech::words_of(heard.text), number.begin, number.end),
                     "heard, but " + instead + " fits the sound " + how + ": say it again, or type it", {},
                     {heard.text, rival.text});
 }

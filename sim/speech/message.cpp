@@ -12,13 +12,13 @@ namespace {
 
 bool is_word_char(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '\''; }
 
-std::string join(const std::vector<std::string>& words, std::size_t from, std::size_t to) {
+}  // namespace
+
+std::string joined(const std::vector<std::string>& words, std::size_t from, std::size_t to) {
     std::string s;
     for (std::size_t i = from; i < to; ++i) s += (i > from ? " " : "") + words[i];
     return s;
 }
-
-}  // namespace
 
 std::vector<std::string> words_of(const std::string& text) {
     std::vector<std::string> words;
@@ -40,7 +40,7 @@ MessageTemplate::MessageTemplate(std::string pattern, std::vector<std::string> r
     for (const std::string& room : rooms) {
         const auto words = words_of(room);
         if (words.empty()) throw std::invalid_argument("message template: a room name has no words");
-        rooms_.push_back(join(words, 0, words.size()));
+        rooms_.push_back(joined(words, 0, words.size()));
     }
     bool has_minutes = false;
     std::size_t at = 0;
@@ -112,7 +112,7 @@ std::optional<Message> MessageTemplate::parse(const std::string& heard) const {
                 std::size_t best = 0;
                 for (const std::string& room : rooms_) {
                     const std::size_t n = words_of(room).size();
-                    if (n > best && at + n <= words.size() && join(words, at, at + n) == room) {
+                    if (n > best && at + n <= words.size() && joined(words, at, at + n) == room) {
                         best = n;
                         message.room = room;
                     }
@@ -122,9 +122,9 @@ std::optional<Message> MessageTemplate::parse(const std::string& heard) const {
                 break;
             }
             case Piece::minutes: {
-                const bool two = at + 2 <= words.size() && parse_spoken_number(join(words, at, at + 2));
+                const bool two = at + 2 <= words.size() && parse_spoken_number(joined(words, at, at + 2));
                 const auto n =
-                    parse_spoken_number(join(words, at, std::min(words.size(), at + (two ? 2 : 1))));
+                    parse_spoken_number(joined(words, at, std::min(words.size(), at + (two ? 2 : 1))));
                 if (!n) return std::nullopt;
                 message.minutes = *n;
                 at += two ? 2 : 1;

@@ -21,6 +21,8 @@ struct Message {
 
 // Lower-case words, punctuation dropped: how texts are compared.
 std::vector<std::string> words_of(const std::string& text);
+// words[from, to) as one text, a space between each two.
+std::string joined(const std::vector<std::string>& words, std::size_t from, std::size_t to);
 
 class MessageTemplate {
 public:
