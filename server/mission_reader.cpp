@@ -52,7 +52,10 @@ mission::MissionSpec MissionReader::hear(std::string_view wav, mission::MissionS
         {"hearings", heard.hearings},
         {"decode_ms", heard.decode_ms},
         {"rival_margin", heard.rival_margin ? nlohmann::json(*heard.rival_margin) : nlohmann::json(nullptr)},
-        {"vote_margin", heard.vote_margin ? nlohmann::json(*heard.vote_margin) : nlohmann::json(nullptr)}};
+        {"vote_margin", heard.vote_margin ? nlohmann::json(*heard.vote_margin) : nlohmann::json(nullptr)},
+        {"refuted", heard.refuted ? nlohmann::json{{"reading", heard.refuted->reading},
+                                                   {"because", heard.refuted->because}}
+                                  : nlohmann::json(nullptr)}};
     return understand(std::move(spec), world, model);
 }
 

@@ -175,48 +175,80 @@ HeardCommand CommandListener::hear(const speech::Audio& recording) {
     out.hearings = static_cast<int>(std::count_if(readings.begin(), readings.end(), was_heard));
     if (out.hearings == 0)
         throw TextError("", "nothing was heard that is a command: speak it again, or type it");
-    const WarpVote vote = count_votes(audio, readings);
+    const Bands bands{speech::HighBand(audio), speech::VoicingBand(audio)};
+    const WarpVote vote = count_votes(audio, bands, readings);
     const speech::Transcript& heard = readings[vote.reading];
     out.text = heard.text;
     out.vote_margin = vote.margin;
-    const speech::HighBand band(audio);
+    out.refuted = vote.refuted;
+    // The other warps that heard this mission must have said its deciding
+    // words too, each within its own reading.
     for (const speech::Transcript& r : readings)
-        if (was_heard(r) && same_mission(heard.text, r.text, vocabulary_)) {
+        if (&r != &heard && was_heard(r) && same_mission(heard.text, r.text, vocabulary_)) {
             require_deciding_words_said(r);
-            require_onsets_heard(r, band);
+            require_onsets_heard(r, bands.high);
         }
-    require_no_plural_hiss(heard, band);
-    require_voicing_at_onsets(heard, speech::VoicingBand(audio));
-    const speech::Transcript aligned = aligned_phones(audio, heard);
-    require_no_held_phone(heard, aligned.words);
-    require_no_nasal_left_over(heard, aligned.words);
-    require_no_nasal_held_for_two(heard, aligned.words);
+    require_sounds_fit(audio, bands, heard);
     out.rival_margin = require_no_close_rival(audio, heard);
     out.decode_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return out;
 }
 
-CommandListener::WarpVote CommandListener::count_votes(const speech::Audio& audio,
+CommandListener::WarpVote CommandListener::count_votes(const speech::Audio& audio, const Bands& bands,
                                                        const std::vector<speech::Transcript>& readings) {
     const auto first = std::find_if(readings.begin(), readings.end(), was_heard);
     const auto dissent = std::find_if(first, readings.end(), [&](const speech::Transcript& r) {
         return was_heard(r) && !same_mission(first->text, r.text, vocabulary_);
     });
     const auto index = [&](auto it) { return static_cast<std::size_t>(it - readings.begin()); };
-    if (dissent == readings.end()) return {index(first), std::nullopt};
+    if (dissent == readings.end()) return {index(first), std::nullopt, std::nullopt};
     const auto majority = std::find_if(readings.begin(), readings.end(), [&](const speech::Transcript& r) {
         return was_heard(r) &&
                std::count_if(readings.begin(), readings.end(), [&](const speech::Transcript& o) {
                    return was_heard(o) && same_mission(r.text, o.text, vocabulary_);
                }) >= 2;
     });
-    const std::optional<int> lead =
-        majority == readings.end() ? std::nullopt : least_lead(audio, majority->text, readings);
-    if (!lead || *lead < kVoteMargin)
-        throw TextError(differing_words(first->text, dissent->text),
-                        "heard two ways: say it again, or type it", {}, {first->text, dissent->text});
-    return {index(majority), lead};
+    const auto heard_two_ways = [&] {
+        return TextError(differing_words(first->text, dissent->text),
+                         "heard two ways: say it again, or type it", {}, {first->text, dissent->text});
+    };
+    if (majority == readings.end()) throw heard_two_ways();
+    const std::optional<int> lead = least_lead(audio, majority->text, readings);
+    if (lead && *lead >= kVoteMargin) return {index(majority), lead, std::nullopt};
+    // The others' missions are no rival where each of their readings is refuted.
+    std::optional<HeardCommand::Refuted> refuted;
+    for (const speech::Transcript& r : readings) {
+        if (!was_heard(r) || same_mission(majority->text, r.text, vocabulary_)) continue;
+        refuted = refutation(audio, bands, r);
+        if (!refuted) break;
+    }
+    if (!refuted) throw heard_two_ways();
+    return {index(majority), lead, refuted};
+}
+
+std::optional<HeardCommand::Refuted> CommandListener::refutation(const speech::Audio& audio,
+                                                                 const Bands& bands,
+                                                                 const speech::Transcript& reading) {
+    try {
+        understand_text(reading.text, vocabulary_);
+        require_sounds_fit(audio, bands, reading);
+        return std::nullopt;
+    } catch (const TextError& e) {
+        return HeardCommand::Refuted{reading.text, e.what()};
+    }
+}
+
+void CommandListener::require_sounds_fit(const speech::Audio& audio, const Bands& bands,
+                                         const speech::Transcript& reading) {
+    require_deciding_words_said(reading);
+    require_onsets_heard(reading, bands.high);
+    require_no_plural_hiss(reading, bands.high);
+    require_voicing_at_onsets(reading, bands.voicing);
+    const speech::Transcript aligned = aligned_phones(audio, reading);
+    require_no_held_phone(reading, aligned.words);
+    require_no_nasal_left_over(reading, aligned.words);
+    require_no_nasal_held_for_two(reading, aligned.words);
 }
 
 std::optional<int> CommandListener::least_lead(const speech::Audio& audio, const std::string& reading,

@@ -11,6 +11,12 @@
 // weighing every reading heard as that one sentence, finds theirs fitting
 // better by kVoteMargin, the dissenting warp's own judge too. Where a judge
 // sides with the dissent, or with the two by less, the command is refused.
+// Where the judges do not outvote it, the dissent is judged by the checks
+// below: where the text reader refuses it ("rooms three four and three") or
+// its sounds refute it (a room heard too briefly, a "fifty" whose /n/ runs
+// on into "minutes"), it is no rival, and the two stand as if the third had
+// heard nothing. The two are never overruled that way: a lone warp's
+// reading stands without a vote only where the others heard nothing at all.
 //
 // Warps can agree on a mistake: a burst of noise heard as one more room
 // ("rooms two five and four") by all three. Such a word is squeezed into
@@ -107,8 +113,18 @@ struct HeardCommand {
     std::optional<int> rival_margin;
     // Where the warps heard different missions, how much better the reading
     // that stands fits the sound than the best of another mission, the
-    // least over the warps' judges; none when they heard one mission.
+    // least over the warps' judges; none when they heard one mission, or no
+    // judge could weigh them.
     std::optional<int> vote_margin;
+    // Where the warps heard two missions, the judges' lead fell short of
+    // kVoteMargin (vote_margin says by how much; it can be negative) and the
+    // mission fewer warps heard was refuted, by the text reader or by the
+    // checks of its sounds: that reading, and the refusal it would have got.
+    struct Refuted {
+        std::string reading;
+        std::string because;
+    };
+    std::optional<Refuted> refuted;
 };
 
 class CommandListener {
@@ -236,17 +252,33 @@ public:
     const CommandGrammar& grammar() const { return grammar_; }
 
 private:
+    // What the checks of a reading's sounds hear in the recording.
+    struct Bands {
+        speech::HighBand high;
+        speech::VoicingBand voicing;
+    };
     struct WarpVote {
         std::size_t reading = 0;    // the index of the reading that stands
         std::optional<int> margin;  // HeardCommand::vote_margin
+        std::optional<HeardCommand::Refuted> refuted;
     };
     // The reading that stands of those heard at each warp (one at least not
     // empty): the first, when every warp that heard a command heard its
     // mission; else the first of the mission two warps heard, when at every
     // warp its judge finds that mission fitting the sound better than any
-    // other heard by kVoteMargin. Throws TextError with the first two
-    // readings of different missions otherwise.
-    WarpVote count_votes(const speech::Audio& audio, const std::vector<speech::Transcript>& readings);
+    // other heard by kVoteMargin, or else when every reading of the others is
+    // refuted (refutation). Throws TextError with the first two readings of
+    // different missions otherwise.
+    WarpVote count_votes(const speech::Audio& audio, const Bands& bands,
+                         const std::vector<speech::Transcript>& readings);
+    // Why `reading` cannot be what was said: the text reader refuses it, or
+    // its sounds fail a check (require_sounds_fit); none where neither.
+    std::optional<HeardCommand::Refuted> refutation(const speech::Audio& audio, const Bands& bands,
+                                                    const speech::Transcript& reading);
+    // Throws the TextError of the first check of its sounds that `reading`
+    // fails, in the order declared below.
+    void require_sounds_fit(const speech::Audio& audio, const Bands& bands,
+                            const speech::Transcript& reading);
     // How much better the readings of `reading`'s mission fit the sound than
     // the best of another among `readings`, the least over every warp's
     // judge; none where a judge can align none of those, or no judge any

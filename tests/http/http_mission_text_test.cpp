@@ -101,6 +101,7 @@ TEST(HttpMissionText, ASpokenMissionIsHeardAndKeepsItsTranscript) {
     EXPECT_EQ(spec["from_text"]["hearings"], 3);               // every vocal tract warp heard it
     EXPECT_TRUE(spec["from_text"]["rival_margin"].is_null());  // no number to weigh against another
     EXPECT_TRUE(spec["from_text"]["vote_margin"].is_null());   // the warps heard one mission
+    EXPECT_TRUE(spec["from_text"]["refuted"].is_null());       // and no other to refute
     EXPECT_EQ(spec["seed"], 4);
     std::ofstream(s.dir() / "noise.wav") << "RIFF not a wave";
     const Response bad = s.curl("/missions", {"-X", "POST", "-H", "Content-Type: audio/wav", "--data-binary",

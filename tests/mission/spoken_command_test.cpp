@@ -146,9 +146,11 @@ void expect_refused(CommandListener& listener, const Said& said, const std::stri
     }
 }
 
-// Heard as said.
-void expect_heard(CommandListener& listener, const Said& said) {
-    EXPECT_EQ(hear(listener, said), said.sentence) << said.voice << " at " << said.snr << " dB";
+// Heard as said; what the listener heard.
+HeardCommand expect_heard(CommandListener& listener, const Said& said) {
+    const HeardCommand heard = heard_by(listener, said);
+    EXPECT_EQ(heard.text, said.sentence) << said.voice << " at " << said.snr << " dB";
+    return heard;
 }
 
 // All three warps hear this "sixty" as "fifty" (before the check, the
@@ -267,16 +269,15 @@ TEST(SpokenCommand, ANumberAnotherFitsNearlyAsWellIsRefused) {
 
 // Where the warps hear two missions, the one two of them heard stands when
 // every warp's judge finds it fitting the sound better than the other by
-// kVoteMargin. Here the longer vocal tract heard "remind dock then room one
-// after that inform the lobby". Two searches that heard "visit room one and
+// kVoteMargin. Here the longer vocal tract heard "remind exam room one then
+// visit room one and inform the lobby". Two searches that heard "visit room one and
 // room two" (for "then room two") are not outvoted, since every judge finds
 // that fitting better; nor is "rooms three two and four" when the judges
 // find it fitting better than "rooms three and four" by less than the bound.
 TEST(SpokenCommand, TwoWarpsOutvoteTheThirdOnlyWhereEveryJudgeAgrees) {
     CommandListener listener(campus());
-    const Said forty{"remind exam room one that the exam ends in forty minutes", 5024};
-    const HeardCommand heard = heard_by(listener, forty);
-    EXPECT_EQ(heard.text, forty.sentence);
+    const HeardCommand heard =
+        expect_heard(listener, {"remind exam room one that the exam ends in forty minutes", 5024});
     ASSERT_TRUE(heard.vote_margin.has_value());
     EXPECT_GE(*heard.vote_margin, CommandListener::kVoteMargin);
     expect_refused(listener, {"visit room one then room two then room three", 5013, 20.0, "en-us+m3"}, "and",
@@ -285,6 +286,33 @@ TEST(SpokenCommand, TwoWarpsOutvoteTheThirdOnlyWhereEveryJudgeAgrees) {
                    "heard two ways");
     // Heard one way, there is no vote to weigh.
     EXPECT_FALSE(heard_by(listener, {"go to the lobby", 7011}).vote_margin.has_value());
+}
+
+// Where the judges do not outvote the dissent, its own sounds or the text
+// reader can still refute it. The shorter vocal tract heard "rooms two five
+// and four", a "five" squeezed under the least a word takes: every judge
+// sides with the two warps, but by 29. The longer heard "remind dock then
+// room one after that visit rooms three four and three", which its judge
+// finds fitting better by 368 and the model's warp's by 1, and which names
+// room 3 twice. A dissent that is not refuted still refuses: here the
+// two heard "then visit room one and inform the lobby" for "that the exam
+// ends in forty minutes", the shorter tract heard it as said.
+TEST(SpokenCommand, ADissentTheChecksRefuteIsNoRival) {
+    CommandListener listener(campus());
+    const HeardCommand squeezed = expect_heard(listener, {"visit rooms two and four in that order", 8016});
+    ASSERT_TRUE(squeezed.refuted.has_value());
+    EXPECT_EQ(squeezed.refuted->reading, "visit rooms two five and four in that order");
+    EXPECT_NE(squeezed.refuted->because.find("\"five\": heard too briefly"), std::string::npos);
+    ASSERT_TRUE(squeezed.vote_margin.has_value());
+    EXPECT_LT(*squeezed.vote_margin, CommandListener::kVoteMargin);
+
+    const std::string forty = "remind exam room one that the exam ends in forty minutes";
+    const HeardCommand twice = expect_heard(listener, {forty, 6024});
+    ASSERT_TRUE(twice.refuted.has_value());
+    EXPECT_NE(twice.refuted->because.find("Room 3 is named twice"), std::string::npos);
+    ASSERT_TRUE(twice.vote_margin.has_value());
+    EXPECT_LT(*twice.vote_margin, 0);
+    expect_refused(listener, {forty, 8024}, "then visit room one and inform the lobby", "heard two ways");
 }
 
 // The rival to a number: the reading as it is but for that number, any
