@@ -16,17 +16,32 @@
 namespace plansim::mission {
 namespace {
 
-// The words of `a` where it departs from `b`, or of `b` where `a` is all in
-// it: what was heard two ways.
-std::string differing_words(const std::string& a, const std::string& b) {
+// Where two readings depart from each other: the words of each between the
+// head and the tail they share.
+struct Departure {
+    std::vector<std::string> a, b;
+};
+
+Departure departure(const std::string& a, const std::string& b) {
     const std::vector<std::string> x = speech::words_of(a), y = speech::words_of(b);
     std::size_t head = 0, tail = 0;
     while (head < x.size() && head < y.size() && x[head] == y[head]) ++head;
     while (tail < x.size() - head && tail < y.size() - head &&
            x[x.size() - 1 - tail] == y[y.size() - 1 - tail])
         ++tail;
-    return head + tail < x.size() ? speech::joined(x, head, x.size() - tail)
-                                  : speech::joined(y, head, y.size() - tail);
+    const auto span = [&](const std::vector<std::string>& w) {
+        return std::vector<std::string>(w.begin() + static_cast<std::ptrdiff_t>(head),
+                                        w.end() - static_cast<std::ptrdiff_t>(tail));
+    };
+    return {span(x), span(y)};
+}
+
+// The words of `a` where it departs from `b`, or of `b` where `a` is all in
+// it: what was heard two ways.
+std::string differing_words(const std::string& a, const std::string& b) {
+    const Departure d = departure(a, b);
+    const std::vector<std::string>& words = d.a.empty() ? d.b : d.a;
+    return speech::joined(words, 0, words.size());
 }
 
 bool was_heard(const speech::Transcript& reading) { return !reading.text.empty(); }
@@ -220,7 +235,7 @@ CommandListener::WarpVote CommandListener::count_votes(const speech::Audio& audi
     std::optional<HeardCommand::Refuted> refuted;
     for (const speech::Transcript& r : readings) {
         if (!was_heard(r) || same_mission(majority->text, r.text, vocabulary_)) continue;
-        refuted = refutation(audio, bands, r);
+        refuted = refutation(audio, bands, r, majority->text);
         if (!refuted) break;
     }
     if (!refuted) throw heard_two_ways();
@@ -229,14 +244,21 @@ CommandListener::WarpVote CommandListener::count_votes(const speech::Audio& audi
 
 std::optional<HeardCommand::Refuted> CommandListener::refutation(const speech::Audio& audio,
                                                                  const Bands& bands,
-                                                                 const speech::Transcript& reading) {
+                                                                 const speech::Transcript& reading,
+                                                                 const std::string& standing) {
+    const Departure d = departure(reading.text, standing);
+    const auto deciding = [&](const std::vector<std::string>& words) {
+        return std::all_of(words.begin(), words.end(),
+                           [&](const std::string& w) { return deciding_words_.count(w) > 0; });
+    };
+    if (d.a.empty() || !deciding(d.a) || !deciding(d.b)) return std::nullopt;
     try {
-        understand_text(reading.text, vocabulary_);
         require_sounds_fit(audio, bands, reading);
-        return std::nullopt;
     } catch (const TextError& e) {
-        return HeardCommand::Refuted{reading.text, e.what()};
+        if (std::find(d.a.begin(), d.a.end(), e.phrase()) != d.a.end())
+            return HeardCommand::Refuted{reading.text, e.what()};
     }
+    return std::nullopt;
 }
 
 void CommandListener::require_sounds_fit(const speech::Audio& audio, const Bands& bands,

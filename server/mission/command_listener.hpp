@@ -11,12 +11,13 @@
 // weighing every reading heard as that one sentence, finds theirs fitting
 // better by kVoteMargin, the dissenting warp's own judge too. Where a judge
 // sides with the dissent, or with the two by less, the command is refused.
-// Where the judges do not outvote it, the dissent is judged by the checks
-// below: where the text reader refuses it ("rooms three four and three") or
-// its sounds refute it (a room heard too briefly, a "fifty" whose /n/ runs
-// on into "minutes"), it is no rival, and the two stand as if the third had
-// heard nothing. The two are never overruled that way: a lone warp's
-// reading stands without a vote only where the others heard nothing at all.
+// Where the judges do not outvote it, a dissent that departs from the two in
+// deciding words alone is judged by the checks below: where one refuses a
+// word it departs in (a "five" heard too briefly, a "fifty" whose /n/ runs
+// on into "minutes" where the two heard "fifteen"), it is no rival, and the
+// two stand as if the third had heard nothing. The two are never overruled
+// that way: a lone warp's reading stands without a vote only where the
+// others heard nothing at all.
 //
 // Warps can agree on a mistake: a burst of noise heard as one more room
 // ("rooms two five and four") by all three. Such a word is squeezed into
@@ -118,8 +119,8 @@ struct HeardCommand {
     std::optional<int> vote_margin;
     // Where the warps heard two missions, the judges' lead fell short of
     // kVoteMargin (vote_margin says by how much; it can be negative) and the
-    // mission fewer warps heard was refuted, by the text reader or by the
-    // checks of its sounds: that reading, and the refusal it would have got.
+    // mission fewer warps heard was refuted by the checks of its sounds:
+    // that reading, and the refusal it would have got.
     struct Refuted {
         std::string reading;
         std::string because;
@@ -271,10 +272,17 @@ private:
     // different missions otherwise.
     WarpVote count_votes(const speech::Audio& audio, const Bands& bands,
                          const std::vector<speech::Transcript>& readings);
-    // Why `reading` cannot be what was said: the text reader refuses it, or
-    // its sounds fail a check (require_sounds_fit); none where neither.
+    // Why `reading` cannot be what was said where it departs from
+    // `standing`, the reading of the two warps: none unless it departs in
+    // deciding words alone, on both sides and one at least its own, and a
+    // check of its sounds (require_sounds_fit) refuses one of its own. Two
+    // readings that depart further can both be wrong: "remind room one after
+    // that tell room three and the lobby" heard by two warps for "... that
+    // the exam ends in nineteen minutes", "... in ninety minutes" by the
+    // third, its /n/ run on.
     std::optional<HeardCommand::Refuted> refutation(const speech::Audio& audio, const Bands& bands,
-                                                    const speech::Transcript& reading);
+                                                    const speech::Transcript& reading,
+                                                    const std::string& standing);
     // Throws the TextError of the first check of its sounds that `reading`
     // fails, in the order declared below.
     void require_sounds_fit(const speech::Audio& audio, const Bands& bands,

@@ -288,15 +288,17 @@ TEST(SpokenCommand, TwoWarpsOutvoteTheThirdOnlyWhereEveryJudgeAgrees) {
     EXPECT_FALSE(heard_by(listener, {"go to the lobby", 7011}).vote_margin.has_value());
 }
 
-// Where the judges do not outvote the dissent, its own sounds or the text
-// reader can still refute it. The shorter vocal tract heard "rooms two five
-// and four", a "five" squeezed under the least a word takes: every judge
-// sides with the two warps, but by 29. The longer heard "remind dock then
-// room one after that visit rooms three four and three", which its judge
-// finds fitting better by 368 and the model's warp's by 1, and which names
-// room 3 twice. A dissent that is not refuted still refuses: here the
+// Where the judges do not outvote the dissent, and it departs from the two
+// in deciding words alone, a check that refuses one of those words refutes
+// it. The shorter vocal tract heard "rooms two five and four", a "five"
+// squeezed under the least a word takes: every judge sides with the two
+// warps, but by 29. The longer heard "forty" for "fourteen", its /n/ run
+// into "minutes". A dissent that departs further is not refuted, for the
+// two can be wrong with it: the longer tract's "remind dock then room one
+// after that visit rooms three four and three" names room 3 twice, and the
+// command is refused; so is one whose dissent the checks pass, where the
 // two heard "then visit room one and inform the lobby" for "that the exam
-// ends in forty minutes", the shorter tract heard it as said.
+// ends in forty minutes" and the shorter tract heard it as said.
 TEST(SpokenCommand, ADissentTheChecksRefuteIsNoRival) {
     CommandListener listener(campus());
     const HeardCommand squeezed = expect_heard(listener, {"visit rooms two and four in that order", 8016});
@@ -305,13 +307,13 @@ TEST(SpokenCommand, ADissentTheChecksRefuteIsNoRival) {
     EXPECT_NE(squeezed.refuted->because.find("\"five\": heard too briefly"), std::string::npos);
     ASSERT_TRUE(squeezed.vote_margin.has_value());
     EXPECT_LT(*squeezed.vote_margin, CommandListener::kVoteMargin);
+    const HeardCommand teen = expect_heard(listener, {reminder("fourteen"), 16514, 20.0});
+    ASSERT_TRUE(teen.refuted.has_value());
+    EXPECT_NE(teen.refuted->because.find("may have been \"fourteen\""), std::string::npos);
 
     const std::string forty = "remind exam room one that the exam ends in forty minutes";
-    const HeardCommand twice = expect_heard(listener, {forty, 6024});
-    ASSERT_TRUE(twice.refuted.has_value());
-    EXPECT_NE(twice.refuted->because.find("Room 3 is named twice"), std::string::npos);
-    ASSERT_TRUE(twice.vote_margin.has_value());
-    EXPECT_LT(*twice.vote_margin, 0);
+    expect_refused(listener, {forty, 6024}, "exam room one that the exam ends in forty minutes",
+                   "heard two ways");
     expect_refused(listener, {forty, 8024}, "then visit room one and inform the lobby", "heard two ways");
 }
 
